@@ -1,0 +1,44 @@
+# The meshing core: plain C++17 on Eigen, no VTK or OCCT types in its interface.
+# Builds inside the plugin project or on its own:
+#   cmake -S Filters/MeshingCore -B build-core && cmake --build build-core && ctest --test-dir build-core
+cmake_minimum_required(VERSION 3.16)
+if(NOT DEFINED PROJECT_NAME)
+  project(MeshingCore CXX)
+  enable_testing()
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+# The project's own warning flags; the core must build clean with them.
+set(AFM_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+
+# Adds a GoogleTest executable NAME from SOURCES linked to LIBS, registered with ctest.
+function(afm_add_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${AFM_WARNING_FLAGS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "core" TIMEOUT 600)
+endfunction()
+
+option(AFM_WITH_VOLUME "Build the advancing-front tetrahedralizer core" ON)
+option(AFM_WITH_SURFACE "Build the parametric surface (2D) mesher core" ON)
+
+# Geometry/ (predicates, quality measures, spatial search) is shared by both meshers.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Geometry/CMakeLists.txt)
+  add_subdirectory(Geometry)
+endif()
+if(AFM_WITH_VOLUME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Volume/CMakeLists.txt)
+  add_subdirectory(Volume)
+endif()
+if(AFM_WITH_SURFACE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Surface/CMakeLists.txt)
+  add_subdirectory(Surface)
+endif()
