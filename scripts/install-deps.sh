@@ -8,7 +8,7 @@ paraview paraview-dev python3-paraview python3-numpy
 libeigen3-dev
 libocct-data-exchange-dev libocct-modeling-algorithms-dev
 libocct-modeling-data-dev libocct-foundation-dev libtbb-dev
-qtbase5-dev qttools5-dev libqt5svg5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
+qtbase5-dev libqt5opengl5-dev qttools5-dev libqt5svg5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
 libhdf5-openmpi-dev libopenmpi-dev openmpi-bin libutfcpp-dev libboost-dev libexpat1-dev
 libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
 libfreetype-dev libgdal-dev libgl2ps-dev libglew-dev libjpeg-dev liblz4-dev liblzma-dev

@@ -15,9 +15,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
-# The project's own warning flags; the core must build clean with them.
-set(AFM_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/AFMWarnings.cmake)
 
 # Adds a GoogleTest executable NAME from SOURCES linked to LIBS, registered with ctest.
 function(afm_add_gtest name)
