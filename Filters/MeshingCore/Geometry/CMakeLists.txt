@@ -1,0 +1,15 @@
+# afm_geometry: exact predicates, intersection tests, tetrahedron quality, spatial index.
+add_library(afm_geometry
+  ExactArithmetic.cxx
+  Predicates.cxx
+  Intersections.cxx
+  Distance.cxx
+  Quality.cxx
+  AabbTree.cxx)
+target_include_directories(afm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(afm_geometry PUBLIC Eigen3::Eigen)
+target_compile_options(afm_geometry PRIVATE ${AFM_WARNING_FLAGS})
+
+if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,102 @@
+#include "Quality.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace afm
+{
+
+double tetVolume(const Eigen::Vector3d& p0,
+                 const Eigen::Vector3d& p1,
+                 const Eigen::Vector3d& p2,
+                 const Eigen::Vector3d& p3)
+{
+  return (p1 - p0).dot((p2 - p0).cross(p3 - p0)) / 6.0;
+}
+
+double normalizedRadiusRatio(const Eigen::Vector3d& p0,
+                             const Eigen::Vector3d& p1,
+                             const Eigen::Vector3d& p2,
+                             const Eigen::Vector3d& p3)
+{
+  const Eigen::Vector3d a = p1 - p0, b = p2 - p0, c = p3 - p0;
+  const double volume = a.dot(b.cross(c)) / 6.0;
+  if (!(volume > 0))
+    return 0.0;
+  const double area = 0.5 * ((p2 - p1).cross(p3 - p1).norm() + b.cross(c).norm() +
+                             a.cross(c).norm() + a.cross(b).norm());
+  const double inradius = 3.0 * volume / area;
+  const Eigen::Vector3d numerator =
+    a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b);
+  const double circumradius = numerator.norm() / (12.0 * volume);
+  return std::min(1.0, 3.0 * inradius / circumradius);
+}
+
+DihedralRange dihedralAngles(const Eigen::Vector3d& p0,
+                             const Eigen::Vector3d& p1,
+                             const Eigen::Vector3d& p2,
+                             const Eigen::Vector3d& p3)
+{
+  const std::array<Eigen::Vector3d, 4> p{ p0, p1, p2, p3 };
+  // Outward unit normal of the face opposite vertex k.
+  std::array<Eigen::Vector3d, 4> normal;
+  for (int k = 0; k < 4; ++k)
+  {
+    const Eigen::Vector3d& u = p[(k + 1) % 4];
+    const Eigen::Vector3d& v = p[(k + 2) % 4];
+    const Eigen::Vector3d& w = p[(k + 3) % 4];
+    Eigen::Vector3d n = (v - u).cross(w - u);
+    if (n.dot(u - p[k]) < 0)
+      n = -n;
+    const double len = n.norm();
+    normal[k] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+  }
+  DihedralRange range{ 180.0, 0.0 };
+  for (int k = 0; k < 4; ++k)
+    for (int l = k + 1; l < 4; ++l)
+    {
+      const double cosine = std::clamp(-normal[k].dot(normal[l]), -1.0, 1.0);
+      const double angle = std::acos(cosine) * 180.0 / M_PI;
+      range.minDegrees = std::min(range.minDegrees, angle);
+      range.maxDegrees = std::max(range.maxDegrees, angle);
+    }
+  return range;
+}
+
+double quadraticTetScaledJacobian(const std::array<Eigen::Vector3d, 10>& x)
+{
+  // Barycentric sample points: the four corners, the six mid-edges, the centroid.
+  static const double samples[11][3] = { { 0, 0, 0 },     { 1, 0, 0 },         { 0, 1, 0 },
+                                         { 0, 0, 1 },     { 0.5, 0, 0 },       { 0.5, 0.5, 0 },
+                                         { 0, 0.5, 0 },   { 0, 0, 0.5 },       { 0.5, 0, 0.5 },
+                                         { 0, 0.5, 0.5 }, { 0.25, 0.25, 0.25 } };
+  double worst = std::numeric_limits<double>::infinity();
+  for (const auto& s : samples)
+  {
+    const double r = s[0], t = s[1], u = s[2], l = 1 - r - t - u;
+    // d N_i / d(r,t,u) for the 10 quadratic shape functions, VTK order.
+    const double dN[10][3] = { { 1 - 4 * l, 1 - 4 * l, 1 - 4 * l },
+                               { 4 * r - 1, 0, 0 },
+                               { 0, 4 * t - 1, 0 },
+                               { 0, 0, 4 * u - 1 },
+                               { 4 * (l - r), -4 * r, -4 * r },
+                               { 4 * t, 4 * r, 0 },
+                               { -4 * t, 4 * (l - t), -4 * t },
+                               { -4 * u, -4 * u, 4 * (l - u) },
+                               { 4 * u, 0, 4 * r },
+                               { 0, 4 * u, 4 * t } };
+    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < 10; ++i)
+      for (int k = 0; k < 3; ++k)
+        jacobian.col(k) += x[i] * dN[i][k];
+    const double scale = jacobian.col(0).norm() * jacobian.col(1).norm() * jacobian.col(2).norm();
+    const double value = scale > 0 ? jacobian.determinant() / scale : 0.0;
+    worst = std::min(worst, value);
+  }
+  return worst * std::sqrt(2.0);
+}
+
+} // namespace afm

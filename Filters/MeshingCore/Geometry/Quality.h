@@ -1,0 +1,41 @@
+// Quality measures of tetrahedra. S = 3r/R is the paper's measure ("NormalizedRadiusRatio":
+// 1 for the regular tetrahedron, 0 when degenerate; the inverse of VTK's RadiusRatio).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <array>
+
+namespace afm
+{
+
+/// Signed volume (p1-p0).((p2-p0)x(p3-p0))/6, positive for positively oriented tetrahedra.
+double tetVolume(const Eigen::Vector3d& p0,
+                 const Eigen::Vector3d& p1,
+                 const Eigen::Vector3d& p2,
+                 const Eigen::Vector3d& p3);
+
+/// S = 3 r / R; 0 for degenerate or inverted tetrahedra.
+double normalizedRadiusRatio(const Eigen::Vector3d& p0,
+                             const Eigen::Vector3d& p1,
+                             const Eigen::Vector3d& p2,
+                             const Eigen::Vector3d& p3);
+
+struct DihedralRange
+{
+  double minDegrees;
+  double maxDegrees;
+};
+/// Smallest and largest of the six interior dihedral angles, in degrees.
+DihedralRange dihedralAngles(const Eigen::Vector3d& p0,
+                             const Eigen::Vector3d& p1,
+                             const Eigen::Vector3d& p2,
+                             const Eigen::Vector3d& p3);
+
+/// Scaled Jacobian of a 10-node tetrahedron (VTK node order: corners 0..3, mid-nodes on edges
+/// (0,1),(1,2),(2,0),(0,3),(1,3),(2,3)): the minimum over the nodes and the centroid of
+/// det J / (|J_1| |J_2| |J_3|), scaled by sqrt(2) so that the regular straight tetrahedron gives 1.
+/// Negative when the curved element is inverted at a sample point.
+double quadraticTetScaledJacobian(const std::array<Eigen::Vector3d, 10>& nodes);
+
+} // namespace afm

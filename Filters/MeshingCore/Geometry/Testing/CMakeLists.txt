@@ -1,0 +1,3 @@
+afm_add_gtest(afm_geometry_tests
+  SOURCES TestPredicates.cxx TestIntersections.cxx TestQuality.cxx TestAabbTree.cxx TestDistance.cxx
+  LIBS afm_geometry)

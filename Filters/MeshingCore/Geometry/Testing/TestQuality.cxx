@@ -1,0 +1,61 @@
+#include "Quality.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using Eigen::Vector3d;
+
+namespace
+{
+const Vector3d r0(1, 1, 1), r1(1, -1, -1), r2(-1, 1, -1), r3(-1, -1, 1); // regular
+}
+
+TEST(Quality, RegularTetrahedron)
+{
+  // (r0,r1,r2,r3) as listed is negatively oriented; swap two to make it positive.
+  EXPECT_LT(afm::tetVolume(r0, r1, r2, r3), 0);
+  EXPECT_NEAR(afm::tetVolume(r1, r0, r2, r3), 8.0 / 3.0, 1e-12);
+  EXPECT_NEAR(afm::normalizedRadiusRatio(r1, r0, r2, r3), 1.0, 1e-12);
+  EXPECT_EQ(afm::normalizedRadiusRatio(r0, r1, r2, r3), 0.0); // inverted
+  const auto angles = afm::dihedralAngles(r1, r0, r2, r3);
+  EXPECT_NEAR(angles.minDegrees, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(angles.maxDegrees, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
+}
+
+TEST(Quality, RightCornerAndSliver)
+{
+  const Vector3d o(0, 0, 0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  const double s = afm::normalizedRadiusRatio(o, x, y, z);
+  // r = 1/(3+sqrt3), R = sqrt3/2.
+  EXPECT_NEAR(s, 3.0 * (1.0 / (3.0 + std::sqrt(3.0))) / (std::sqrt(3.0) / 2.0), 1e-12);
+  const auto angles = afm::dihedralAngles(o, x, y, z);
+  EXPECT_NEAR(angles.minDegrees, std::acos(1.0 / std::sqrt(3.0)) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(angles.maxDegrees, 90.0, 1e-9);
+  // A sliver: four nearly coplanar points on a square.
+  const double sliver = afm::normalizedRadiusRatio(
+    Vector3d(1, 0, 0), Vector3d(0, 0, 0), Vector3d(0, 1, 1e-3), Vector3d(1, 1, 0));
+  EXPECT_GT(sliver, 0.0);
+  EXPECT_LT(sliver, 0.01);
+  EXPECT_EQ(afm::normalizedRadiusRatio(o, x, y, Vector3d(1, 1, 0)), 0.0); // flat
+}
+
+TEST(Quality, QuadraticScaledJacobian)
+{
+  std::array<Vector3d, 10> nodes{ r1, r0, r2, r3 };
+  const int edges[6][2] = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 0, 3 }, { 1, 3 }, { 2, 3 } };
+  for (int e = 0; e < 6; ++e)
+    nodes[4 + e] = 0.5 * (nodes[edges[e][0]] + nodes[edges[e][1]]);
+  EXPECT_NEAR(afm::quadraticTetScaledJacobian(nodes), 1.0, 1e-12);
+  // Push a mid-node across the element: the curved element inverts near that edge.
+  std::array<Vector3d, 10> bent = nodes;
+  const Vector3d centroid = 0.25 * (r0 + r1 + r2 + r3);
+  bent[4] = nodes[4] + 2.5 * (centroid - nodes[4]);
+  EXPECT_LT(afm::quadraticTetScaledJacobian(bent), 0.0);
+  // A mild curvature keeps it valid but below 1.
+  std::array<Vector3d, 10> mild = nodes;
+  mild[4] = nodes[4] + 0.1 * (centroid - nodes[4]);
+  const double value = afm::quadraticTetScaledJacobian(mild);
+  EXPECT_GT(value, 0.0);
+  EXPECT_LT(value, 1.0);
+}
