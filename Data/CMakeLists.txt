@@ -33,7 +33,12 @@ target_include_directories(afm_generate_models SYSTEM PRIVATE ${OpenCASCADE_INCL
 target_link_libraries(afm_generate_models PRIVATE
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO TKBool
   TKFillet TKOffset TKShHealing TKXSBase TKIGES TKSTEP)
-target_compile_options(afm_generate_models PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+# Inside the project, use its warning flags (cmake/AFMWarnings.cmake); standalone, the same set.
+if(NOT DEFINED AFM_WARNING_FLAGS)
+  set(AFM_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+    -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+endif()
+target_compile_options(afm_generate_models PRIVATE ${AFM_WARNING_FLAGS})
 
 # Regenerates every model into the build tree and compares with the committed files in Data/.
 set(AFM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE INTERNAL "Folder of the shipped IGES models")

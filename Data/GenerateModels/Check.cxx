@@ -6,6 +6,7 @@
 
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace afm::data
 {
@@ -147,7 +148,11 @@ int CheckAgainst(const std::filesystem::path& dataFolder,
                  std::ostream& log)
 {
   MismatchLog mismatches(log);
-  std::filesystem::remove_all(workFolder);
+  // Never regenerate over the committed files; elsewhere, writing replaces only our own files.
+  if (std::filesystem::exists(workFolder) && std::filesystem::equivalent(workFolder, dataFolder))
+  {
+    throw std::runtime_error("--work must not be the folder being checked");
+  }
   std::ostringstream generationLog; // the per-model lines would only repeat the committed summary
   const Manifest fresh = GenerateAll(workFolder, generationLog);
 
