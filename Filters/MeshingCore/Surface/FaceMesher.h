@@ -1,0 +1,71 @@
+#pragma once
+// Size-controlled triangle mesh of one trimmed parametric face.
+#include "FrontalMesher2D.h"
+#include "ParametricSurface.h"
+#include "SizeField.h"
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace afm
+{
+
+/// A boundary node of a face: where it sits in the face's parameter plane and the caller's
+/// global node id. Seam nodes appear twice (same id, different uv); all nodes of a degenerate
+/// edge (pole, cone apex) share one id.
+struct BoundaryNode
+{
+  Eigen::Vector2d uv;
+  int id;
+};
+
+/// A closed polyline of boundary nodes (the last node connects back to the first).
+using BoundaryLoop = std::vector<BoundaryNode>;
+
+enum class FaceMeshStatus
+{
+  Ok,
+  InvalidInput, ///< the loops do not bound a valid uv region (self-crossing, duplicate nodes...)
+  Failed        ///< valid input the mesher could not triangulate conformingly
+};
+
+struct FaceMeshNode
+{
+  Eigen::Vector2d uv;
+  Eigen::Vector3d point;
+  int boundaryId; ///< the caller's id for boundary nodes, -1 for new interior nodes
+};
+
+struct FaceMesh
+{
+  FaceMeshStatus status = FaceMeshStatus::Failed;
+  std::string message;
+  /// Boundary nodes as given (loops concatenated, a closing repeat of the first node dropped),
+  /// then extra uv copies placed on degenerate edges (with the edge's id), then interior nodes.
+  std::vector<FaceMeshNode> nodes;
+  /// Triangles as indices into nodes, counter-clockwise in uv, hence oriented along Su x Sv.
+  /// Triangles on degenerate edges (zero area in 3D) are omitted.
+  std::vector<std::array<int, 3>> triangles;
+  /// onBoundary[t][k]: edge (triangles[t][k], triangles[t][(k + 1) % 3]) is a boundary segment.
+  std::vector<std::array<bool, 3>> onBoundary;
+  std::size_t interiorNodeCount() const;
+};
+
+struct FaceMesherOptions
+{
+  FrontalMesherOptions frontal;
+  int optimizationRounds = 4; ///< rounds of (edge swaps, smoothing)
+};
+
+/// Meshes the face bounded by `loops` on `surface` with edge lengths following `sizeField`.
+/// Loop orientation is fixed here: the loop enclosing the largest uv area is the outer one and
+/// made counter-clockwise, the others are holes made clockwise. Boundary nodes are never moved
+/// and boundary segments never split (degenerate segments get extra uv copies of their node).
+FaceMesh meshFace(const ParametricSurface& surface,
+                  const SizeField& sizeField,
+                  const std::vector<BoundaryLoop>& loops,
+                  const FaceMesherOptions& options = {});
+
+} // namespace afm

@@ -1,0 +1,35 @@
+#pragma once
+// One face's uv triangulation together with the 3D data its optimizers judge it by.
+#include "SurfaceMetric.h"
+#include "Triangulation2D.h"
+
+#include <vector>
+
+namespace afm
+{
+
+struct FaceTriangulation
+{
+  Triangulation2D tri;
+  std::vector<Eigen::Vector3d> xyz; ///< S(uv) per vertex
+  /// Node identity per vertex: the caller's id for boundary nodes (repeated on seams and
+  /// degenerate edges), a unique negative value for interior nodes and unused vertices.
+  std::vector<int> key;
+  std::vector<bool> movable; ///< interior nodes the smoother may move
+
+  /// Adds an interior vertex at uv (3D point from the metric's surface).
+  int addInteriorVertex(const Eigen::Vector2d& uv, const SurfaceMetric& metric);
+  /// Keeps xyz/key/movable in step with vertices the triangulation created itself.
+  void registerVertex(int vertex, const SurfaceMetric& metric);
+
+  /// A triangle on a degenerate boundary segment (two ends with the same id): zero area in 3D,
+  /// dropped from the output.
+  bool collapsed(int t) const;
+  /// True when two corners share a node id.
+  bool repeatsNode(int a, int b, int c) const;
+  /// 3D normalized radius ratio of the triangle on vertices a, b, c; 0 when a node repeats.
+  double quality(int a, int b, int c) const;
+  double quality(int t) const;
+};
+
+} // namespace afm

@@ -1,0 +1,23 @@
+#pragma once
+// Mid-side nodes of quadratic triangles on the true surface.
+#include "ParametricSurface.h"
+
+#include <Eigen/Core>
+
+namespace afm
+{
+
+struct MidsideNode
+{
+  Eigen::Vector2d uv;
+  Eigen::Vector3d point;
+};
+
+/// The point S(uv) on the uv segment from a to b whose 3D distances to S(a) and S(b) are equal
+/// (bisection on the segment parameter). For face-interior edges; boundary edges take their
+/// mid-side node on the 3D curve instead.
+MidsideNode surfaceMidsideNode(const ParametricSurface& surface,
+                               const Eigen::Vector2d& a,
+                               const Eigen::Vector2d& b);
+
+} // namespace afm

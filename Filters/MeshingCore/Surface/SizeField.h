@@ -1,0 +1,92 @@
+#pragma once
+// Target edge length h(x) in 3D, and the graded field built from the user's size settings.
+#include "ParametricSurface.h"
+
+#include <Eigen/Core>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+namespace afm
+{
+
+/// Target edge length at a 3D point.
+class SizeField
+{
+public:
+  virtual ~SizeField() = default;
+  virtual double size(const Eigen::Vector3d& x) const = 0;
+};
+
+/// The same size everywhere.
+class UniformSizeField : public SizeField
+{
+public:
+  explicit UniformSizeField(double h)
+    : h_(h)
+  {
+  }
+  double size(const Eigen::Vector3d&) const override { return h_; }
+
+private:
+  double h_;
+};
+
+/// The user's size settings (the filter's properties).
+struct SizeParameters
+{
+  double elementSize = 1.0;     ///< largest edge length
+  double minElementSize = 0.0;  ///< smallest edge length curvature may ask for
+  double curvatureElements = 0; ///< elements per 2*pi radians of curvature; 0 = off
+  double growthRate = 1.3;      ///< largest ratio of neighbouring sizes (clamped to >= 1.01)
+};
+
+/// h(x) = clamp(min(elementSize, min_i h_i + (growthRate - 1) |x - x_i|), minElementSize),
+/// where the sources (x_i, h_i) come from curvature samples (h_i = 2 pi rho_i / N) or local sizes.
+/// The slope (growthRate - 1) makes the sizes of neighbouring elements differ by at most about
+/// growthRate. Queries use a uniform grid of sources and stop once no closer cell can win.
+class GradedSizeField : public SizeField
+{
+public:
+  explicit GradedSizeField(const SizeParameters& parameters);
+
+  /// A local size request at x (clamped to [minElementSize, elementSize]).
+  void addSizeSource(const Eigen::Vector3d& x, double h);
+  /// The curvature size at x for absolute curvature kappa (no-op when curvature is off or kappa=0).
+  void addCurvatureSample(const Eigen::Vector3d& x, double kappa);
+  /// Samples the surface curvature on an n x n grid of the parameter rectangle.
+  void addSurfaceCurvature(const ParametricSurface& surface,
+                           double u0,
+                           double u1,
+                           double v0,
+                           double v1,
+                           int samplesPerDirection = 24);
+  /// Samples the curvature of a 3D curve at n points (finite differences of curve(t)).
+  void addCurveCurvature(const std::function<Eigen::Vector3d(double)>& curve,
+                         double t0,
+                         double t1,
+                         int samples = 32);
+
+  double size(const Eigen::Vector3d& x) const override;
+  const SizeParameters& parameters() const { return parameters_; }
+  std::size_t sourceCount() const { return sources_.size(); }
+
+private:
+  struct Source
+  {
+    Eigen::Vector3d x;
+    double h;
+  };
+  using CellKey = long long;
+  CellKey key(long long i, long long j, long long k) const;
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& x) const;
+
+  SizeParameters parameters_;
+  double slope_;
+  double cellSize_;
+  double smallestSource_;
+  std::vector<Source> sources_;
+  std::unordered_map<CellKey, std::vector<int>> grid_;
+};
+
+} // namespace afm

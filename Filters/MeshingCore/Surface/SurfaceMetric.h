@@ -1,0 +1,36 @@
+#pragma once
+// The Riemannian metric the uv mesher works in: first fundamental form scaled by 1 / h^2,
+// so that a unit metric length is one target element length on the surface.
+#include "ParametricSurface.h"
+#include "SizeField.h"
+
+#include <Eigen/Core>
+
+namespace afm
+{
+
+class SurfaceMetric
+{
+public:
+  SurfaceMetric(const ParametricSurface& surface, const SizeField& sizeField)
+    : surface_(surface)
+    , sizeField_(sizeField)
+  {
+  }
+
+  const ParametricSurface& surface() const { return surface_; }
+  Eigen::Vector3d point(const Eigen::Vector2d& uv) const { return surface_.point(uv.x(), uv.y()); }
+  double size(const Eigen::Vector3d& x) const;
+  /// G(uv) / h(S(uv))^2, made positive definite where the parametrization is singular (poles).
+  Eigen::Matrix2d metric(const Eigen::Vector2d& uv) const;
+  /// True when the metric at uv is (nearly) singular, e.g. on a pole.
+  bool singular(const Eigen::Matrix2d& m) const;
+  /// uv clamped into the surface's parameter rectangle.
+  Eigen::Vector2d clamp(const Eigen::Vector2d& uv) const;
+
+private:
+  const ParametricSurface& surface_;
+  const SizeField& sizeField_;
+};
+
+} // namespace afm
