@@ -28,6 +28,11 @@ add_executable(afm_generate_models
   GenerateModels/Generate.cxx
   GenerateModels/Check.cxx)
 
+# Keep the program at <build>/Data/afm_generate_models in the project build too (the project puts
+# other executables in <build>/bin), so the regeneration command in README.md holds for both.
+set_target_properties(afm_generate_models PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+
 # OCCT 7.6's imported targets carry no include directories; SYSTEM keeps its headers' warnings out.
 target_include_directories(afm_generate_models SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(afm_generate_models PRIVATE
