@@ -1,0 +1,88 @@
+#include "Operators.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace afm
+{
+namespace
+{
+Move diggingMoveAround(const FrontEdge& edge, int keyNode, const Eigen::Vector3d& position)
+{
+  Move move;
+  move.op = Operator::Digging;
+  move.tets = { Tet{ edge.b, edge.a, edge.c, keyNode }, Tet{ edge.a, edge.b, edge.d, keyNode } };
+  move.hasNewNode = keyNode == newNodePlaceholder;
+  move.newNode = position;
+  return move;
+}
+} // namespace
+
+std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, double targetSize)
+{
+  std::vector<Move> moves;
+  if (edge.c == edge.d)
+    return moves;
+  const auto& P = state.points;
+  const Eigen::Vector3d& pa = P[edge.a];
+  const Eigen::Vector3d& pb = P[edge.b];
+  const Eigen::Vector3d mid = 0.5 * (pa + pb);
+  const Eigen::Vector3d e = (pb - pa).normalized();
+  Eigen::Vector3d u1 = P[edge.c] - pa;
+  u1 = (u1 - e * e.dot(u1)).normalized();
+  const Eigen::Vector3d inward = -e.cross(u1); // into the region, perpendicular to LF
+  const double halfEdge = 0.5 * (pb - pa).norm();
+
+  // The key node goes where its edges to a and b get the local size: on the bisector of the
+  // edge angle, a little to either side, at a few distances.
+  const double size = std::max(targetSize, 1.05 * halfEdge);
+  const double height = std::sqrt(size * size - halfEdge * halfEdge);
+  const double half = 0.5 * edge.angle;
+  Eigen::Vector3d ideal = mid;
+  for (double turn : { 0.0, -0.25, 0.25 })
+    for (double scale : { 1.0, 0.85, 1.15, 0.7 })
+    {
+      const double phi = half * (1.0 + turn);
+      const Eigen::Vector3d direction = std::cos(phi) * u1 + std::sin(phi) * inward;
+      const Eigen::Vector3d p = mid + scale * height * direction;
+      if (turn == 0.0 && scale == 1.0)
+        ideal = p;
+      Move move = diggingMoveAround(edge, newNodePlaceholder, p);
+      move.quality = moveQuality(P, move);
+      if (move.quality > 0)
+        moves.push_back(std::move(move));
+    }
+
+  // Existing front nodes near the ideal key node.
+  thread_local std::vector<int> nearby;
+  nearby.clear();
+  const double radius = 0.6 * size;
+  state.front.queryFaces(Box{ ideal, ideal }.inflated(radius), nearby);
+  std::vector<int> candidates;
+  for (int f : nearby)
+    for (int n : state.front.face(f))
+      if (n != edge.a && n != edge.b && n != edge.c && n != edge.d &&
+          (P[n] - ideal).norm() < radius &&
+          std::find(candidates.begin(), candidates.end(), n) == candidates.end())
+        candidates.push_back(n);
+  for (int n : candidates)
+  {
+    Move move = diggingMoveAround(edge, n, P[n]);
+    move.quality = moveQuality(P, move);
+    if (move.quality > 0)
+      moves.push_back(std::move(move));
+  }
+  std::stable_sort(moves.begin(),
+                   moves.end(),
+                   [](const Move& x, const Move& y)
+                   {
+                     // An existing node closes the front where a new one would crowd it: prefer it
+                     // when the quality is comparable.
+                     const double wx = x.hasNewNode ? x.quality : 1.1 * x.quality;
+                     const double wy = y.hasNewNode ? y.quality : 1.1 * y.quality;
+                     return wx > wy;
+                   });
+  return moves;
+}
+
+} // namespace afm

@@ -1,0 +1,13 @@
+// Edge-based distance check (Cho 2000, used by the paper for wedging and digging): a new edge must
+// keep a minimum distance from the front edges it does not share a node with.
+#pragma once
+
+#include "MeshState.h"
+
+namespace afm
+{
+
+/// The new edge runs from node u to node v (ids into state.points).
+bool passesEdgeDistanceCheck(const MeshState& state, int u, int v, double minDistance);
+
+} // namespace afm

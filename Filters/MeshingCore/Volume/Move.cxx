@@ -1,0 +1,101 @@
+#include "Move.h"
+
+#include "EdgeDistanceCheck.h"
+#include "NodeFaceDistanceCheck.h"
+#include "OverlapCheck.h"
+#include "Predicates.h"
+#include "Quality.h"
+
+#include <algorithm>
+
+namespace afm
+{
+namespace
+{
+const Eigen::Vector3d& position(const std::vector<Eigen::Vector3d>& points,
+                                const Move& move,
+                                int id)
+{
+  return id == newNodePlaceholder ? move.newNode : points[id];
+}
+} // namespace
+
+double moveQuality(const std::vector<Eigen::Vector3d>& points, const Move& move)
+{
+  double worst = 1.0;
+  for (const Tet& t : move.tets)
+    worst = std::min(worst,
+                     normalizedRadiusRatio(position(points, move, t[0]),
+                                           position(points, move, t[1]),
+                                           position(points, move, t[2]),
+                                           position(points, move, t[3])));
+  return move.tets.empty() ? 0.0 : worst;
+}
+
+bool executeMove(MeshState& state,
+                 const Move& move,
+                 const CheckTolerances& tolerances,
+                 double localSize)
+{
+  if (move.tets.empty())
+    return false;
+  if (move.hasNewNode &&
+      !passesNodeFaceDistanceCheck(state, move.newNode, tolerances.nodeFaceDistance * localSize))
+    return false;
+  const double quality = moveQuality(state.points, move);
+  if (!(quality > tolerances.minQuality)) // also rejects elements flat in floating point
+    return false;
+
+  std::vector<Tet> tets = move.tets;
+  if (move.hasNewNode)
+  {
+    const int id = state.addPoint(move.newNode);
+    for (Tet& t : tets)
+      std::replace(t.begin(), t.end(), newNodePlaceholder, id);
+  }
+  auto giveUp = [&](int appliedCount)
+  {
+    for (int i = 0; i < appliedCount; ++i)
+      state.popLastTet();
+    if (move.hasNewNode)
+      state.points.pop_back();
+    return false;
+  };
+
+  const auto& P = state.points;
+  for (const Tet& t : tets)
+    if (orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) <= 0)
+      return giveUp(0);
+
+  // Edge-based distance check on the edges the move creates.
+  if (tolerances.edgeDistance > 0)
+  {
+    const double minDistance = tolerances.edgeDistance * localSize;
+    std::vector<std::pair<int, int>> checked;
+    for (const Tet& t : tets)
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+        {
+          const int u = std::min(t[i], t[j]), v = std::max(t[i], t[j]);
+          if (state.front.hasEdge(u, v) ||
+              std::find(checked.begin(), checked.end(), std::make_pair(u, v)) != checked.end())
+            continue;
+          checked.emplace_back(u, v);
+          if (!passesEdgeDistanceCheck(state, u, v, minDistance))
+            return giveUp(0);
+        }
+  }
+
+  // Overlap check for each tetrahedron against the front as the move's earlier tetrahedra left it.
+  int applied = 0;
+  for (const Tet& t : tets)
+  {
+    if (!passesOverlapCheck(state, t))
+      return giveUp(applied);
+    state.addTet(t, move.op);
+    ++applied;
+  }
+  return true;
+}
+
+} // namespace afm

@@ -1,0 +1,36 @@
+// A candidate step of the advancing front: the tetrahedra one operator would add, possibly
+// around one new node, and their quality. executeMove() runs the checks and applies it.
+#pragma once
+
+#include "CheckTolerances.h"
+#include "MeshState.h"
+
+#include <vector>
+
+namespace afm
+{
+
+/// Stands for the move's new node in Move::tets until the node gets its id.
+constexpr int newNodePlaceholder = -2;
+
+struct Move
+{
+  Operator op = Operator::Wedging;
+  std::vector<Tet> tets;
+  bool hasNewNode = false;
+  Eigen::Vector3d newNode = Eigen::Vector3d::Zero();
+  double quality = 0; // smallest S over the tets
+};
+
+/// Smallest S = 3r/R over the move's tetrahedra (0 if any is inverted or flat).
+double moveQuality(const std::vector<Eigen::Vector3d>& points, const Move& move);
+
+/// Checks the move against the front with the given tolerances (positive orientation and
+/// overlap exactly; quality, node-face and edge distances relative to `localSize`) and applies
+/// it when everything passes. On failure the state is left unchanged.
+bool executeMove(MeshState& state,
+                 const Move& move,
+                 const CheckTolerances& tolerances,
+                 double localSize);
+
+} // namespace afm

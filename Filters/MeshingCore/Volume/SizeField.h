@@ -1,0 +1,37 @@
+// Target element size: the surface's local edge lengths, graded into the interior so that the
+// size grows at most by `growthRate` per element, capped by `elementSize` (or, when that is 0,
+// by the largest surface size). Held on a background grid filled by a Dijkstra-style
+// propagation of h(x) = min_i (h_i + (growthRate - 1) |x - x_i|).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <vector>
+
+namespace afm
+{
+
+class SizeField
+{
+public:
+  SizeField(const std::vector<Eigen::Vector3d>& points,
+            const std::vector<std::array<int, 3>>& triangles,
+            double elementSize,
+            double growthRate);
+
+  double sizeAt(const Eigen::Vector3d& x) const;
+  double maximumSize() const { return Cap; }
+
+private:
+  int cellIndex(int i, int j, int k) const { return (k * Dims[1] + j) * Dims[0] + i; }
+
+  Eigen::Vector3d Origin;
+  double Spacing = 1;
+  std::array<int, 3> Dims{ 1, 1, 1 };
+  std::vector<double> Values; // at grid nodes
+  double Cap = 0;
+  double Slope = 0.2;
+};
+
+} // namespace afm

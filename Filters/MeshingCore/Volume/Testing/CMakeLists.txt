@@ -1,0 +1,6 @@
+add_library(afm_volume_testing STATIC SyntheticSurfaces.cxx MeshValidation.cxx LegacyVtkWriter.cxx)
+target_include_directories(afm_volume_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(afm_volume_testing PUBLIC afm_volume)
+target_compile_options(afm_volume_testing PRIVATE ${AFM_WARNING_FLAGS})
+
+afm_add_gtest(afm_volume_surface_tests SOURCES TestSurfaces.cxx LIBS afm_volume_testing)

@@ -1,0 +1,63 @@
+// Public interface of the edge-based advancing-front tetrahedralizer (Kim, Kwon, Chae, Shim 2002).
+// Plain C++17 on Eigen; the VTK filter converts its arrays to and from these types.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace afm
+{
+
+/// A closed triangle surface, one or more shells.
+struct SurfaceTriangulation
+{
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> triangles; // oriented with outward normals (right-hand rule)
+};
+
+/// Which operator made a tetrahedron. Recovery marks elements made while the regular operators
+/// were stuck (connection to a nearby node, or a Steiner point seen by a whole small cavity).
+enum class Operator : int
+{
+  Trimming = 0,
+  Wedging,
+  Digging,
+  Splitting,
+  LocalFinishing,
+  Octahedral,
+  Recovery
+};
+constexpr int operatorCount = 7;
+const char* operatorName(Operator);
+
+struct TetrahedralizeOptions
+{
+  double elementSize = 0;               // 0: from the surface only; >0 caps the interior size
+  double growthRate = 1.2;              // largest ratio of neighbouring sizes into the interior
+  std::function<void(double)> progress; // fraction 0..1, may be empty
+  std::function<bool()> abortRequested; // polled; true => stop with status Aborted
+};
+
+struct TetrahedralizeResult
+{
+  enum class Status
+  {
+    Success,
+    InvalidInput,
+    Failed,
+    Aborted
+  } status = Status::Failed;
+  std::string message;                  // human readable; for errors names ids and coordinates
+  std::vector<Eigen::Vector3d> points;  // input points first, same indices, then new nodes
+  std::vector<std::array<int, 4>> tets; // positively oriented: (p1-p0).((p2-p0)x(p3-p0)) > 0
+  std::vector<Operator> tetOperator;    // which operator made each tet
+  std::vector<std::array<int, 3>> remainingFront; // on failure, what was left
+};
+
+TetrahedralizeResult tetrahedralize(const SurfaceTriangulation&, const TetrahedralizeOptions&);
+
+} // namespace afm

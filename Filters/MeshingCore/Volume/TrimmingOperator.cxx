@@ -1,0 +1,20 @@
+#include "Operators.h"
+
+namespace afm
+{
+
+std::optional<Move> trimmingMove(const MeshState& state, const FrontEdge& edge)
+{
+  if (edge.c == edge.d)
+    return std::nullopt;
+  const Tet tet = cornerTet(edge);
+  if (state.consumedFaceCount(tet) != 3)
+    return std::nullopt;
+  Move move;
+  move.op = Operator::Trimming;
+  move.tets = { tet };
+  move.quality = moveQuality(state.points, move);
+  return move;
+}
+
+} // namespace afm
