@@ -55,6 +55,12 @@
           bounding-box diagonal. It only affects what is drawn; the exact shape is kept in the
           "BRep" field data for the meshers.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfFileReads" command="GetNumberOfFileReads"
+        information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>How many times the file has been parsed, sewn and healed; updates that
+          change neither the file nor the reading options reuse the previous read.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="igs iges IGS IGES Igs Iges step stp STEP STP brep BREP"
           file_description="CAD B-Rep models (IGES, STEP, OCCT BRep)"/>

@@ -69,6 +69,7 @@ int vtkIGESBRepReader::RequestData(vtkInformation*,
     options.outputUnit = this->OutputUnit ? this->OutputUnit : "";
     options.progress = [this](double f) { this->UpdateProgress(0.7 * f); };
     const afm::BRepLoadResult loaded = afm::loadBRepFile(fileName, options);
+    ++this->NumberOfFileReads;
     if (!loaded.ok)
     {
       vtkErrorMacro(<< "Cannot read '" << fileName << "': " << loaded.error);

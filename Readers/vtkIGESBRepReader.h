@@ -66,6 +66,10 @@ public:
   vtkSetClampMacro(DisplayDeflection, double, 1e-5, 0.1);
   vtkGetMacro(DisplayDeflection, double);
 
+  /// How many times the file has been read (parsed, sewn, healed) by this reader; updates that
+  /// change nothing that matters reuse the previous read.
+  vtkGetMacro(NumberOfFileReads, int);
+
   /// Whether the file name has an extension this reader understands (.igs .iges .stp .step .brep).
   static int CanReadFile(const char* fileName);
 
@@ -89,6 +93,7 @@ private:
   char* OutputUnit = nullptr;
   double DisplayDeflection = 1e-3;
 
+  int NumberOfFileReads = 0;
   std::string CachedKey;
   vtkSmartPointer<vtkMultiBlockDataSet> Cached;
 };

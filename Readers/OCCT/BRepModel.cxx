@@ -1,5 +1,6 @@
 #include "BRepModel.h"
 
+#include "AssemblyGlue.h"
 #include "OCCTMessages.h"
 
 #include <BRepAdaptor_Curve.hxx>
@@ -18,6 +19,7 @@
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
+#include <Precision.hxx>
 #include <STEPControl_Reader.hxx>
 #include <ShapeFix_Shape.hxx>
 #include <ShapeFix_Solid.hxx>
@@ -161,65 +163,82 @@ bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
   return props.Mass() > 0;
 }
 
-// Keeps the solids of the file as they are; sews the faces outside any solid and makes a
-// solid of every shell that closes. Open shells and lone faces are kept too.
-TopoDS_Shape buildSolids(const TopoDS_Shape& input,
-                         double relativeSewingTolerance,
-                         BRepLoadResult& result)
+// Keeps the solids of the file; sews the faces outside any solid and makes a solid of every
+// shell that closes (loose faces of an assembly, with coincident faces, go through Maker
+// Volume instead). Touching solids are glued so they share their common faces. Open shells and
+// lone faces are kept too.
+TopoDS_Shape buildSolids(const TopoDS_Shape& input, double relativeSewingTolerance,
+  BRepLoadResult& result)
 {
-  BRep_Builder builder;
-  TopoDS_Compound compound;
-  builder.MakeCompound(compound);
+  std::vector<TopoDS_Shape> solids, openParts;
   for (TopExp_Explorer ex(input, TopAbs_SOLID); ex.More(); ex.Next())
   {
-    builder.Add(compound, ex.Current());
+    solids.push_back(ex.Current());
   }
   std::vector<TopoDS_Shape> looseFaces;
   for (TopExp_Explorer ex(input, TopAbs_FACE, TopAbs_SOLID); ex.More(); ex.Next())
   {
     looseFaces.push_back(ex.Current());
   }
-  if (looseFaces.empty())
-  {
-    return compound;
-  }
 
   const double diagonal = boundingDiagonal(input);
-  double toleranceUsed = 0;
-  TopoDS_Shape sewn = sewFaces(looseFaces, relativeSewingTolerance * diagonal, toleranceUsed);
-  result.summary.sewingToleranceUsed = toleranceUsed;
-  if (sewn.IsNull())
+  const double maxTolerance = relativeSewingTolerance * diagonal;
+  std::vector<TopoDS_Shape> assembled;
+  if (!looseFaces.empty() && hasCoincidentFaces(looseFaces, maxTolerance * 1e-3))
   {
-    for (const auto& f : looseFaces)
-    {
-      builder.Add(compound, f);
-    }
-    return compound;
+    assembled = solidsFromFaces(looseFaces, maxTolerance * 1e-3);
+    result.summary.sewingToleranceUsed = maxTolerance * 1e-3;
   }
-
-  auto addShellOrSolid = [&](const TopoDS_Shell& shell)
+  if (!assembled.empty())
   {
-    TopoDS_Solid solid;
-    if (solidFromClosedShell(shell, solid))
+    solids.insert(solids.end(), assembled.begin(), assembled.end());
+  }
+  else if (!looseFaces.empty())
+  {
+    double toleranceUsed = 0;
+    TopoDS_Shape sewn = sewFaces(looseFaces, maxTolerance, toleranceUsed);
+    result.summary.sewingToleranceUsed = toleranceUsed;
+    if (sewn.IsNull())
     {
-      builder.Add(compound, solid);
+      openParts = looseFaces;
     }
     else
     {
-      builder.Add(compound, shell);
+      BRep_Builder builder;
+      auto addShellOrSolid = [&](const TopoDS_Shell& shell) {
+        TopoDS_Solid solid;
+        if (solidFromClosedShell(shell, solid))
+          solids.push_back(solid);
+        else
+          openParts.push_back(shell);
+      };
+      for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next())
+      {
+        addShellOrSolid(TopoDS::Shell(ex.Current()));
+      }
+      // A single face closed on itself (a periodic NURBS sphere) is a shell of its own.
+      for (TopExp_Explorer ex(sewn, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next())
+      {
+        TopoDS_Shell shell;
+        builder.MakeShell(shell);
+        builder.Add(shell, ex.Current());
+        addShellOrSolid(shell);
+      }
     }
-  };
-  for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next())
-  {
-    addShellOrSolid(TopoDS::Shell(ex.Current()));
   }
-  // A single face closed on itself (a periodic NURBS sphere) is a shell of its own.
-  for (TopExp_Explorer ex(sewn, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next())
+
+  solids = glueTouchingSolids(solids, std::max(maxTolerance * 1e-3, Precision::Confusion()),
+    result.warnings);
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const auto& s : solids)
   {
-    TopoDS_Shell shell;
-    builder.MakeShell(shell);
-    builder.Add(shell, ex.Current());
-    addShellOrSolid(shell);
+    builder.Add(compound, s);
+  }
+  for (const auto& part : openParts)
+  {
+    builder.Add(compound, part);
   }
   return compound;
 }
@@ -332,6 +351,20 @@ TopoDS_Shape scaled(const TopoDS_Shape& shape, double factor)
 }
 }
 
+std::string canonicalUnitName(const std::string& unitName)
+{
+  static const char* names[][2] = { { "MILLIMETRE", "MM" }, { "MILLIMETER", "MM" },
+    { "METRE", "M" }, { "METER", "M" }, { "MICRON", "UM" }, { "INCH", "IN" }, { "FOOT", "FT" },
+    { "MILE", "MI" } };
+  const std::string u = upper(trim(unitName));
+  for (const auto& pair : names)
+  {
+    if (u == pair[0])
+      return pair[1];
+  }
+  return u;
+}
+
 CADFormat formatFromExtension(const std::string& fileName)
 {
   const auto dot = fileName.find_last_of('.');
@@ -397,12 +430,14 @@ BRepSummary summarizeShape(const TopoDS_Shape& shape)
   s.freeEdges = countFreeEdges(shape);
   for (int i = 1; i <= solids.Extent(); ++i)
   {
+    // The adaptive integration: the default Gauss rule is ~1% off on NURBS faces.
     GProp_GProps props;
-    BRepGProp::VolumeProperties(solids(i), props);
+    BRepGProp::VolumeProperties(solids(i), props, 1e-9);
     s.volume += props.Mass();
   }
+  // Tight bounds of the geometry, without the shape tolerances Bnd_Box adds by default.
   Bnd_Box box;
-  BRepBndLib::Add(shape, box, Standard_False);
+  BRepBndLib::AddOptimal(shape, box, Standard_False, Standard_False);
   if (!box.IsVoid())
   {
     box.Get(s.bounds[0], s.bounds[2], s.bounds[4], s.bounds[1], s.bounds[3], s.bounds[5]);
@@ -529,8 +564,8 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
     const double sewTol = result.summary.sewingToleranceUsed;
     result.summary = summarizeShape(shape);
     result.summary.sewingToleranceUsed = sewTol;
-    result.summary.unit = upper(outputUnit);
-    result.summary.fileUnit = upper(fileUnit);
+    result.summary.unit = canonicalUnitName(outputUnit);
+    result.summary.fileUnit = canonicalUnitName(fileUnit);
     result.shape = shape;
     progress(1.0);
   }

@@ -68,6 +68,9 @@ BRepSummary summarizeShape(const TopoDS_Shape& shape);
 std::string shapeToText(const TopoDS_Shape& shape);
 bool shapeFromText(const std::string& text, TopoDS_Shape& shape, std::string& error);
 
+// The short IGES name of a length unit ("INCH" -> "IN", "millimetre" -> "MM").
+std::string canonicalUnitName(const std::string& unitName);
+
 // Millimetres per unit for an IGES/STEP length unit name ("MM", "INCH", "M", ...); 0 if unknown.
 double millimetresPerUnit(const std::string& unitName);
 }

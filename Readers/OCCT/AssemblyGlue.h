@@ -1,0 +1,30 @@
+// Assemblies: solids that touch must share their common faces, so that the surface and volume
+// meshes of neighbouring solids conform. IGES cannot say that two solids share a face, so the
+// file holds the face twice; these functions restore the sharing.
+#ifndef afm_AssemblyGlue_h
+#define afm_AssemblyGlue_h
+
+#include <TopoDS_Shape.hxx>
+
+#include <string>
+#include <vector>
+
+namespace afm
+{
+// Splits touching solids at their contacts (OCCT's General Fuse) so that a face common to two
+// solids is one face used by both. Returns the solids unchanged if they do not touch, or if
+// gluing would change their number (overlapping solids: a warning says so).
+std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& solids,
+  double tolerance, std::vector<std::string>& warnings);
+
+// Whether two of the faces lie on top of each other (same area, centre and extent within
+// `tolerance`): the mark of an assembly written as loose faces.
+bool hasCoincidentFaces(const std::vector<TopoDS_Shape>& faces, double tolerance);
+
+// Builds every solid bounded by the faces (OCCT's Maker Volume), merging coincident faces
+// into one face shared by the solids on both sides. Returns an empty list if it fails.
+std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces,
+  double tolerance);
+}
+
+#endif

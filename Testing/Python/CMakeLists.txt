@@ -1,0 +1,45 @@
+# pvpython / pvbatch / GUI tests. Each runs in its own process with the built plugin.
+set(AFM_PLUGIN_FILE "$<TARGET_FILE:AdvancingFrontMesher>")
+set(AFM_TEST_ENV
+  "AFM_PLUGIN=${AFM_PLUGIN_FILE}"
+  "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "AFM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Output"
+  "AFM_MESH_EXE=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/afm-mesh")
+
+function(afm_add_python_test name)
+  cmake_parse_arguments(T "" "TIMEOUT;LABEL" "COMMAND" ${ARGN})
+  add_test(NAME ${name} COMMAND ${T_COMMAND})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${AFM_TEST_ENV}" TIMEOUT ${T_TIMEOUT}
+    LABELS "${T_LABEL}" SKIP_RETURN_CODE 77)
+endfunction()
+
+set(here "${CMAKE_CURRENT_SOURCE_DIR}")
+afm_add_python_test(reader.pvpython LABEL reader
+  COMMAND ${AFM_PVPYTHON} ${here}/test_reader_pipeline.py)
+afm_add_python_test(main.job LABEL reader
+  COMMAND ${AFM_PVPYTHON} ${here}/test_main_job.py)
+
+find_program(AFM_MPIRUN mpirun)
+find_program(AFM_PVBATCH pvbatch)
+if(AFM_MPIRUN AND AFM_PVBATCH)
+  afm_add_python_test(reader.mpi LABEL mpi
+    COMMAND ${AFM_MPIRUN} --allow-run-as-root --oversubscribe -np 2 ${AFM_PVBATCH} ${here}/mpi_reader.py)
+endif()
+
+afm_add_python_test(reader.gui LABEL gui COMMAND ${AFM_PVPYTHON} ${here}/test_gui.py)
+
+# One test per corpus file, each in its own process; skipped when ../shared/corpus is absent.
+set(AFM_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Third-party IGES corpus")
+file(GLOB corpus_files "${AFM_CORPUS_DIR}/*.igs" "${AFM_CORPUS_DIR}/*.iges" "${AFM_CORPUS_DIR}/*.IGS")
+if(corpus_files)
+  foreach(f IN LISTS corpus_files)
+    get_filename_component(n "${f}" NAME)
+    afm_add_python_test(corpus.reader.${n} LABEL corpus TIMEOUT 300
+      COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py ${n})
+  endforeach()
+else()
+  afm_add_python_test(corpus.reader LABEL corpus COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py none)
+endif()

@@ -1,0 +1,81 @@
+"""Shared helpers for the pvpython tests: plugin loading, field-data access, message capture."""
+import json
+import os
+import sys
+
+SKIP = 77  # ctest SKIP_RETURN_CODE
+
+SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+DATA_DIR = os.path.join(SOURCE_DIR, "Data")
+CORPUS_DIR = os.environ.get("AFM_CORPUS", os.path.join(SOURCE_DIR, "..", "shared", "corpus"))
+
+
+def plugin_path():
+    path = os.environ.get("AFM_PLUGIN", "")
+    if not path or not os.path.exists(path):
+        raise SystemExit("AFM_PLUGIN does not name the built plugin: %r" % path)
+    return path
+
+
+def load_plugin(ns):
+    from paraview import simple
+    simple.LoadPlugin(plugin_path(), ns=ns)
+
+
+def data_models():
+    """The shipped models and their reference summaries (written by Data/GenerateModels)."""
+    with open(os.path.join(DATA_DIR, "models.json")) as f:
+        return json.load(f)["models"]
+
+
+def field(data, name):
+    a = data.GetFieldData().GetAbstractArray(name)
+    if a is None or a.GetNumberOfTuples() == 0:
+        return None
+    if a.GetNumberOfComponents() > 1:
+        return [a.GetComponent(0, k) for k in range(a.GetNumberOfComponents())]
+    return a.GetValue(0)
+
+
+class Messages:
+    """Errors and warnings an algorithm reports (builtin session)."""
+
+    def __init__(self, proxy):
+        from paraview.vtk.vtkCommonCore import vtkCommand, VTK_STRING
+        from paraview.vtk.util.misc import calldata_type
+        self.errors, self.warnings = [], []
+
+        @calldata_type(VTK_STRING)
+        def on_error(obj, event, text):
+            self.errors.append(text)
+
+        @calldata_type(VTK_STRING)
+        def on_warning(obj, event, text):
+            self.warnings.append(text)
+
+        algorithm = proxy.GetClientSideObject()
+        algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
+        algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
+
+    def clear(self):
+        del self.errors[:]
+        del self.warnings[:]
+
+
+class Checker:
+    """Collects failed expectations so one run reports all of them."""
+
+    def __init__(self):
+        self.failures = []
+
+    def check(self, condition, message):
+        if not condition:
+            self.failures.append(message)
+            print("FAIL: " + message)
+
+    def close(self, trace=None):
+        if self.failures:
+            print("%d check(s) failed" % len(self.failures))
+            sys.exit(1)
+        print("all checks passed")
+        sys.exit(0)

@@ -1,0 +1,56 @@
+"""pvpython: one ../shared/corpus file through the reader, checked against its `expect` column.
+Run in its own process per file, so a crash fails that file's test only."""
+import os
+import re
+import sys
+
+from paraview import simple
+
+import afm_testing as T
+
+name = sys.argv[1]
+readme = os.path.join(T.CORPUS_DIR, "README.md")
+if not os.path.exists(readme):
+    print("corpus not present: skipped")
+    sys.exit(T.SKIP)
+expect = None
+for line in open(readme):
+    m = re.match(r"\|\s*`([^`]+)`\s*\|\s*([a-z*]+)\s*\|", line)
+    if m and m.group(1) == name:
+        expect = m.group(2)
+if expect is None:
+    print("%s has no expect column in the corpus README" % name)
+    sys.exit(1)
+
+T.load_plugin(globals())
+c = T.Checker()
+path = os.path.join(T.CORPUS_DIR, name)
+reader = IGESBRepReader(FileName=path)  # noqa: F821
+msgs = T.Messages(reader)
+reader.UpdatePipeline()
+data = simple.servermanager.Fetch(reader)
+has_output = data is not None and T.field(data, "BRep") is not None
+print("%s: expect %s; errors %s; warnings %s" % (name, expect, msgs.errors, msgs.warnings))
+if has_output:
+    print("solids %s closed shells %s faces %s free edges %s volume %s" % tuple(
+        T.field(data, k) for k in ("NumberOfSolids", "NumberOfClosedShells", "NumberOfFaces",
+                                   "NumberOfFreeEdges", "Volume")))
+
+if expect == "none":
+    c.check(not has_output, "a file without geometry produced output")
+    c.check(any(path in e for e in msgs.errors), "no error naming the file")
+elif expect == "open":
+    c.check(has_output and T.field(data, "NumberOfFaces") > 0, "faces not output")
+    c.check(has_output and T.field(data, "NumberOfFreeEdges") > 0, "free edges not counted")
+    c.check(any("free edge" in w for w in msgs.warnings), "no free-edge warning")
+elif expect in ("solid", "solid*"):
+    c.check(has_output and T.field(data, "NumberOfSolids") >= 1, "no closed solid")
+    c.check(has_output and T.field(data, "Volume") > 0, "solid volume is not positive")
+    c.check(not msgs.errors, "errors on a readable solid")
+# Whatever the file, the session stays usable: the next read works.
+reader.FileName = os.path.join(T.DATA_DIR, "cube.igs")
+msgs.clear()
+reader.UpdatePipeline()
+c.check(not msgs.errors and T.field(simple.servermanager.Fetch(reader), "NumberOfSolids") == 1,
+        "the next file did not load")
+c.close()
