@@ -8,6 +8,10 @@ namespace afm
 int swapEdgesForQuality(FaceTriangulation& mesh, int maxPasses)
 {
   Triangulation2D& tri = mesh.tri;
+  mesh.countKeyEdges();
+  // A tangled triangle (see FaceTriangulation::tangled) counts as quality 0, so swaps untangle.
+  auto current = [&](int a, int b, int c)
+  { return mesh.tangled(a, b, c) ? 0.0 : mesh.quality(a, b, c); };
   int total = 0;
   for (int pass = 0; pass < maxPasses; ++pass)
   {
@@ -29,14 +33,25 @@ int swapEdgesForQuality(FaceTriangulation& mesh, int maxPasses)
         const int d = tri.triangle(s).v[static_cast<std::size_t>(tri.mirrorEdge(t, i))];
         if (mesh.repeatsNode(a, b, d) || mesh.repeatsNode(d, c, a))
           continue;
-        const double before = std::min(mesh.quality(a, b, c), mesh.quality(d, c, b));
+        const double before = std::min(current(a, b, c), current(d, c, b));
         const double after = std::min(mesh.quality(a, b, d), mesh.quality(d, c, a));
         // A strict margin: every swap raises a bounded quantity, so the sweeps terminate.
-        if (after > before + 1e-6)
+        if (!(after > before + 1e-6))
+          continue;
+        mesh.updateKeyEdges(a, b, c, -1);
+        mesh.updateKeyEdges(d, c, b, -1);
+        mesh.updateKeyEdges(a, b, d, 1);
+        mesh.updateKeyEdges(d, c, a, 1);
+        if (mesh.tangled(a, b, d) || mesh.tangled(d, c, a))
         {
-          tri.flip(t, i);
-          ++swaps;
+          mesh.updateKeyEdges(a, b, d, -1);
+          mesh.updateKeyEdges(d, c, a, -1);
+          mesh.updateKeyEdges(a, b, c, 1);
+          mesh.updateKeyEdges(d, c, b, 1);
+          continue;
         }
+        tri.flip(t, i);
+        ++swaps;
       }
     }
     total += swaps;

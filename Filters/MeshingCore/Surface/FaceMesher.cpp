@@ -156,6 +156,7 @@ FaceMesh meshFace(const ParametricSurface& surface,
   }
   swapEdgesForQuality(mesh);
 
+  mesh.countKeyEdges();
   FaceMesh result;
   std::vector<int> nodeOf(static_cast<std::size_t>(mesh.tri.pointCount()), -1);
   for (std::size_t k = 0; k < boundary.uv.size(); ++k)
@@ -172,6 +173,13 @@ FaceMesh meshFace(const ParametricSurface& surface,
     {
       std::ostringstream out;
       out << "a triangle joins two copies of one boundary node (seam or degenerate edge) near uv ("
+          << mesh.tri.point(tr.v[0]).transpose() << "): the boundary is too coarse for this face";
+      return failure(FaceMeshStatus::Failed, out.str());
+    }
+    if (mesh.tangled(tr.v[0], tr.v[1], tr.v[2]))
+    {
+      std::ostringstream out;
+      out << "two triangles claim one edge across a seam or around a pole near uv ("
           << mesh.tri.point(tr.v[0]).transpose() << "): the boundary is too coarse for this face";
       return failure(FaceMeshStatus::Failed, out.str());
     }

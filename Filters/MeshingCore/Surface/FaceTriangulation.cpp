@@ -2,6 +2,9 @@
 
 #include "TriangleQuality.h"
 
+#include <Eigen/Dense>
+#include <tuple>
+
 namespace afm
 {
 
@@ -58,6 +61,70 @@ double FaceTriangulation::quality(int t) const
 {
   const Triangulation2D::Triangle& tr = tri.triangle(t);
   return quality(tr.v[0], tr.v[1], tr.v[2]);
+}
+
+std::uint64_t FaceTriangulation::keyEdge(int a, int b) const
+{
+  const auto ka = static_cast<std::uint32_t>(key[static_cast<std::size_t>(a)]);
+  const auto kb = static_cast<std::uint32_t>(key[static_cast<std::size_t>(b)]);
+  return (static_cast<std::uint64_t>(ka) << 32) | kb;
+}
+
+void FaceTriangulation::countKeyEdges()
+{
+  keyEdgeCount_.clear();
+  for (int t = 0; t < tri.triangleCount(); ++t)
+  {
+    const Triangulation2D::Triangle& tr = tri.triangle(t);
+    if (tr.alive && !collapsed(t))
+      updateKeyEdges(tr.v[0], tr.v[1], tr.v[2], 1);
+  }
+}
+
+void FaceTriangulation::updateKeyEdges(int a, int b, int c, int delta)
+{
+  keyEdgeCount_[keyEdge(a, b)] += delta;
+  keyEdgeCount_[keyEdge(b, c)] += delta;
+  keyEdgeCount_[keyEdge(c, a)] += delta;
+}
+
+bool FaceTriangulation::tangled(int a, int b, int c) const
+{
+  for (std::uint64_t e : { keyEdge(a, b), keyEdge(b, c), keyEdge(c, a) })
+  {
+    const auto it = keyEdgeCount_.find(e);
+    if (it != keyEdgeCount_.end() && it->second > 1)
+      return true;
+  }
+  return false;
+}
+
+bool FaceTriangulation::fanTangles(const std::vector<Triangulation2D::CavityEdge>& fan,
+                                   const Eigen::Vector2d& p,
+                                   const SurfaceMetric& metric) const
+{
+  auto shortEdge = [&](int v)
+  {
+    const Eigen::Vector2d w = tri.point(v) - p;
+    const Eigen::Matrix2d m = metric.metric(0.5 * (tri.point(v) + p));
+    return w.dot(m * w) < 4.0; // shorter than two target lengths
+  };
+  // Triangle (a, b, p) adds the directed edges b -> p and p -> a; p is new, so only repeats of
+  // key(b) or of key(a) among the non-collapsed fan triangles can tangle.
+  std::unordered_map<int, int> from, to; // key -> vertex
+  for (const Triangulation2D::CavityEdge& e : fan)
+  {
+    const int ka = key[static_cast<std::size_t>(e.a)], kb = key[static_cast<std::size_t>(e.b)];
+    if (e.constrained && ka == kb)
+      continue;
+    for (auto [map, k, v] : { std::make_tuple(&from, kb, e.b), std::make_tuple(&to, ka, e.a) })
+    {
+      const auto [it, added] = map->emplace(k, v);
+      if (!added && shortEdge(it->second) && shortEdge(v))
+        return true;
+    }
+  }
+  return false;
 }
 
 } // namespace afm

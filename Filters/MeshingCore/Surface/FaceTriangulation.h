@@ -3,6 +3,8 @@
 #include "SurfaceMetric.h"
 #include "Triangulation2D.h"
 
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace afm
@@ -30,6 +32,24 @@ struct FaceTriangulation
   /// 3D normalized radius ratio of the triangle on vertices a, b, c; 0 when a node repeats.
   double quality(int a, int b, int c) const;
   double quality(int t) const;
+
+  /// Directed node-id edges of the non-collapsed triangles. On a valid surface each occurs once;
+  /// twice means two uv triangles claim the same 3D edge from the same side (a tangle across a
+  /// seam or around a pole). Rebuilt by countKeyEdges, kept current by updateKeyEdges.
+  void countKeyEdges();
+  void updateKeyEdges(int a, int b, int c, int delta);
+  /// True when the triangle on a, b, c would repeat a directed node-id edge (counts include it).
+  bool tangled(int a, int b, int c) const;
+  /// True when the fan of inserting p would join one node id to p twice with edges that are
+  /// both short in the metric. Long such edges belong to coarse triangles that later insertions
+  /// replace, so they are no reason to refuse a point.
+  bool fanTangles(const std::vector<Triangulation2D::CavityEdge>& fan,
+                  const Eigen::Vector2d& p,
+                  const SurfaceMetric& metric) const;
+
+private:
+  std::uint64_t keyEdge(int a, int b) const;
+  std::unordered_map<std::uint64_t, int> keyEdgeCount_;
 };
 
 } // namespace afm

@@ -244,7 +244,13 @@ FrontalMesherReport FrontalMesher2D::run()
     Triangulation2D::Insertion insertion;
     const bool inserted = containing >= 0 && !tooClose(x, containing) &&
                           mesh_.tri.insert(
-                            x, containing, [&](int n) { return inCircle(n, x); }, insertion);
+                            x,
+                            containing,
+                            [&](int n) { return inCircle(n, x); },
+                            insertion,
+                            -1,
+                            [&](const std::vector<Triangulation2D::CavityEdge>& fan)
+                            { return !mesh_.fanTangles(fan, x, metric_); });
     if (!inserted)
     {
       ++report.rejected;

@@ -1,5 +1,6 @@
 #include "SurfaceMetric.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 
 namespace afm

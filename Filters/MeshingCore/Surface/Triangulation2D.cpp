@@ -181,7 +181,8 @@ bool Triangulation2D::insert(const Eigen::Vector2d& p,
                              int containing,
                              const std::function<bool(int)>& inCavityTest,
                              Insertion& result,
-                             int existingVertex)
+                             int existingVertex,
+                             const FanTest& acceptFan)
 {
   ++stamp_;
   std::vector<int> cavity{ containing };
@@ -201,12 +202,7 @@ bool Triangulation2D::insert(const Eigen::Vector2d& p,
     }
   }
 
-  struct BoundaryEdge
-  {
-    int a, b, outer;
-    bool constrained;
-  };
-  std::vector<BoundaryEdge> boundary;
+  std::vector<CavityEdge> boundary;
   // Each repair step adds or removes one triangle, and a removed triangle never returns.
   const std::size_t maxRepairs = 4 * cavity.size() + 16;
   bool starShaped = false;
@@ -266,6 +262,9 @@ bool Triangulation2D::insert(const Eigen::Vector2d& p,
       return false;
   }
 
+  if (acceptFan && !acceptFan(boundary))
+    return false;
+
   const int vertex = existingVertex >= 0 ? existingVertex : addPoint(p);
   result.vertex = vertex;
   result.removed = cavity;
@@ -273,7 +272,7 @@ bool Triangulation2D::insert(const Eigen::Vector2d& p,
   for (int t : cavity)
     kill(t);
   const int firstNew = triangleCount();
-  for (const BoundaryEdge& e : boundary)
+  for (const CavityEdge& e : boundary)
   {
     const int t = addTriangle(e.a, e.b, vertex);
     result.created.push_back(t);

@@ -29,6 +29,15 @@ public:
     std::vector<int> created;
   };
 
+  /// An edge of a cavity boundary, counter-clockwise around the cavity; the inserted point
+  /// makes the triangle (a, b, point).
+  struct CavityEdge
+  {
+    int a, b, outer;
+    bool constrained;
+  };
+  using FanTest = std::function<bool(const std::vector<CavityEdge>&)>;
+
   static int next(int i) { return i == 2 ? 0 : i + 1; }
   static int prev(int i) { return i == 0 ? 2 : i - 1; }
 
@@ -72,12 +81,13 @@ public:
   /// star-shaped from p (every boundary edge strictly visible), which keeps the triangulation valid
   /// whatever inCavity answers. Returns false, changing nothing, when no valid cavity exists.
   /// existingVertex >= 0 connects the fan to that (not yet connected) vertex at p instead of a
-  /// new one.
+  /// new one. acceptFan, when given, may veto the final cavity.
   bool insert(const Eigen::Vector2d& p,
               int containing,
               const std::function<bool(int)>& inCavity,
               Insertion& result,
-              int existingVertex = -1);
+              int existingVertex = -1,
+              const FanTest& acceptFan = FanTest());
 
   /// Marks triangles dead without touching links (callers unlink themselves).
   void kill(int t) { triangle(t).alive = false; }

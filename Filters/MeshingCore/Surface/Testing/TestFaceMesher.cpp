@@ -1,0 +1,297 @@
+// Face meshes of the synthetic surfaces: validity, conformity, area, quality and size.
+#include "FaceMesher.h"
+#include "FaceTestSupport.h"
+#include "MidsideNode.h"
+#include "TestSurfaces.h"
+
+#include <gtest/gtest.h>
+#include <iostream>
+
+namespace afm::test
+{
+namespace
+{
+using V2 = Eigen::Vector2d;
+
+MeshStatistics meshAndCheck(const std::string& name,
+                            const ParametricSurface& surface,
+                            const SizeField& size,
+                            const std::vector<BoundaryLoop>& loops,
+                            FaceMesh* out = nullptr)
+{
+  const FaceMesh mesh = meshFace(surface, size, loops);
+  expectValidMesh(mesh, surface, loops);
+  const MeshStatistics stats = measure(mesh, size);
+  std::cout << "[quality] " << name << ": " << stats.summary() << std::endl;
+  if (out)
+    *out = mesh;
+  return stats;
+}
+
+// The default targets of the issue, on faces whose boundary does not force small angles.
+void expectTargets(const MeshStatistics& stats)
+{
+  expectQuality(stats, 0.99, 15.0, 0.9);
+}
+
+TEST(FaceMesher, PlanarSquare)
+{
+  Plane plane;
+  UniformSizeField size(0.05);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    plane, size, ids, { V2(0, 0), V2(1, 0), V2(1, 1), V2(0, 1) }) };
+  const MeshStatistics stats = meshAndCheck("plane square", plane, size, loops);
+  EXPECT_NEAR(stats.area, 1.0, 1e-9);
+  expectTargets(stats);
+  // Size: the median edge within 20% of the requested size on a planar face.
+  EXPECT_NEAR(stats.medianSizeRatio, 1.0, 0.2) << stats.summary();
+  EXPECT_GT(stats.sizeRatioP05, 0.6) << stats.summary();
+  EXPECT_LT(stats.sizeRatioP95, 1.5) << stats.summary();
+}
+
+TEST(FaceMesher, PlaneWithHoles)
+{
+  Plane plane;
+  UniformSizeField size(0.06);
+  NodeRegistry ids;
+  std::vector<BoundaryLoop> loops{ polygonLoop(
+    plane, size, ids, { V2(0, 0), V2(2, 0), V2(2, 1.5), V2(0, 1.5) }) };
+  loops.push_back(circleLoop(plane, size, ids, V2(0.5, 0.5), 0.25));
+  loops.push_back(circleLoop(plane, size, ids, V2(1.4, 0.9), 0.15));
+  // A square hole given clockwise; the circles come counter-clockwise and are fixed by the mesher.
+  loops.push_back(
+    polygonLoop(plane, size, ids, { V2(1.2, 0.2), V2(1.2, 0.5), V2(1.7, 0.5), V2(1.7, 0.2) }));
+  FaceMesh mesh;
+  const MeshStatistics stats = meshAndCheck("plane with holes", plane, size, loops, &mesh);
+  // The polygonal circles lose a little area against the exact circles.
+  const double exact = 3.0 - M_PI * (0.25 * 0.25 + 0.15 * 0.15) - 0.15;
+  EXPECT_NEAR(stats.area, exact, 0.01 * exact);
+  expectTargets(stats);
+  EXPECT_GT(mesh.interiorNodeCount(), 100u);
+}
+
+TEST(FaceMesher, CylinderWithSeam)
+{
+  Cylinder cylinder(1.0);
+  UniformSizeField size(0.15);
+  NodeRegistry ids;
+  BoundaryLoop loop;
+  appendSegment(loop, cylinder, size, ids, V2(0, 0), V2(2 * M_PI, 0));
+  appendSegment(loop, cylinder, size, ids, V2(2 * M_PI, 0), V2(2 * M_PI, 2));
+  appendSegment(loop, cylinder, size, ids, V2(2 * M_PI, 2), V2(0, 2));
+  appendSegment(loop, cylinder, size, ids, V2(0, 2), V2(0, 0));
+  const std::vector<BoundaryLoop> loops{ loop };
+  FaceMesh mesh;
+  const MeshStatistics stats = meshAndCheck("cylinder", cylinder, size, loops, &mesh);
+  // Seam nodes: each id on u = 0 also appears on u = 2 pi (conformity across the seam is
+  // asserted by expectValidMesh, where seam segments are interior edges).
+  std::size_t seamPairs = 0;
+  for (const BoundaryNode& a : loop)
+    for (const BoundaryNode& b : loop)
+      seamPairs += (a.uv.x() == 0 && b.uv.x() == 2 * M_PI && a.id == b.id) ? 1 : 0;
+  EXPECT_GE(seamPairs, 14u);
+  EXPECT_NEAR(stats.area, 4 * M_PI, 0.01 * 4 * M_PI);
+  expectTargets(stats);
+}
+
+TEST(FaceMesher, SphereWithPolesIsClosed)
+{
+  Sphere sphere(1.0);
+  UniformSizeField size(0.15);
+  NodeRegistry ids;
+  BoundaryLoop loop;
+  appendSegment(loop, sphere, size, ids, V2(0, -M_PI / 2), V2(2 * M_PI, -M_PI / 2)); // south pole
+  appendSegment(loop, sphere, size, ids, V2(2 * M_PI, -M_PI / 2), V2(2 * M_PI, M_PI / 2));
+  appendSegment(loop, sphere, size, ids, V2(2 * M_PI, M_PI / 2), V2(0, M_PI / 2)); // north pole
+  appendSegment(loop, sphere, size, ids, V2(0, M_PI / 2), V2(0, -M_PI / 2));
+  const std::vector<BoundaryLoop> loops{ loop };
+  FaceMesh mesh;
+  const MeshStatistics stats = meshAndCheck("sphere", sphere, size, loops, &mesh);
+  EXPECT_NEAR(stats.area, 4 * M_PI, 0.01 * 4 * M_PI);
+  expectTargets(stats);
+  // Closed surface: Euler characteristic 2 over distinct 3D nodes.
+  std::set<int> nodes;
+  for (const auto& t : mesh.triangles)
+    for (int n : t)
+      nodes.insert(mesh.nodes[static_cast<std::size_t>(n)].boundaryId >= 0
+                     ? mesh.nodes[static_cast<std::size_t>(n)].boundaryId
+                     : 1000000000 + n);
+  const long long v = static_cast<long long>(nodes.size());
+  const long long f = static_cast<long long>(mesh.triangles.size());
+  EXPECT_EQ(v - 3 * f / 2 + f, 2);
+}
+
+TEST(FaceMesher, ConeWithApex)
+{
+  const double halfAngle = M_PI / 6, slant = 2.0;
+  Cone cone(halfAngle);
+  UniformSizeField size(0.12);
+  NodeRegistry ids;
+  BoundaryLoop loop;
+  appendSegment(loop, cone, size, ids, V2(0, 0), V2(2 * M_PI, 0)); // the apex
+  appendSegment(loop, cone, size, ids, V2(2 * M_PI, 0), V2(2 * M_PI, slant));
+  appendSegment(loop, cone, size, ids, V2(2 * M_PI, slant), V2(0, slant));
+  appendSegment(loop, cone, size, ids, V2(0, slant), V2(0, 0));
+  const std::vector<BoundaryLoop> loops{ loop };
+  const MeshStatistics stats = meshAndCheck("cone", cone, size, loops);
+  const double exact = M_PI * slant * std::sin(halfAngle) * slant;
+  EXPECT_NEAR(stats.area, exact, 0.01 * exact);
+  expectTargets(stats);
+}
+
+TEST(FaceMesher, TorusWithTwoSeams)
+{
+  Torus torus(2.0, 0.6);
+  UniformSizeField size(0.2);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    torus, size, ids, { V2(0, 0), V2(2 * M_PI, 0), V2(2 * M_PI, 2 * M_PI), V2(0, 2 * M_PI) }) };
+  const MeshStatistics stats = meshAndCheck("torus", torus, size, loops);
+  const double exact = 4 * M_PI * M_PI * 2.0 * 0.6;
+  EXPECT_NEAR(stats.area, exact, 0.01 * exact);
+  expectTargets(stats);
+}
+
+TEST(FaceMesher, WarpedPatchUsesTheMetric)
+{
+  WarpedPatch patch;
+  UniformSizeField size(0.04);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    patch, size, ids, { V2(0.25, 0), V2(1, 0), V2(1, 1), V2(0.25, 1) }) };
+  const MeshStatistics stats = meshAndCheck("warped patch", patch, size, loops);
+  // Reference area by Gauss-Legendre quadrature of |Su x Sv|.
+  const double xg[5] = {
+    -0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640
+  };
+  const double wg[5] = { 0.2369268850561891,
+                         0.4786286704993665,
+                         0.5688888888888889,
+                         0.4786286704993665,
+                         0.2369268850561891 };
+  double exact = 0;
+  const int cells = 40;
+  for (int i = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j)
+      for (int a = 0; a < 5; ++a)
+        for (int b = 0; b < 5; ++b)
+        {
+          const double du = 0.75 / cells, dv = 1.0 / cells;
+          const double u = 0.25 + (i + 0.5 + 0.5 * xg[a]) * du, v = (j + 0.5 + 0.5 * xg[b]) * dv;
+          exact += wg[a] * wg[b] * 0.25 * du * dv * patch.normal(u, v).norm();
+        }
+  EXPECT_NEAR(stats.area, exact, 0.005 * exact);
+  expectTargets(stats);
+  EXPECT_NEAR(stats.medianSizeRatio, 1.0, 0.2) << stats.summary();
+}
+
+TEST(FaceMesher, VeryThinFace)
+{
+  // A strip thinner than the element size: one layer of triangles between the long sides.
+  Plane plane;
+  UniformSizeField size(0.05);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    plane, size, ids, { V2(0, 0), V2(1, 0), V2(1, 0.01), V2(0, 0.01) }) };
+  FaceMesh mesh;
+  const MeshStatistics stats = meshAndCheck("thin strip", plane, size, loops, &mesh);
+  EXPECT_NEAR(stats.area, 0.01, 1e-12);
+  EXPECT_EQ(mesh.interiorNodeCount(), 0u);
+}
+
+TEST(FaceMesher, VeryUnevenBoundarySpacing)
+{
+  // The bottom edge is ten times finer than the others and the size field: the mesh must
+  // grade from the fine edge into the coarse interior.
+  Plane plane;
+  UniformSizeField coarse(0.1), fine(0.01);
+  NodeRegistry ids;
+  BoundaryLoop loop;
+  appendSegment(loop, plane, fine, ids, V2(0, 0), V2(1, 0));
+  appendSegment(loop, plane, coarse, ids, V2(1, 0), V2(1, 1));
+  appendSegment(loop, plane, coarse, ids, V2(1, 1), V2(0, 1));
+  appendSegment(loop, plane, coarse, ids, V2(0, 1), V2(0, 0));
+  const std::vector<BoundaryLoop> loops{ loop };
+  const MeshStatistics stats = meshAndCheck("uneven boundary", plane, coarse, loops);
+  EXPECT_NEAR(stats.area, 1.0, 1e-9);
+  // The corners where 0.01 meets 0.1 force a few small angles.
+  expectQuality(stats, 0.97, 10.0, 0.88);
+}
+
+TEST(FaceMesher, SelfCrossingLoopIsRejected)
+{
+  Plane plane;
+  UniformSizeField size(0.1);
+  NodeRegistry ids;
+  // A bow tie: the two diagonals cross at (0.5, 0.5).
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    plane, size, ids, { V2(0, 0), V2(1, 1), V2(1, 0), V2(0, 1) }) };
+  const FaceMesh mesh = meshFace(plane, size, loops);
+  EXPECT_EQ(mesh.status, FaceMeshStatus::InvalidInput);
+  EXPECT_NE(mesh.message.find("cross"), std::string::npos) << mesh.message;
+  EXPECT_TRUE(mesh.triangles.empty());
+}
+
+TEST(FaceMesher, OtherInvalidInputsAreRejected)
+{
+  Plane plane;
+  UniformSizeField size(0.1);
+  NodeRegistry ids;
+  const BoundaryLoop square =
+    polygonLoop(plane, size, ids, { V2(0, 0), V2(1, 0), V2(1, 1), V2(0, 1) });
+  // A hole outside the outer loop.
+  const BoundaryLoop outside = circleLoop(plane, size, ids, V2(3, 3), 0.2);
+  EXPECT_EQ(meshFace(plane, size, { square, outside }).status, FaceMeshStatus::InvalidInput);
+  // Too few nodes.
+  EXPECT_EQ(meshFace(plane, size, { BoundaryLoop{ { V2(0, 0), 0 }, { V2(1, 0), 1 } } }).status,
+            FaceMeshStatus::InvalidInput);
+  // A node repeated inside the loop (the loop touches itself).
+  BoundaryLoop touching = square;
+  touching.insert(touching.begin() + 5, touching[2]);
+  EXPECT_EQ(meshFace(plane, size, { touching }).status, FaceMeshStatus::InvalidInput);
+  // No loops at all.
+  EXPECT_EQ(meshFace(plane, size, {}).status, FaceMeshStatus::InvalidInput);
+}
+
+TEST(FaceMesher, ReversedOuterLoopIsFixed)
+{
+  Plane plane;
+  UniformSizeField size(0.1);
+  NodeRegistry ids;
+  BoundaryLoop loop = polygonLoop(plane, size, ids, { V2(0, 0), V2(1, 0), V2(1, 1), V2(0, 1) });
+  std::reverse(loop.begin(), loop.end());
+  const std::vector<BoundaryLoop> loops{ loop };
+  const MeshStatistics stats = meshAndCheck("reversed square", plane, size, loops);
+  EXPECT_NEAR(stats.area, 1.0, 1e-9);
+}
+
+TEST(FaceMesher, MidsideNodesOfInteriorEdgesLieOnTheSurface)
+{
+  Sphere sphere(2.0);
+  UniformSizeField size(0.3);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    sphere, size, ids, { V2(0.2, -0.6), V2(2.0, -0.6), V2(2.0, 0.8), V2(0.2, 0.8) }) };
+  const FaceMesh mesh = meshFace(sphere, size, loops);
+  ASSERT_EQ(mesh.status, FaceMeshStatus::Ok) << mesh.message;
+  std::size_t checked = 0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+    {
+      if (mesh.onBoundary[t][static_cast<std::size_t>(k)])
+        continue;
+      const FaceMeshNode& a =
+        mesh.nodes[static_cast<std::size_t>(mesh.triangles[t][static_cast<std::size_t>(k)])];
+      const FaceMeshNode& b = mesh.nodes[static_cast<std::size_t>(
+        mesh.triangles[t][static_cast<std::size_t>((k + 1) % 3)])];
+      const MidsideNode m = surfaceMidsideNode(sphere, a.uv, b.uv);
+      EXPECT_NEAR(m.point.norm(), 2.0, 1e-12);
+      EXPECT_NEAR((m.point - a.point).norm(), (m.point - b.point).norm(), 1e-9);
+      ++checked;
+    }
+  EXPECT_GT(checked, 100u);
+}
+
+} // namespace
+} // namespace afm::test
