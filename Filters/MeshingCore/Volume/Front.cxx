@@ -215,6 +215,7 @@ FrontCounts Front::counts() const
     }
   }
   result.edges = static_cast<int>(edges.size());
+  result.edgeUses = 3 * AliveCount / 2;
   result.faces = AliveCount;
   result.nodes = static_cast<int>(nodes.size());
   return result;

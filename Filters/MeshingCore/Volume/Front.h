@@ -35,7 +35,9 @@ struct FrontEdge
 
 struct FrontCounts
 {
-  int edges = 0;
+  int edges = 0;    // distinct node pairs
+  int edgeUses = 0; // edges as the paper counts them: one per LF/RF pair, so an edge where the
+                    // region is pinched (four faces, after splitting) counts once per domain
   int faces = 0;
   int nodes = 0;
 };

@@ -1,0 +1,46 @@
+// Benchmark of the volume step (not a test): tets per second on icospheres and tori of growing
+// size, and on a cube with an interior element size. Usage: afm_volume_benchmark [max level]
+#include "MeshValidation.h"
+#include "SyntheticSurfaces.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+using namespace afm;
+using namespace afm::testing;
+
+namespace
+{
+void run(const std::string& name,
+         const SurfaceTriangulation& surface,
+         const TetrahedralizeOptions& options = {})
+{
+  const auto start = std::chrono::steady_clock::now();
+  const TetrahedralizeResult result = tetrahedralize(surface, options);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const MeshReport report = checkMesh(surface, result);
+  std::cout << name << ": " << surface.triangles.size() << " triangles -> " << report.tets
+            << " tets in " << seconds << " s = " << static_cast<long>(report.tets / seconds)
+            << " tets/s; "
+            << (result.status == TetrahedralizeResult::Status::Success ? "ok" : result.message)
+            << "; " << report.summary() << std::endl;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const int maxLevel = argc > 1 ? std::atoi(argv[1]) : 5;
+  for (int level = 2; level <= maxLevel; ++level)
+    run("icosphere-" + std::to_string(level), icosphere(level));
+  for (int n : { 24, 48, 96 })
+    run("torus-" + std::to_string(n), torus(2.0, 0.7, 2 * n, n / 2));
+  for (double size : { 0.25, 0.125 })
+  {
+    TetrahedralizeOptions options;
+    options.elementSize = size;
+    run("cube-8-elementSize-" + std::to_string(size), subdividedCube(8), options);
+  }
+  return 0;
+}
