@@ -14,3 +14,33 @@ add_library(afm_volume_fixtures STATIC FrontFixtures.cxx)
 target_link_libraries(afm_volume_fixtures PUBLIC afm_volume_testing)
 target_compile_options(afm_volume_fixtures PRIVATE ${AFM_WARNING_FLAGS})
 afm_add_gtest(afm_volume_operator_tests SOURCES TestOperators.cxx TestChecks.cxx LIBS afm_volume_fixtures)
+afm_add_gtest(afm_volume_interface_tests SOURCES TestInterface.cxx LIBS afm_volume_testing)
+
+# Independent check of written meshes with the project's meshcheck.py (needs VTK's Python
+# modules; the tests are not added when the checker or the modules are missing).
+set(AFM_MESHCHECK "${CMAKE_CURRENT_SOURCE_DIR}/../../../../../shared/tools/meshcheck.py"
+  CACHE FILEPATH "Path of meshcheck.py, the independent tetrahedral mesh checker")
+set(AFM_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python interpreter with vtkmodules for meshcheck.py")
+add_executable(afm_write_test_meshes WriteTestMeshes.cxx)
+target_link_libraries(afm_write_test_meshes PRIVATE afm_volume_testing)
+target_compile_options(afm_write_test_meshes PRIVATE ${AFM_WARNING_FLAGS})
+if(EXISTS "${AFM_MESHCHECK}" AND EXISTS "${AFM_PYTHON}")
+  execute_process(COMMAND "${AFM_PYTHON}" -c "import vtkmodules, numpy"
+    RESULT_VARIABLE afm_python_has_vtk OUTPUT_QUIET ERROR_QUIET)
+  if(afm_python_has_vtk EQUAL 0)
+    set(mesh_dir "${CMAKE_CURRENT_BINARY_DIR}/meshes")
+    file(MAKE_DIRECTORY "${mesh_dir}")
+    add_test(NAME afm_write_test_meshes COMMAND afm_write_test_meshes "${mesh_dir}")
+    set_tests_properties(afm_write_test_meshes PROPERTIES FIXTURES_SETUP afm_meshes LABELS "core")
+    foreach(mesh cube icosphere torus box3holes hollowsphere schonhardt thinplate poortriangles)
+      add_test(NAME afm_meshcheck_${mesh}
+        COMMAND "${AFM_PYTHON}" "${AFM_MESHCHECK}" "${mesh_dir}/${mesh}.vtk"
+          --surface "${mesh_dir}/${mesh}_surface.vtk" --array NormalizedRadiusRatio)
+      set_tests_properties(afm_meshcheck_${mesh} PROPERTIES FIXTURES_REQUIRED afm_meshes LABELS "core")
+    endforeach()
+  else()
+    message(STATUS "meshcheck tests skipped: ${AFM_PYTHON} has no vtkmodules/numpy")
+  endif()
+else()
+  message(STATUS "meshcheck tests skipped: ${AFM_MESHCHECK} not found")
+endif()

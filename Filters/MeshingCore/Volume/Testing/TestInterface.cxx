@@ -1,0 +1,167 @@
+// Input validation, orientation handling, progress and abort of tetrahedralize().
+#include "MeshValidation.h"
+#include "SyntheticSurfaces.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+using namespace afm;
+using namespace afm::testing;
+using Status = TetrahedralizeResult::Status;
+
+namespace
+{
+TetrahedralizeResult run(const SurfaceTriangulation& s)
+{
+  return tetrahedralize(s, TetrahedralizeOptions{});
+}
+
+void expectInvalid(const SurfaceTriangulation& s, const std::string& fragment)
+{
+  const auto result = run(s);
+  EXPECT_EQ(result.status, Status::InvalidInput);
+  EXPECT_NE(result.message.find(fragment), std::string::npos) << result.message;
+  EXPECT_TRUE(result.tets.empty());
+}
+} // namespace
+
+TEST(InputValidation, OpenSurfaceNamesTheEdge)
+{
+  SurfaceTriangulation s = subdividedCube(2);
+  s.triangles.pop_back();
+  expectInvalid(s, "not closed");
+  expectInvalid(s, "edge (");
+}
+
+TEST(InputValidation, InconsistentOrientation)
+{
+  SurfaceTriangulation s = subdividedCube(2);
+  std::swap(s.triangles[3][1], s.triangles[3][2]);
+  expectInvalid(s, "consistently oriented");
+}
+
+TEST(InputValidation, NonManifoldEdge)
+{
+  // Two cubes sharing one edge: that edge has four triangles.
+  SurfaceTriangulation s = voxelSolid(2, 2, 1, [](int i, int j, int) { return i == j; });
+  expectInvalid(s, "edge-manifold");
+}
+
+TEST(InputValidation, SelfIntersection)
+{
+  SurfaceTriangulation s = subdividedCube(1);
+  SurfaceTriangulation other =
+    icosphere(1, 0.4, Eigen::Vector3d(1.0, 0.5, 0.5)); // pokes through x = 1
+  const int offset = static_cast<int>(s.points.size());
+  s.points.insert(s.points.end(), other.points.begin(), other.points.end());
+  for (auto t : other.triangles)
+    s.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  expectInvalid(s, "intersects itself");
+}
+
+TEST(InputValidation, NaNDuplicatesAndZeroArea)
+{
+  SurfaceTriangulation nan = subdividedCube(1);
+  nan.points[2].y() = std::numeric_limits<double>::quiet_NaN();
+  expectInvalid(nan, "non-finite");
+
+  SurfaceTriangulation duplicated = subdividedCube(1);
+  duplicated.points.push_back(duplicated.points[0]);
+  duplicated.triangles[0][0] = static_cast<int>(duplicated.points.size()) - 1;
+  expectInvalid(duplicated, "duplicates");
+
+  SurfaceTriangulation flat = subdividedCube(1);
+  flat.triangles.push_back({ 0, 0, 1 });
+  expectInvalid(flat, "zero area");
+
+  SurfaceTriangulation badIndex = subdividedCube(1);
+  badIndex.triangles[0][1] = 99;
+  expectInvalid(badIndex, "does not exist");
+}
+
+TEST(Orientation, InwardSurfaceIsDetectedAndMeshed)
+{
+  const SurfaceTriangulation inward = reversed(icosphere(1));
+  const auto result = run(inward);
+  ASSERT_EQ(result.status, Status::Success) << result.message;
+  const MeshReport report = checkMesh(inward, result);
+  EXPECT_TRUE(report.valid()) << report.summary();
+}
+
+TEST(Orientation, CavityGivenWithOutwardNormalsIsACavity)
+{
+  const SurfaceTriangulation s = hollowSphere(1, /*cavityOrientedOutward=*/true);
+  const auto result = run(s);
+  ASSERT_EQ(result.status, Status::Success) << result.message;
+  const MeshReport report = checkMesh(hollowSphere(1, false), result);
+  EXPECT_TRUE(report.valid()) << report.summary();
+  // The tets fill the shell between the spheres, not the cavity.
+  EXPECT_LT(report.volume,
+            enclosedVolume(icosphere(1, 1.0)) - 0.9 * enclosedVolume(icosphere(1, 0.5)));
+}
+
+TEST(Orientation, TwoSeparateSolids)
+{
+  SurfaceTriangulation s = icosphere(1, 1.0);
+  const SurfaceTriangulation other = icosphere(1, 1.0, Eigen::Vector3d(3, 0, 0));
+  const int offset = static_cast<int>(s.points.size());
+  s.points.insert(s.points.end(), other.points.begin(), other.points.end());
+  for (auto t : other.triangles)
+    s.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  const auto result = run(s);
+  ASSERT_EQ(result.status, Status::Success) << result.message;
+  EXPECT_TRUE(checkMesh(s, result).valid());
+}
+
+TEST(Interface, EmptyInputGivesEmptyOutput)
+{
+  const auto result = run(SurfaceTriangulation{});
+  EXPECT_EQ(result.status, Status::Success);
+  EXPECT_TRUE(result.tets.empty());
+}
+
+TEST(Interface, ProgressIsMonotoneAndEndsAtOne)
+{
+  std::vector<double> reported;
+  TetrahedralizeOptions options;
+  options.progress = [&](double f) { reported.push_back(f); };
+  const auto result = tetrahedralize(icosphere(3), options);
+  ASSERT_EQ(result.status, Status::Success);
+  ASSERT_GE(reported.size(), 2u);
+  for (size_t i = 1; i < reported.size(); ++i)
+    EXPECT_GE(reported[i], reported[i - 1] - 1e-12);
+  EXPECT_NEAR(reported.back(), 1.0, 1e-9);
+}
+
+TEST(Interface, AbortStopsTheRun)
+{
+  int polls = 0;
+  TetrahedralizeOptions options;
+  options.abortRequested = [&]() { return ++polls > 3; };
+  const auto result = tetrahedralize(icosphere(3), options);
+  EXPECT_EQ(result.status, Status::Aborted);
+  EXPECT_GT(polls, 3);
+  EXPECT_FALSE(result.remainingFront.empty());
+  // What was built before the abort is still a valid partial mesh: positive tets.
+  const MeshReport report = checkMesh(icosphere(3), result);
+  EXPECT_EQ(report.nonPositive, 0);
+  EXPECT_EQ(report.facesSharedByMoreThanTwo, 0);
+}
+
+TEST(Interface, ElementSizeCapsTheInteriorSize)
+{
+  const SurfaceTriangulation cube = subdividedCube(8, 8.0); // surface edges of 1
+  TetrahedralizeOptions coarse;
+  coarse.elementSize = 3.0;
+  coarse.growthRate = 1.3;
+  TetrahedralizeOptions fine;
+  fine.elementSize = 1.0;
+  const auto a = tetrahedralize(cube, coarse);
+  const auto b = tetrahedralize(cube, fine);
+  ASSERT_EQ(a.status, Status::Success);
+  ASSERT_EQ(b.status, Status::Success);
+  EXPECT_TRUE(checkMesh(cube, a).valid());
+  EXPECT_TRUE(checkMesh(cube, b).valid());
+  EXPECT_LT(a.tets.size(), b.tets.size()); // growing into the interior makes fewer elements
+}
