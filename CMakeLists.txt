@@ -22,10 +22,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 include(cmake/AFMWarnings.cmake)
 
 # The meshing core: plain C++17 on Eigen, no VTK or OCCT in its interface.
-option(AFM_BUILD_CORE "Build the meshing core and its tests" ON)
-if(AFM_BUILD_CORE)
-  add_subdirectory(Filters/MeshingCore)
-endif()
+add_subdirectory(Filters/MeshingCore)
 
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

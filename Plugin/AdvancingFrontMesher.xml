@@ -67,4 +67,65 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="filters">
+    <SourceProxy name="AFMAdvancingFrontTetrahedralize" class="vtkAdvancingFrontTetrahedralize"
+      label="Advancing Front Tetrahedralize">
+      <Documentation
+        short_help="Fills closed triangle surfaces with tetrahedra (edge-based advancing front)."
+        long_help="Tetrahedralizes the volume enclosed by closed triangle surfaces with the edge-based advancing front method of Kim, Kwon, Chae and Shim (2002).">
+        The input is any closed triangle surface (the B-Rep Surface Mesh output, or an STL or
+        VTK surface): linear or quadratic triangles in one or more closed shells; a cell array
+        SolidId groups shells into solids, each meshed on its own, and a shell inside another is a
+        cavity. The front advances from the surface inwards, sharpest edge first, by the trimming,
+        wedging, digging, splitting, local finishing and octahedral operators, each element
+        passing the overlap, node-face distance and edge distance checks. Output port 0 is the
+        tetrahedral mesh (4-node, or 10-node with the input's curved boundary mid-nodes) with the
+        cell arrays NormalizedRadiusRatio (S = 3r/R: 1 for the regular tetrahedron, 0 when
+        degenerate), MinDihedralAngle, MaxDihedralAngle (degrees), Volume, Operator (which
+        operator made the element; names in the field array OperatorNames), SolidId and, for
+        10-node cells, ScaledJacobian; field data summarises the quality. Output port 1 is the
+        histogram of NormalizedRadiusRatio in ten bins of 0.1. If a solid cannot be finished the
+        remaining front is output as triangles (Operator -1) and an error says where.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>A closed triangle surface (linear or quadratic triangles).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Order" command="SetOrder" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Follow input"/>
+          <Entry value="1" text="Linear (4-node)"/>
+          <Entry value="2" text="Quadratic (10-node)"/>
+        </EnumerationDomain>
+        <Documentation>Element order. "Follow input" gives 10-node tetrahedra for quadratic
+          triangles and 4-node ones for linear triangles. Interior mid-nodes sit at edge
+          midpoints; boundary mid-nodes are the input's.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ElementSize" command="SetElementSize" number_of_elements="1"
+        default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest element size in the interior. 0 (default) takes the size from
+          the surface triangles only, graded into the interior by GrowthRate.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GrowthRate" command="SetGrowthRate" number_of_elements="1"
+        default_values="1.2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="10"/>
+        <Documentation>Largest ratio between the sizes of neighbouring elements going from the
+          surface into the interior.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Quality Histogram" index="1"/>
+      <Hints>
+        <ShowInMenu category="Meshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

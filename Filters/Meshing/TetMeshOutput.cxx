@@ -1,0 +1,277 @@
+#include "TetMeshOutput.h"
+
+#include "Quality.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace afm
+{
+namespace
+{
+// VTK's 10-node tetrahedron: mid-nodes 4..9 on edges (0,1),(1,2),(2,0),(0,3),(1,3),(2,3).
+constexpr int TetEdges[6][2] = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 0, 3 }, { 1, 3 }, { 2, 3 } };
+
+vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, vtkIdType n)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+
+template<typename T>
+void addValue(vtkFieldData* fd, const char* name, T value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(static_cast<double>(value));
+  fd->AddArray(a);
+}
+}
+
+TetMeshOutput::TetMeshOutput(vtkDataSet* input, const TriangleSurfaceInput& surface, bool quadratic)
+  : Input(input)
+  , Surface(surface)
+  , Quadratic(quadratic)
+{
+}
+
+vtkIdType TetMeshOutput::outputPoint(vtkIdType inputId)
+{
+  auto it = this->FromInput.find(inputId);
+  if (it != this->FromInput.end())
+  {
+    return it->second;
+  }
+  double p[3];
+  this->Input->GetPoint(inputId, p);
+  const vtkIdType id = static_cast<vtkIdType>(this->Points.size());
+  this->Points.emplace_back(p[0], p[1], p[2]);
+  this->InputPointIds.push_back(inputId);
+  this->FromInput.emplace(inputId, id);
+  return id;
+}
+
+// The mid-node of edge (a, b) of output points: the input's curved mid-node where the edge is
+// a quadratic surface edge, else a straight midpoint shared by every tet on the edge.
+vtkIdType TetMeshOutput::midNode(vtkIdType a, vtkIdType b, const std::vector<vtkIdType>& inputOf)
+{
+  const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+  auto it = this->EdgeMid.find(key);
+  if (it != this->EdgeMid.end())
+  {
+    return it->second;
+  }
+  vtkIdType mid = -1;
+  const vtkIdType ia = inputOf[a], ib = inputOf[b];
+  if (ia >= 0 && ib >= 0)
+  {
+    auto m = this->Surface.edgeMidNodes.find({ std::min(ia, ib), std::max(ia, ib) });
+    if (m != this->Surface.edgeMidNodes.end())
+    {
+      mid = this->outputPoint(m->second);
+    }
+  }
+  if (mid < 0)
+  {
+    mid = static_cast<vtkIdType>(this->Points.size());
+    this->Points.push_back(0.5 * (this->Points[a] + this->Points[b]));
+    this->InputPointIds.push_back(-1);
+  }
+  this->EdgeMid.emplace(key, mid);
+  return mid;
+}
+
+void TetMeshOutput::addSolid(const SolidSurface& solid, const TetrahedralizeResult& result)
+{
+  // Core point i -> output point: surface points are the input's, new nodes are appended.
+  std::vector<vtkIdType> out(result.points.size());
+  for (size_t i = 0; i < result.points.size(); ++i)
+  {
+    if (i < solid.inputIds.size())
+    {
+      out[i] = this->outputPoint(solid.inputIds[i]);
+    }
+    else
+    {
+      out[i] = static_cast<vtkIdType>(this->Points.size());
+      this->Points.push_back(result.points[i]);
+      this->InputPointIds.push_back(-1);
+    }
+  }
+  std::vector<vtkIdType>& inputOf = this->InputPointIds;
+  for (size_t t = 0; t < result.tets.size(); ++t)
+  {
+    std::array<vtkIdType, 10> cell{};
+    for (int k = 0; k < 4; ++k)
+    {
+      cell[k] = out[result.tets[t][k]];
+    }
+    if (this->Quadratic)
+    {
+      for (int e = 0; e < 6; ++e)
+      {
+        cell[4 + e] = this->midNode(cell[TetEdges[e][0]], cell[TetEdges[e][1]], inputOf);
+      }
+    }
+    this->Tets.push_back(cell);
+    this->TetOperator.push_back(static_cast<int>(result.tetOperator[t]));
+    this->TetSolid.push_back(solid.solidId);
+  }
+  for (const auto& f : result.remainingFront)
+  {
+    this->FrontTriangles.push_back({ out[f[0]], out[f[1]], out[f[2]] });
+    this->FrontSolid.push_back(solid.solidId);
+  }
+}
+
+void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, double seconds)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(this->Points.size()));
+  for (size_t i = 0; i < this->Points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), this->Points[i].data());
+  }
+  output->SetPoints(points);
+  vtkNew<vtkIdTypeArray> inputIds;
+  inputIds->SetName("InputPointId");
+  inputIds->SetNumberOfTuples(static_cast<vtkIdType>(this->InputPointIds.size()));
+  for (size_t i = 0; i < this->InputPointIds.size(); ++i)
+  {
+    inputIds->SetValue(static_cast<vtkIdType>(i), this->InputPointIds[i]);
+  }
+  output->GetPointData()->AddArray(inputIds);
+
+  const vtkIdType nTets = static_cast<vtkIdType>(this->Tets.size());
+  const vtkIdType nFront = static_cast<vtkIdType>(this->FrontTriangles.size());
+  const vtkIdType nCells = nTets + nFront;
+  output->Allocate(nCells);
+  const int nodes = this->Quadratic ? 10 : 4;
+  for (const auto& cell : this->Tets)
+  {
+    output->InsertNextCell(this->Quadratic ? VTK_QUADRATIC_TETRA : VTK_TETRA, nodes, cell.data());
+  }
+  for (const auto& tri : this->FrontTriangles)
+  {
+    output->InsertNextCell(VTK_TRIANGLE, 3, tri.data());
+  }
+
+  auto s = doubleArray("NormalizedRadiusRatio", nCells);
+  auto minDihedral = doubleArray("MinDihedralAngle", nCells);
+  auto maxDihedral = doubleArray("MaxDihedralAngle", nCells);
+  auto volume = doubleArray("Volume", nCells);
+  auto jacobian = doubleArray("ScaledJacobian", nCells);
+  vtkNew<vtkIntArray> op;
+  op->SetName("Operator");
+  op->SetNumberOfTuples(nCells);
+  vtkNew<vtkIntArray> solid;
+  solid->SetName("SolidId");
+  solid->SetNumberOfTuples(nCells);
+
+  std::array<vtkIdType, 10> bins{};
+  double sumS = 0, minS = nTets ? 1.0 : 0.0, smallestDihedral = nTets ? 180.0 : 0.0;
+  vtkIdType good = 0;
+  for (vtkIdType c = 0; c < nTets; ++c)
+  {
+    const auto& cell = this->Tets[c];
+    const Eigen::Vector3d &p0 = this->Points[cell[0]], &p1 = this->Points[cell[1]],
+                          &p2 = this->Points[cell[2]], &p3 = this->Points[cell[3]];
+    const double q = normalizedRadiusRatio(p0, p1, p2, p3);
+    const DihedralRange d = dihedralAngles(p0, p1, p2, p3);
+    s->SetValue(c, q);
+    minDihedral->SetValue(c, d.minDegrees);
+    maxDihedral->SetValue(c, d.maxDegrees);
+    volume->SetValue(c, tetVolume(p0, p1, p2, p3));
+    if (this->Quadratic)
+    {
+      std::array<Eigen::Vector3d, 10> nodes10;
+      for (int k = 0; k < 10; ++k)
+      {
+        nodes10[k] = this->Points[cell[k]];
+      }
+      jacobian->SetValue(c, quadraticTetScaledJacobian(nodes10));
+    }
+    op->SetValue(c, this->TetOperator[c]);
+    solid->SetValue(c, this->TetSolid[c]);
+    sumS += q;
+    minS = std::min(minS, q);
+    smallestDihedral = std::min(smallestDihedral, d.minDegrees);
+    good += q >= 0.8 ? 1 : 0;
+    ++bins[std::min(9, std::max(0, static_cast<int>(q * 10)))];
+  }
+  for (vtkIdType f = 0; f < nFront; ++f)
+  {
+    const vtkIdType c = nTets + f;
+    s->SetValue(c, 0);
+    minDihedral->SetValue(c, 0);
+    maxDihedral->SetValue(c, 0);
+    volume->SetValue(c, 0);
+    jacobian->SetValue(c, 0);
+    op->SetValue(c, -1); // not an element: the front left where meshing stopped
+    solid->SetValue(c, this->FrontSolid[f]);
+  }
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(s);
+  cd->AddArray(minDihedral);
+  cd->AddArray(maxDihedral);
+  cd->AddArray(volume);
+  cd->AddArray(op);
+  cd->AddArray(solid);
+  if (this->Quadratic)
+  {
+    cd->AddArray(jacobian);
+  }
+
+  vtkFieldData* fd = output->GetFieldData();
+  vtkNew<vtkStringArray> names;
+  names->SetName("OperatorNames");
+  for (int i = 0; i < operatorCount; ++i)
+  {
+    names->InsertNextValue(operatorName(static_cast<Operator>(i)));
+  }
+  fd->AddArray(names);
+  addValue(fd, "NumberOfElements", nTets);
+  addValue(fd, "MinNormalizedRadiusRatio", minS);
+  addValue(fd, "MeanNormalizedRadiusRatio", nTets ? sumS / nTets : 0.0);
+  addValue(fd, "FractionNormalizedRadiusRatioAtLeast0.8", nTets ? double(good) / nTets : 0.0);
+  addValue(fd, "SmallestDihedralAngle", smallestDihedral);
+  addValue(fd, "SecondsVolumeMeshing", seconds);
+
+  auto lower = doubleArray("BinStart", 10);
+  auto upper = doubleArray("BinEnd", 10);
+  auto fraction = doubleArray("Fraction", 10);
+  vtkNew<vtkIdTypeArray> count;
+  count->SetName("Count");
+  count->SetNumberOfTuples(10);
+  for (int b = 0; b < 10; ++b)
+  {
+    lower->SetValue(b, 0.1 * b);
+    upper->SetValue(b, 0.1 * (b + 1));
+    count->SetValue(b, bins[b]);
+    fraction->SetValue(b, nTets ? double(bins[b]) / nTets : 0.0);
+  }
+  histogram->AddColumn(lower);
+  histogram->AddColumn(upper);
+  histogram->AddColumn(count);
+  histogram->AddColumn(fraction);
+}
+}

@@ -1,0 +1,51 @@
+// Assembles the meshing core's per-solid tetrahedra into one vtkUnstructuredGrid of 4- or
+// 10-node tetrahedra with the quality arrays, and the histogram / summary of its quality.
+#ifndef afm_TetMeshOutput_h
+#define afm_TetMeshOutput_h
+
+#include "TriangleSurfaceInput.h"
+
+#include "vtkSmartPointer.h"
+
+#include <map>
+#include <vector>
+
+class vtkDataSet;
+class vtkTable;
+class vtkUnstructuredGrid;
+
+namespace afm
+{
+class TetMeshOutput
+{
+public:
+  // `input` supplies the coordinates of the surface points; `quadratic` selects 10-node output.
+  TetMeshOutput(vtkDataSet* input, const TriangleSurfaceInput& surface, bool quadratic);
+
+  // Adds the tetrahedra of one solid (and, when it failed, its remaining front as triangles).
+  void addSolid(const SolidSurface& solid, const TetrahedralizeResult& result);
+
+  // Cell arrays NormalizedRadiusRatio, MinDihedralAngle, MaxDihedralAngle, Volume, Operator,
+  // SolidId (and ScaledJacobian for 10-node cells); point array InputPointId; field data
+  // OperatorNames and the quality summary. `seconds` is the time of the volume step.
+  void finish(vtkUnstructuredGrid* output, vtkTable* histogram, double seconds);
+
+private:
+  vtkIdType outputPoint(vtkIdType inputId);
+  vtkIdType midNode(vtkIdType a, vtkIdType b, const std::vector<vtkIdType>& inputOf);
+
+  vtkDataSet* Input;
+  const TriangleSurfaceInput& Surface;
+  bool Quadratic;
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<vtkIdType> InputPointIds; // per output point, -1 for new nodes
+  std::map<vtkIdType, vtkIdType> FromInput;
+  std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> EdgeMid;
+  std::vector<std::array<vtkIdType, 10>> Tets; // corners, then mid-nodes when quadratic
+  std::vector<int> TetOperator, TetSolid;
+  std::vector<std::array<vtkIdType, 3>> FrontTriangles;
+  std::vector<int> FrontSolid;
+};
+}
+
+#endif

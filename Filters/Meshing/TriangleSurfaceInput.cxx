@@ -1,0 +1,131 @@
+#include "TriangleSurfaceInput.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+namespace afm
+{
+namespace
+{
+struct PointKey
+{
+  double x, y, z;
+  bool operator==(const PointKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct PointKeyHash
+{
+  size_t operator()(const PointKey& k) const
+  {
+    const std::hash<double> h;
+    return h(k.x) ^ (h(k.y) * 31) ^ (h(k.z) * 131);
+  }
+};
+}
+
+TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
+{
+  TriangleSurfaceInput result;
+  const vtkIdType nCells = input->GetNumberOfCells();
+  vtkDataArray* solidIds = input->GetCellData()->GetArray("SolidId");
+
+  // Points with identical coordinates are one node (STL files repeat them per triangle).
+  std::unordered_map<PointKey, vtkIdType, PointKeyHash> firstAt;
+  std::vector<vtkIdType> canonical(input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream msg;
+      msg << "point " << i << " has a non-finite coordinate";
+      result.error = msg.str();
+      return result;
+    }
+    canonical[i] = firstAt.emplace(PointKey{ p[0], p[1], p[2] }, i).first->second;
+  }
+
+  std::map<int, std::vector<std::array<vtkIdType, 3>>> trianglesBySolid;
+  int linear = 0, quadratic = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    const int type = input->GetCellType(c);
+    if (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_LINE ||
+        type == VTK_POLY_LINE || type == VTK_EMPTY_CELL)
+    {
+      continue;
+    }
+    if (type != VTK_TRIANGLE && type != VTK_QUADRATIC_TRIANGLE)
+    {
+      std::ostringstream msg;
+      msg << "cell " << c << " is not a triangle (VTK cell type " << type
+          << "); the input must be a closed triangle surface";
+      result.error = msg.str();
+      return result;
+    }
+    input->GetCellPoints(c, ids);
+    std::array<vtkIdType, 3> corners = { canonical[ids->GetId(0)],
+                                         canonical[ids->GetId(1)],
+                                         canonical[ids->GetId(2)] };
+    if (type == VTK_QUADRATIC_TRIANGLE)
+    {
+      ++quadratic;
+      for (int e = 0; e < 3; ++e)
+      {
+        const vtkIdType a = corners[e], b = corners[(e + 1) % 3];
+        result.edgeMidNodes[{ std::min(a, b), std::max(a, b) }] = canonical[ids->GetId(3 + e)];
+      }
+    }
+    else
+    {
+      ++linear;
+    }
+    const int solid = solidIds ? static_cast<int>(solidIds->GetComponent(c, 0)) : 0;
+    trianglesBySolid[solid].push_back(corners);
+  }
+  if (linear > 0 && quadratic > 0)
+  {
+    result.error = "the input mixes linear and quadratic triangles";
+    return result;
+  }
+  result.quadratic = quadratic > 0;
+
+  for (const auto& [solidId, triangles] : trianglesBySolid)
+  {
+    SolidSurface solid;
+    solid.solidId = solidId;
+    std::unordered_map<vtkIdType, int> local;
+    for (const auto& t : triangles)
+    {
+      std::array<int, 3> tri;
+      for (int k = 0; k < 3; ++k)
+      {
+        auto it = local.find(t[k]);
+        if (it == local.end())
+        {
+          it = local.emplace(t[k], static_cast<int>(solid.inputIds.size())).first;
+          solid.inputIds.push_back(t[k]);
+          double p[3];
+          input->GetPoint(t[k], p);
+          solid.surface.points.emplace_back(p[0], p[1], p[2]);
+        }
+        tri[k] = it->second;
+      }
+      solid.surface.triangles.push_back(tri);
+    }
+    result.solids.push_back(std::move(solid));
+  }
+  result.ok = true;
+  return result;
+}
+}

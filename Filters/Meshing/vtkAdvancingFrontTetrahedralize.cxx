@@ -1,0 +1,117 @@
+#include "vtkAdvancingFrontTetrahedralize.h"
+
+#include "TetMeshOutput.h"
+#include "TriangleSurfaceInput.h"
+
+#include "vtkDataSet.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkTable.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <chrono>
+
+vtkStandardNewMacro(vtkAdvancingFrontTetrahedralize);
+
+vtkAdvancingFrontTetrahedralize::vtkAdvancingFrontTetrahedralize()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkAdvancingFrontTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+int vtkAdvancingFrontTetrahedralize::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  return 1;
+}
+
+int vtkAdvancingFrontTetrahedralize::ProcessRequest(vtkInformation* request,
+                                                    vtkInformationVector** inputVector,
+                                                    vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    return this->RequestData(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
+                                                 vtkInformationVector** inputVector,
+                                                 vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkTable* histogram = vtkTable::GetData(outputVector, 1);
+  if (!input || !output || !histogram)
+  {
+    vtkErrorMacro(<< "missing input or output");
+    return 0;
+  }
+
+  const afm::TriangleSurfaceInput surface = afm::extractTriangleSurface(input);
+  if (!surface.ok)
+  {
+    vtkErrorMacro(<< "Invalid input surface: " << surface.error);
+    return 0;
+  }
+  const bool quadratic =
+    this->Order == ORDER_QUADRATIC || (this->Order == ORDER_FROM_INPUT && surface.quadratic);
+
+  const auto start = std::chrono::steady_clock::now();
+  afm::TetMeshOutput mesh(input, surface, quadratic);
+  std::string failures;
+  const double solidCount = static_cast<double>(std::max<size_t>(1, surface.solids.size()));
+  for (size_t i = 0; i < surface.solids.size(); ++i)
+  {
+    const afm::SolidSurface& solid = surface.solids[i];
+    afm::TetrahedralizeOptions options;
+    options.elementSize = this->ElementSize;
+    options.growthRate = this->GrowthRate;
+    options.progress = [this, i, solidCount](double f)
+    { this->UpdateProgress((static_cast<double>(i) + f) / solidCount); };
+    options.abortRequested = [this]() { return this->CheckAbort(); };
+    const afm::TetrahedralizeResult result = afm::tetrahedralize(solid.surface, options);
+    using Status = afm::TetrahedralizeResult::Status;
+    if (result.status == Status::Aborted)
+    {
+      output->Initialize();
+      return 1;
+    }
+    if (result.status != Status::Success)
+    {
+      failures += "solid " + std::to_string(solid.solidId) + ": " + result.message + "\n";
+    }
+    mesh.addSolid(solid, result);
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  mesh.finish(output, histogram, seconds);
+  this->UpdateProgress(1.0);
+  if (!failures.empty())
+  {
+    vtkErrorMacro(<< "Advancing front could not mesh every solid (the remaining front is in the "
+                     "output as triangles with Operator -1):\n"
+                  << failures);
+    return 0;
+  }
+  return 1;
+}
+
+void vtkAdvancingFrontTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Order: " << this->Order << "\n";
+  os << indent << "ElementSize: " << this->ElementSize << "\n";
+  os << indent << "GrowthRate: " << this->GrowthRate << "\n";
+}

@@ -1,0 +1,72 @@
+/**
+ * @class vtkAdvancingFrontTetrahedralize
+ * @brief Fills closed triangle surfaces with tetrahedra by the edge-based advancing front method
+ * of Kim, Kwon, Chae and Shim (2002).
+ *
+ * Input: a vtkPolyData or vtkUnstructuredGrid of linear or quadratic triangles forming one or
+ * more closed shells (points with identical coordinates are merged). A cell array "SolidId"
+ * groups shells into solids, each meshed on its own; a shell inside another is a cavity.
+ *
+ * Output port 0: vtkUnstructuredGrid of VTK_TETRA, or VTK_QUADRATIC_TETRA whose boundary
+ * mid-nodes are the input's (Order). Every input triangle is a face of exactly one tet; input
+ * points keep their coordinates (point array InputPointId). Cell arrays NormalizedRadiusRatio
+ * (S = 3r/R), MinDihedralAngle, MaxDihedralAngle (degrees), Volume, Operator (names in the field
+ * array OperatorNames), SolidId, and ScaledJacobian for 10-node cells. Field data summarises
+ * the quality. When meshing cannot finish, the remaining front is output as triangles
+ * (Operator -1) beside the tetrahedra made so far, and an error says where.
+ *
+ * Output port 1: vtkTable histogram of NormalizedRadiusRatio in ten bins of 0.1.
+ */
+#ifndef vtkAdvancingFrontTetrahedralize_h
+#define vtkAdvancingFrontTetrahedralize_h
+
+#include "afmFiltersMeshingModule.h"
+
+#include "vtkAlgorithm.h"
+
+class AFMFILTERSMESHING_EXPORT vtkAdvancingFrontTetrahedralize : public vtkAlgorithm
+{
+public:
+  static vtkAdvancingFrontTetrahedralize* New();
+  vtkTypeMacro(vtkAdvancingFrontTetrahedralize, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Orders
+  {
+    ORDER_FROM_INPUT = 0,
+    ORDER_LINEAR = 1,
+    ORDER_QUADRATIC = 2
+  };
+
+  /// 0: follow the input (quadratic triangles give 10-node tets), 1: linear, 2: quadratic.
+  vtkSetClampMacro(Order, int, ORDER_FROM_INPUT, ORDER_QUADRATIC);
+  vtkGetMacro(Order, int);
+
+  /// Largest interior element size; 0 (default) takes sizes from the surface only.
+  vtkSetClampMacro(ElementSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ElementSize, double);
+
+  /// Largest ratio of neighbouring element sizes going into the interior.
+  vtkSetClampMacro(GrowthRate, double, 1.0, 10.0);
+  vtkGetMacro(GrowthRate, double);
+
+  int ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+protected:
+  vtkAdvancingFrontTetrahedralize();
+  ~vtkAdvancingFrontTetrahedralize() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  virtual int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+
+private:
+  vtkAdvancingFrontTetrahedralize(const vtkAdvancingFrontTetrahedralize&) = delete;
+  void operator=(const vtkAdvancingFrontTetrahedralize&) = delete;
+
+  int Order = ORDER_FROM_INPUT;
+  double ElementSize = 0.0;
+  double GrowthRate = 1.2;
+};
+
+#endif
