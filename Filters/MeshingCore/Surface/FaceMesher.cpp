@@ -102,6 +102,41 @@ BoundaryPoints collectBoundary(const std::vector<BoundaryLoop>& loops, const Sur
   return result;
 }
 
+// The size the boundary spacing implies: each node asks for the mean 3D length of its segments,
+// graded with the given rate, capped a few coarsest spacings away so queries stay local.
+GradedSizeField boundarySizeField(const BoundaryPoints& boundary,
+                                  const SurfaceMetric& metric,
+                                  double growthRate)
+{
+  std::vector<double> spacing(boundary.uv.size(), 0.0);
+  std::vector<int> count(boundary.uv.size(), 0);
+  std::vector<Eigen::Vector3d> xyz;
+  for (const Eigen::Vector2d& uv : boundary.uv)
+    xyz.push_back(metric.point(uv));
+  double coarsest = 0;
+  for (const auto& s : boundary.segments)
+  {
+    const double length =
+      (xyz[static_cast<std::size_t>(s[0])] - xyz[static_cast<std::size_t>(s[1])]).norm();
+    if (boundary.id[static_cast<std::size_t>(s[0])] == boundary.id[static_cast<std::size_t>(s[1])])
+      continue; // degenerate segment: one 3D point
+    coarsest = std::max(coarsest, length);
+    for (int v : s)
+    {
+      spacing[static_cast<std::size_t>(v)] += length;
+      ++count[static_cast<std::size_t>(v)];
+    }
+  }
+  SizeParameters parameters;
+  parameters.elementSize = std::max(4 * coarsest, 1e-300);
+  parameters.growthRate = growthRate;
+  GradedSizeField field(parameters);
+  for (std::size_t v = 0; v < xyz.size(); ++v)
+    if (count[v] > 0)
+      field.addSizeSource(xyz[v], spacing[v] / count[v]);
+  return field;
+}
+
 FaceMesh failure(FaceMeshStatus status, const std::string& message)
 {
   FaceMesh mesh;
@@ -127,8 +162,12 @@ FaceMesh meshFace(const ParametricSurface& surface,
   if (!normalizeLoops(loops, message) || !validateLoops(loops, message))
     return failure(FaceMeshStatus::InvalidInput, message);
 
-  const SurfaceMetric metric(surface, sizeField);
-  const BoundaryPoints boundary = collectBoundary(loops, metric);
+  const SurfaceMetric boundaryMetric(surface, sizeField);
+  const BoundaryPoints boundary = collectBoundary(loops, boundaryMetric);
+  const GradedSizeField boundarySizes =
+    boundarySizeField(boundary, boundaryMetric, options.boundaryGrowthRate);
+  const SurfaceMetric metric(
+    surface, sizeField, options.boundaryGrowthRate > 1 ? &boundarySizes : nullptr);
 
   FaceTriangulation mesh;
   if (!buildConstrainedDelaunay(boundary.uv, boundary.segments, mesh.tri, message))

@@ -57,6 +57,9 @@ struct FaceMesherOptions
 {
   FrontalMesherOptions frontal;
   int optimizationRounds = 4; ///< rounds of (edge swaps, smoothing)
+  /// Largest size ratio between neighbours when grading away from boundary segments shorter
+  /// than the size field asks for (<= 1: do not grade, use the size field alone).
+  double boundaryGrowthRate = 1.2;
 };
 
 /// Meshes the face bounded by `loops` on `surface` with edge lengths following `sizeField`.

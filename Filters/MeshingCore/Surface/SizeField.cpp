@@ -1,5 +1,6 @@
 #include "SizeField.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

@@ -8,7 +8,10 @@ namespace afm
 
 double SurfaceMetric::size(const Eigen::Vector3d& x) const
 {
-  return std::max(sizeField_.size(x), 1e-300);
+  double h = sizeField_.size(x);
+  if (boundarySizeField_)
+    h = std::min(h, boundarySizeField_->size(x));
+  return std::max(h, 1e-300);
 }
 
 Eigen::Matrix2d SurfaceMetric::metric(const Eigen::Vector2d& uv) const

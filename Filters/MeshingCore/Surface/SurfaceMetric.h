@@ -12,9 +12,14 @@ namespace afm
 class SurfaceMetric
 {
 public:
-  SurfaceMetric(const ParametricSurface& surface, const SizeField& sizeField)
+  /// The target size is the smaller of sizeField and, when given, boundarySizeField (the size
+  /// the face's own boundary spacing implies, so that the mesh grades away from a fine edge).
+  SurfaceMetric(const ParametricSurface& surface,
+                const SizeField& sizeField,
+                const SizeField* boundarySizeField = nullptr)
     : surface_(surface)
     , sizeField_(sizeField)
+    , boundarySizeField_(boundarySizeField)
   {
   }
 
@@ -31,6 +36,7 @@ public:
 private:
   const ParametricSurface& surface_;
   const SizeField& sizeField_;
+  const SizeField* boundarySizeField_;
 };
 
 } // namespace afm
