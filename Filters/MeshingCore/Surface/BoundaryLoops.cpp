@@ -19,15 +19,15 @@ struct Segment
 
 bool onClosedSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 {
-  return orient2d(a, b, p) == 0 && std::min(a.x(), b.x()) <= p.x() &&
+  return orient2dDeterminant(a, b, p) == 0 && std::min(a.x(), b.x()) <= p.x() &&
          p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
          p.y() <= std::max(a.y(), b.y());
 }
 
 bool segmentsTouch(const Segment& s, const Segment& t)
 {
-  const double o1 = orient2d(s.a, s.b, t.a), o2 = orient2d(s.a, s.b, t.b);
-  const double o3 = orient2d(t.a, t.b, s.a), o4 = orient2d(t.a, t.b, s.b);
+  const double o1 = orient2dDeterminant(s.a, s.b, t.a), o2 = orient2dDeterminant(s.a, s.b, t.b);
+  const double o3 = orient2dDeterminant(t.a, t.b, s.a), o4 = orient2dDeterminant(t.a, t.b, s.b);
   if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
     return true;
   return onClosedSegment(t.a, s.a, s.b) || onClosedSegment(t.b, s.a, s.b) ||
@@ -44,10 +44,10 @@ int winding(const BoundaryLoop& loop, const Eigen::Vector2d& p)
     const Eigen::Vector2d& b = loop[(i + 1) % loop.size()].uv;
     if (a.y() <= p.y())
     {
-      if (b.y() > p.y() && orient2d(a, b, p) > 0)
+      if (b.y() > p.y() && orient2dDeterminant(a, b, p) > 0)
         ++w;
     }
-    else if (b.y() <= p.y() && orient2d(a, b, p) < 0)
+    else if (b.y() <= p.y() && orient2dDeterminant(a, b, p) < 0)
       --w;
   }
   return w;
@@ -152,7 +152,7 @@ bool validateLoops(const std::vector<BoundaryLoop>& loops, std::string& message)
         // Consecutive segments share one node; they cross only by folding back on a line.
         const Segment& first = (s.index + 1) % n == t.index ? s : t;
         const Segment& second = &first == &s ? t : s;
-        bad = orient2d(first.a, first.b, second.b) == 0 &&
+        bad = orient2dDeterminant(first.a, first.b, second.b) == 0 &&
               (first.b - first.a).dot(second.b - second.a) < 0;
       }
       else

@@ -78,8 +78,10 @@ private:
   {
     if (p == a || p == b || q == a || q == b)
       return false;
-    const double s1 = orient2d(pt(a), pt(b), pt(p)), s2 = orient2d(pt(a), pt(b), pt(q));
-    const double s3 = orient2d(pt(p), pt(q), pt(a)), s4 = orient2d(pt(p), pt(q), pt(b));
+    const double s1 = orient2dDeterminant(pt(a), pt(b), pt(p)),
+                 s2 = orient2dDeterminant(pt(a), pt(b), pt(q));
+    const double s3 = orient2dDeterminant(pt(p), pt(q), pt(a)),
+                 s4 = orient2dDeterminant(pt(p), pt(q), pt(b));
     return ((s1 > 0 && s2 < 0) || (s1 < 0 && s2 > 0)) && ((s3 > 0 && s4 < 0) || (s3 < 0 && s4 > 0));
   }
 
@@ -125,7 +127,7 @@ private:
     const Eigen::Vector2d& pb = pt(b);
     auto onSegment = [&](int w)
     {
-      return orient2d(pa, pb, pt(w)) == 0 && (pt(w) - pa).dot(pb - pa) > 0 &&
+      return orient2dDeterminant(pa, pb, pt(w)) == 0 && (pt(w) - pa).dot(pb - pa) > 0 &&
              (pt(w) - pb).dot(pa - pb) > 0;
     };
     int t = -1, right = -1, left = -1;
@@ -139,7 +141,7 @@ private:
         message = "a boundary node lies on another boundary segment";
         return false;
       }
-      if (orient2d(pa, pt(v1), pb) > 0 && orient2d(pa, pt(v2), pb) < 0)
+      if (orient2dDeterminant(pa, pt(v1), pb) > 0 && orient2dDeterminant(pa, pt(v2), pb) < 0)
       {
         t = r;
         right = v1;
@@ -164,7 +166,7 @@ private:
       const int w = tri_.triangle(n).v[static_cast<std::size_t>(j)];
       if (w == b)
         return true;
-      const double side = orient2d(pa, pb, pt(w));
+      const double side = orient2dDeterminant(pa, pb, pt(w));
       if (side == 0)
       {
         message = "a boundary node lies on another boundary segment";

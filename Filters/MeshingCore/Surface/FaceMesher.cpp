@@ -132,8 +132,12 @@ GradedSizeField boundarySizeField(const BoundaryPoints& boundary,
   parameters.growthRate = growthRate;
   GradedSizeField field(parameters);
   for (std::size_t v = 0; v < xyz.size(); ++v)
-    if (count[v] > 0)
-      field.addSizeSource(xyz[v], spacing[v] / count[v]);
+  {
+    // Spacing no finer than the size field asks for needs no source: the field rules there.
+    const double h = count[v] > 0 ? spacing[v] / count[v] : 0.0;
+    if (count[v] > 0 && h < 0.9 * metric.size(xyz[v]))
+      field.addSizeSource(xyz[v], h);
+  }
   return field;
 }
 
@@ -181,6 +185,7 @@ FaceMesh meshFace(const ParametricSurface& surface,
         boundary.id[static_cast<std::size_t>(v - kFirstBoundaryVertex)];
   }
 
+  mesh.markSharedKeys();
   FrontalMesher2D frontal(mesh, metric, options.frontal);
   const FrontalMesherReport report = frontal.run();
   if (report.reachedPointLimit)

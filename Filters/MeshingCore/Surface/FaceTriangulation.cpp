@@ -24,12 +24,24 @@ void FaceTriangulation::registerVertex(int vertex, const SurfaceMetric& metric)
     xyz.push_back(metric.point(tri.point(v)));
     key.push_back(-1 - v);
     movable.push_back(true);
+    sharedKey.push_back(false);
   }
+}
+
+void FaceTriangulation::markSharedKeys()
+{
+  std::unordered_map<int, int> uses;
+  for (int k : key)
+    ++uses[k];
+  for (std::size_t v = 0; v < key.size(); ++v)
+    sharedKey[v] = uses[key[v]] > 1;
 }
 
 bool FaceTriangulation::collapsed(int t) const
 {
   const Triangulation2D::Triangle& tr = tri.triangle(t);
+  if (!shared(tr.v[0]) && !shared(tr.v[1]) && !shared(tr.v[2]))
+    return false;
   for (int i = 0; i < 3; ++i)
   {
     const int a = tr.v[static_cast<std::size_t>(Triangulation2D::next(i))];
@@ -83,16 +95,23 @@ void FaceTriangulation::countKeyEdges()
 
 void FaceTriangulation::updateKeyEdges(int a, int b, int c, int delta)
 {
-  keyEdgeCount_[keyEdge(a, b)] += delta;
-  keyEdgeCount_[keyEdge(b, c)] += delta;
-  keyEdgeCount_[keyEdge(c, a)] += delta;
+  // Only edges touching a shared node id can repeat; the others are not tracked.
+  const int corners[4] = { a, b, c, a };
+  for (int k = 0; k < 3; ++k)
+    if (shared(corners[k]) || shared(corners[k + 1]))
+      keyEdgeCount_[keyEdge(corners[k], corners[k + 1])] += delta;
 }
 
 bool FaceTriangulation::tangled(int a, int b, int c) const
 {
-  for (std::uint64_t e : { keyEdge(a, b), keyEdge(b, c), keyEdge(c, a) })
+  if (keyEdgeCount_.empty())
+    return false;
+  const int corners[4] = { a, b, c, a };
+  for (int k = 0; k < 3; ++k)
   {
-    const auto it = keyEdgeCount_.find(e);
+    if (!shared(corners[k]) && !shared(corners[k + 1]))
+      continue;
+    const auto it = keyEdgeCount_.find(keyEdge(corners[k], corners[k + 1]));
     if (it != keyEdgeCount_.end() && it->second > 1)
       return true;
   }

@@ -18,6 +18,12 @@ struct FaceTriangulation
   /// degenerate edges), a unique negative value for interior nodes and unused vertices.
   std::vector<int> key;
   std::vector<bool> movable; ///< interior nodes the smoother may move
+  /// Vertices whose node id occurs on more than one vertex (seam and degenerate-edge nodes): the
+  /// only ones that can form collapsed or tangled triangles. Set by markSharedKeys.
+  std::vector<bool> sharedKey;
+
+  /// Fills sharedKey from key (call once the boundary vertices have their ids).
+  void markSharedKeys();
 
   /// Adds an interior vertex at uv (3D point from the metric's surface).
   int addInteriorVertex(const Eigen::Vector2d& uv, const SurfaceMetric& metric);
@@ -48,6 +54,7 @@ struct FaceTriangulation
                   const SurfaceMetric& metric) const;
 
 private:
+  bool shared(int v) const { return sharedKey[static_cast<std::size_t>(v)]; }
   std::uint64_t keyEdge(int a, int b) const;
   std::unordered_map<std::uint64_t, int> keyEdgeCount_;
 };

@@ -34,7 +34,7 @@ RingScore scoreRing(const FaceTriangulation& mesh,
   int counted = 0;
   for (const RingEdge& e : ring)
   {
-    if (orient2d(uv, mesh.tri.point(e.a), mesh.tri.point(e.b)) <= 0)
+    if (orient2dDeterminant(uv, mesh.tri.point(e.a), mesh.tri.point(e.b)) <= 0)
       return { 0.0, 0.0, false };
     if (mesh.collapsed(e.triangle))
       continue;

@@ -52,7 +52,9 @@ double exactSumSign(const std::array<double, N>& terms)
 }
 } // namespace
 
-double orient2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
+double orient2dDeterminant(const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b,
+                           const Eigen::Vector2d& c)
 {
   const double detLeft = (a.x() - c.x()) * (b.y() - c.y());
   const double detRight = (a.y() - c.y()) * (b.x() - c.x());

@@ -7,7 +7,9 @@ namespace afm
 
 /// Twice the signed area of (a, b, c): > 0 when counter-clockwise. The sign is exact: a
 /// floating-point filter decides the easy cases and an exact expansion evaluates the rest.
-double orient2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c);
+double orient2dDeterminant(const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b,
+                           const Eigen::Vector2d& c);
 
 /// > 0 when d lies inside the circle through the counter-clockwise triangle (a, b, c).
 /// Floating point only: the mesher uses it to choose between valid triangulations, never to

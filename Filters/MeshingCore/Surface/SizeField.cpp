@@ -89,6 +89,8 @@ void GradedSizeField::addCurveCurvature(const std::function<Eigen::Vector3d(doub
 double GradedSizeField::size(const Eigen::Vector3d& x) const
 {
   double best = parameters_.elementSize;
+  if (sources_.empty())
+    return std::max(best, parameters_.minElementSize);
   const Eigen::Vector3i c = cellOf(x);
   // Sources in ring r are at least (r - 1) cells away.
   for (int r = 0;; ++r)

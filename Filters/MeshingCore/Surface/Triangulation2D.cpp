@@ -48,7 +48,7 @@ int Triangulation2D::mirrorEdge(int t, int i) const
 double Triangulation2D::orientation(int t) const
 {
   const Triangle& tri = triangle(t);
-  return orient2d(point(tri.v[0]), point(tri.v[1]), point(tri.v[2]));
+  return orient2dDeterminant(point(tri.v[0]), point(tri.v[1]), point(tri.v[2]));
 }
 
 void Triangulation2D::link(int t, int i, int n, bool constrained)
@@ -85,7 +85,8 @@ bool Triangulation2D::canFlip(int t, int i) const
   const int b = tri.v[static_cast<std::size_t>(next(i))];
   const int c = tri.v[static_cast<std::size_t>(prev(i))];
   const int d = triangle(s).v[static_cast<std::size_t>(j)];
-  return orient2d(point(a), point(b), point(d)) > 0 && orient2d(point(d), point(c), point(a)) > 0;
+  return orient2dDeterminant(point(a), point(b), point(d)) > 0 &&
+         orient2dDeterminant(point(d), point(c), point(a)) > 0;
 }
 
 void Triangulation2D::flip(int t, int i)
@@ -135,7 +136,7 @@ int Triangulation2D::locate(const Eigen::Vector2d& p, int start, int maxSteps) c
       const auto ui = static_cast<std::size_t>(i);
       const int a = tri.v[static_cast<std::size_t>(next(i))];
       const int b = tri.v[static_cast<std::size_t>(prev(i))];
-      if (orient2d(point(a), point(b), p) < 0)
+      if (orient2dDeterminant(point(a), point(b), p) < 0)
       {
         if (tri.nb[ui] < 0 || tri.constrained[ui])
           return -1;
@@ -222,7 +223,7 @@ bool Triangulation2D::insert(const Eigen::Vector2d& p,
           continue;
         const int a = tri.v[static_cast<std::size_t>(next(i))];
         const int b = tri.v[static_cast<std::size_t>(prev(i))];
-        if (orient2d(point(a), point(b), p) > 0)
+        if (orient2dDeterminant(point(a), point(b), p) > 0)
           boundary.push_back({ a, b, n, tri.constrained[ui] });
         else
         {

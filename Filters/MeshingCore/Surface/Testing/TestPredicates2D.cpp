@@ -1,4 +1,4 @@
-// orient2d must give the exact sign where plain floating point fails.
+// orient2dDeterminant must give the exact sign where plain floating point fails.
 #include "Predicates2D.h"
 
 #include <gtest/gtest.h>
@@ -22,9 +22,9 @@ TEST(Predicates2D, Orient2dIsExactNearCollinearPoints)
     for (int j = 0; j < 64; ++j)
     {
       const Eigen::Vector2d a(0.5 + i * ulp, 0.5 + j * ulp);
-      // Exactly: orient2d = (ax - 24)(-12) - (ay - 24)(-12) = 12 (ay - ax), the sign of j - i.
+      // Exactly: orient2dDeterminant = (ax - 24)(-12) - (ay - 24)(-12) = 12 (ay - ax), the sign of j - i.
       const int exact = sign(static_cast<double>(j - i));
-      EXPECT_EQ(sign(orient2d(a, b, c)), exact) << i << " " << j;
+      EXPECT_EQ(sign(orient2dDeterminant(a, b, c)), exact) << i << " " << j;
       const double naive = (a.x() - c.x()) * (b.y() - c.y()) - (a.y() - c.y()) * (b.x() - c.x());
       naiveWrong += sign(naive) != exact ? 1 : 0;
     }
@@ -34,9 +34,9 @@ TEST(Predicates2D, Orient2dIsExactNearCollinearPoints)
 
 TEST(Predicates2D, Orient2dSignsAndMagnitude)
 {
-  EXPECT_DOUBLE_EQ(orient2d({ 0, 0 }, { 1, 0 }, { 0, 1 }), 1.0);
-  EXPECT_DOUBLE_EQ(orient2d({ 0, 0 }, { 0, 1 }, { 1, 0 }), -1.0);
-  EXPECT_EQ(orient2d({ 0, 0 }, { 1, 1 }, { 2, 2 }), 0.0);
+  EXPECT_DOUBLE_EQ(orient2dDeterminant({ 0, 0 }, { 1, 0 }, { 0, 1 }), 1.0);
+  EXPECT_DOUBLE_EQ(orient2dDeterminant({ 0, 0 }, { 0, 1 }, { 1, 0 }), -1.0);
+  EXPECT_EQ(orient2dDeterminant({ 0, 0 }, { 1, 1 }, { 2, 2 }), 0.0);
 }
 
 TEST(Predicates2D, Incircle)
