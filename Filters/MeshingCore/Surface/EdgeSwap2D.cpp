@@ -1,64 +1,93 @@
 #include "EdgeSwap2D.h"
 
 #include <algorithm>
+#include <deque>
 
 namespace afm
 {
 
-int swapEdgesForQuality(FaceTriangulation& mesh, int maxPasses)
+int swapEdgesForQuality(FaceTriangulation& mesh)
 {
   Triangulation2D& tri = mesh.tri;
   mesh.countKeyEdges();
-  // A tangled triangle (see FaceTriangulation::tangled) counts as quality 0, so swaps untangle.
-  auto current = [&](int a, int b, int c)
-  { return mesh.tangled(a, b, c) ? 0.0 : mesh.quality(a, b, c); };
-  int total = 0;
-  for (int pass = 0; pass < maxPasses; ++pass)
+  // Cached quality per triangle (-1: not computed). A tangled triangle (see
+  // FaceTriangulation::tangled) counts as quality 0, so swaps untangle.
+  std::vector<double> cached(static_cast<std::size_t>(tri.triangleCount()), -1.0);
+  auto quality = [&](int t)
   {
-    int swaps = 0;
-    for (int t = 0; t < tri.triangleCount(); ++t)
+    double& q = cached[static_cast<std::size_t>(t)];
+    if (q < 0)
     {
-      if (!tri.triangle(t).alive || mesh.collapsed(t))
-        continue;
-      for (int i = 0; i < 3; ++i)
-      {
-        const Triangulation2D::Triangle& tr = tri.triangle(t);
-        const auto ui = static_cast<std::size_t>(i);
-        const int s = tr.nb[ui];
-        if (s < 0 || tr.constrained[ui] || mesh.collapsed(s) || !tri.canFlip(t, i))
-          continue;
-        const int a = tr.v[ui];
-        const int b = tr.v[static_cast<std::size_t>(Triangulation2D::next(i))];
-        const int c = tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))];
-        const int d = tri.triangle(s).v[static_cast<std::size_t>(tri.mirrorEdge(t, i))];
-        if (mesh.repeatsNode(a, b, d) || mesh.repeatsNode(d, c, a))
-          continue;
-        const double before = std::min(current(a, b, c), current(d, c, b));
-        const double after = std::min(mesh.quality(a, b, d), mesh.quality(d, c, a));
-        // A strict margin: every swap raises a bounded quantity, so the sweeps terminate.
-        if (!(after > before + 1e-6))
-          continue;
-        mesh.updateKeyEdges(a, b, c, -1);
-        mesh.updateKeyEdges(d, c, b, -1);
-        mesh.updateKeyEdges(a, b, d, 1);
-        mesh.updateKeyEdges(d, c, a, 1);
-        if (mesh.tangled(a, b, d) || mesh.tangled(d, c, a))
-        {
-          mesh.updateKeyEdges(a, b, d, -1);
-          mesh.updateKeyEdges(d, c, a, -1);
-          mesh.updateKeyEdges(a, b, c, 1);
-          mesh.updateKeyEdges(d, c, b, 1);
-          continue;
-        }
-        tri.flip(t, i);
-        ++swaps;
-      }
+      const Triangulation2D::Triangle& tr = tri.triangle(t);
+      q = mesh.tangled(tr.v[0], tr.v[1], tr.v[2]) ? 0.0 : mesh.quality(t);
     }
-    total += swaps;
-    if (swaps == 0)
-      break;
+    return q;
+  };
+
+  // Work list: every triangle once, then the two triangles of each swap again.
+  std::deque<int> work;
+  std::vector<char> queued(static_cast<std::size_t>(tri.triangleCount()), 0);
+  for (int t = 0; t < tri.triangleCount(); ++t)
+    if (tri.triangle(t).alive)
+    {
+      work.push_back(t);
+      queued[static_cast<std::size_t>(t)] = 1;
+    }
+  // Each swap raises the smaller quality of its pair by a margin, so the sorted quality vector
+  // increases and the loop ends; the cap only guards against the unforeseen.
+  const long long maxSwaps = 20LL * tri.triangleCount() + 100;
+  int swaps = 0;
+  while (!work.empty() && swaps < maxSwaps)
+  {
+    const int t = work.front();
+    work.pop_front();
+    queued[static_cast<std::size_t>(t)] = 0;
+    if (!tri.triangle(t).alive || mesh.collapsed(t))
+      continue;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Triangulation2D::Triangle& tr = tri.triangle(t);
+      const auto ui = static_cast<std::size_t>(i);
+      const int s = tr.nb[ui];
+      if (s < 0 || tr.constrained[ui] || mesh.collapsed(s) || !tri.canFlip(t, i))
+        continue;
+      const int a = tr.v[ui];
+      const int b = tr.v[static_cast<std::size_t>(Triangulation2D::next(i))];
+      const int c = tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))];
+      const int d = tri.triangle(s).v[static_cast<std::size_t>(tri.mirrorEdge(t, i))];
+      if (mesh.repeatsNode(a, b, d) || mesh.repeatsNode(d, c, a))
+        continue;
+      const double before = std::min(quality(t), quality(s));
+      const double after = std::min(mesh.quality(a, b, d), mesh.quality(d, c, a));
+      if (!(after > before + 1e-6))
+        continue;
+      mesh.updateKeyEdges(a, b, c, -1);
+      mesh.updateKeyEdges(d, c, b, -1);
+      mesh.updateKeyEdges(a, b, d, 1);
+      mesh.updateKeyEdges(d, c, a, 1);
+      if (mesh.tangled(a, b, d) || mesh.tangled(d, c, a))
+      {
+        mesh.updateKeyEdges(a, b, d, -1);
+        mesh.updateKeyEdges(d, c, a, -1);
+        mesh.updateKeyEdges(a, b, c, 1);
+        mesh.updateKeyEdges(d, c, b, 1);
+        continue;
+      }
+      tri.flip(t, i);
+      ++swaps;
+      for (int changed : { t, s })
+      {
+        cached[static_cast<std::size_t>(changed)] = -1.0;
+        if (!queued[static_cast<std::size_t>(changed)])
+        {
+          work.push_back(changed);
+          queued[static_cast<std::size_t>(changed)] = 1;
+        }
+      }
+      break; // t changed: its edges are revisited from the work list
+    }
   }
-  return total;
+  return swaps;
 }
 
 } // namespace afm

@@ -6,8 +6,8 @@ namespace afm
 {
 
 /// Swaps unconstrained edges whose swap raises the smaller 3D radius ratio of the two triangles
-/// and keeps both strictly counter-clockwise in uv. Returns the number of swaps; at most
-/// maxPasses sweeps.
-int swapEdgesForQuality(FaceTriangulation& mesh, int maxPasses = 8);
+/// and keeps both strictly counter-clockwise in uv, without repeating a node id or tangling a
+/// seam. Works from a list of triangles to revisit. Returns the number of swaps.
+int swapEdgesForQuality(FaceTriangulation& mesh);
 
 } // namespace afm

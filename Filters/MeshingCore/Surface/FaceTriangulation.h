@@ -20,7 +20,7 @@ struct FaceTriangulation
   std::vector<bool> movable; ///< interior nodes the smoother may move
   /// Vertices whose node id occurs on more than one vertex (seam and degenerate-edge nodes): the
   /// only ones that can form collapsed or tangled triangles. Set by markSharedKeys.
-  std::vector<bool> sharedKey;
+  std::vector<char> sharedKey;
 
   /// Fills sharedKey from key (call once the boundary vertices have their ids).
   void markSharedKeys();
