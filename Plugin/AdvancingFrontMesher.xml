@@ -68,6 +68,69 @@
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="filters">
+    <SourceProxy name="AFMBRepSurfaceMesh" class="vtkBRepSurfaceMesh" label="B-Rep Surface Mesh">
+      <Documentation
+        short_help="Meshes every face of the exact B-Rep into size-controlled 3- or 6-node triangles."
+        long_help="Builds the finite-element surface mesh of a CAD model read by the IGES B-Rep Reader.">
+        Takes the exact shape from the input's "BRep" field data. Every B-Rep edge is discretized
+        once, with the spacing of the size field along its arc length, and shared by its faces;
+        every face is meshed in its parameter plane in the surface metric (frontal-Delaunay,
+        then edge swaps and smoothing), so triangles are well shaped in 3D. The triangles of
+        each solid form a closed, outward-oriented surface (checked, with the offending edges
+        reported); a face shared by two solids is meshed once and output for each solid, oriented
+        outwards for it. Order 2 gives 6-node triangles whose mid-side nodes lie on the edge curve
+        (boundary edges) or on the surface. Cell arrays: FaceId, SolidId (-1 for faces of no
+        solid), NormalizedRadiusRatio (2r/R) and MinAngle (degrees). A face that cannot be meshed
+        is reported by FaceId and listed in the field array FailedFaces; the others are meshed.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkMultiBlockDataSet"/>
+        </DataTypeDomain>
+        <Documentation>The output of the IGES B-Rep Reader (any dataset whose field data holds
+          the "BRep" string array).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Order" command="SetOrder" number_of_elements="1"
+        default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Linear (3-node)"/>
+          <Entry value="2" text="Quadratic (6-node)"/>
+        </EnumerationDomain>
+        <Documentation>Triangle order: 6-node triangles carry the curved geometry into the
+          10-node tetrahedra.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ElementSize" command="SetElementSize" number_of_elements="1"
+        default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Target (largest) edge length, in the model's unit. 0 chooses 1/20 of the
+          bounding-box diagonal.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinElementSize" command="SetMinElementSize"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Smallest edge length the curvature refinement may ask for. 0 uses
+          ElementSize / 100.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureElements" command="SetCurvatureElements"
+        number_of_elements="1" default_values="12">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Elements per full turn (2π radians) of curvature: a hole of radius r gets
+          edges no longer than 2πr / CurvatureElements. 0 turns curvature sizing off. This is
+          how holes and fillets smaller than ElementSize are resolved.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GrowthRate" command="SetGrowthRate" number_of_elements="1"
+        default_values="1.3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.01" max="10"/>
+        <Documentation>Largest ratio between the sizes of neighbouring elements.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Meshing"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="AFMAdvancingFrontTetrahedralize" class="vtkAdvancingFrontTetrahedralize"
       label="Advancing Front Tetrahedralize">
       <Documentation

@@ -1,0 +1,433 @@
+#include "BRepSurfaceMesher.h"
+
+#include "BRepFaceSurface.h"
+#include "CurveDiscretizer.h"
+#include "FaceMesher.h"
+#include "MidsideNode.h"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
+#include <GProp_GProps.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace afm
+{
+namespace
+{
+Eigen::Vector3d toEigen(const gp_Pnt& p)
+{
+  return { p.X(), p.Y(), p.Z() };
+}
+
+// One B-Rep edge discretized once: its nodes (global ids) at curve parameters, and for
+// quadratic meshes the mid-node of every segment, at the arc-length midpoint on the curve.
+struct EdgeMesh
+{
+  std::vector<double> parameters;
+  std::vector<int> nodes;
+  std::vector<int> mids;
+};
+
+// A face's triangles before they are assigned to solids: along Su x Sv of the forward face.
+struct FaceTriangles
+{
+  std::vector<std::array<int, 6>> triangles;
+};
+
+using NodeList = std::vector<Eigen::Vector3d>;
+
+int addNode(NodeList& points, const Eigen::Vector3d& p)
+{
+  points.push_back(p);
+  return static_cast<int>(points.size()) - 1;
+}
+
+std::array<int, 6> flipped(const std::array<int, 6>& t)
+{
+  // (a, b, c) with mids (ab, bc, ca) becomes (a, c, b) with mids (ac, cb, ba).
+  return { t[0], t[2], t[1], t[5], t[4], t[3] };
+}
+
+class SurfaceMesher
+{
+public:
+  SurfaceMesher(const TopoDS_Shape& shape, const BRepSurfaceMeshOptions& options)
+    : Shape(shape)
+    , Options(options)
+  {
+  }
+
+  BRepSurfaceMeshResult run();
+
+private:
+  void buildSizeField();
+  void meshEdges();
+  bool meshFace(int faceIndex, FaceTriangles& out, std::string& error);
+  void assembleSolids(const std::vector<FaceTriangles>& faces);
+  void checkClosed(int solidId, size_t firstTriangle);
+  bool aborted() const { return Options.abortRequested && Options.abortRequested(); }
+
+  const TopoDS_Shape& Shape;
+  const BRepSurfaceMeshOptions& Options;
+  TopTools_IndexedMapOfShape Faces, Edges, Vertices, Solids;
+  std::unique_ptr<GradedSizeField> Size;
+  std::vector<EdgeMesh> EdgeMeshes;
+  BRepSurfaceMeshResult Result;
+};
+
+void SurfaceMesher::buildSizeField()
+{
+  Bnd_Box box;
+  BRepBndLib::Add(Shape, box, Standard_False);
+  const double diagonal = box.IsVoid() ? 1.0 : std::sqrt(box.SquareExtent());
+  SizeParameters p;
+  p.elementSize = Options.elementSize > 0 ? Options.elementSize : diagonal / 20.0;
+  p.minElementSize = Options.minElementSize > 0 ? Options.minElementSize : p.elementSize / 100.0;
+  p.curvatureElements = Options.curvatureElements;
+  p.growthRate = Options.growthRate;
+  Result.elementSize = p.elementSize;
+  Size = std::make_unique<GradedSizeField>(p);
+
+  if (p.curvatureElements > 0)
+  {
+    for (int f = 1; f <= Faces.Extent(); ++f)
+    {
+      const BRepFaceSurface surface(TopoDS::Face(Faces(f)));
+      Size->addSurfaceCurvature(
+        surface, surface.uMin(), surface.uMax(), surface.vMin(), surface.vMax());
+    }
+  }
+  for (int e = 1; e <= Edges.Extent(); ++e)
+  {
+    const TopoDS_Edge& edge = TopoDS::Edge(Edges(e));
+    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+    {
+      continue;
+    }
+    BRepAdaptor_Curve curve(edge);
+    auto at = [&curve](double t) { return toEigen(curve.Value(t)); };
+    if (p.curvatureElements > 0)
+    {
+      Size->addCurveCurvature(at, curve.FirstParameter(), curve.LastParameter());
+    }
+    // A short edge asks for elements of its length around it, so its neighbours stay shaped.
+    const double length = GCPnts_AbscissaPoint::Length(curve);
+    if (length < p.elementSize)
+    {
+      Size->addSizeSource(at(curve.FirstParameter()), length);
+      Size->addSizeSource(at(curve.LastParameter()), length);
+    }
+  }
+}
+
+void SurfaceMesher::meshEdges()
+{
+  NodeList& points = Result.points;
+  for (int v = 1; v <= Vertices.Extent(); ++v)
+  {
+    addNode(points, toEigen(BRep_Tool::Pnt(TopoDS::Vertex(Vertices(v)))));
+  }
+  EdgeMeshes.resize(Edges.Extent());
+  for (int e = 1; e <= Edges.Extent(); ++e)
+  {
+    const TopoDS_Edge edge = TopoDS::Edge(Edges(e).Oriented(TopAbs_FORWARD));
+    TopoDS_Vertex first, last;
+    TopExp::Vertices(edge, first, last);
+    EdgeMesh& mesh = EdgeMeshes[e - 1];
+    const int firstNode = first.IsNull() ? -1 : Vertices.FindIndex(first) - 1;
+    const int lastNode = last.IsNull() ? -1 : Vertices.FindIndex(last) - 1;
+    double t0, t1;
+    BRep_Tool::Range(edge, t0, t1);
+    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+    {
+      // A pole or apex: one 3D point, two ends in the parameter plane.
+      mesh.parameters = { t0, t1 };
+      mesh.nodes = { firstNode, firstNode };
+      mesh.mids = { firstNode };
+      continue;
+    }
+    BRepAdaptor_Curve curve(edge);
+    CurveDiscretizationOptions discretization;
+    discretization.minSegments = first.IsSame(last) ? 3 : 1;
+    const CurveDiscretization d = discretizeCurve(
+      [&curve](double t) { return toEigen(curve.Value(t)); }, t0, t1, *Size, discretization);
+    mesh.parameters = d.parameters;
+    const size_t n = d.parameters.size();
+    mesh.nodes.resize(n);
+    for (size_t k = 0; k < n; ++k)
+    {
+      mesh.nodes[k] = k == 0 ? firstNode : k + 1 == n ? lastNode : addNode(points, d.points[k]);
+    }
+    if (Options.order == 2)
+    {
+      for (size_t k = 0; k + 1 < n; ++k)
+      {
+        const double half =
+          0.5 * GCPnts_AbscissaPoint::Length(curve, d.parameters[k], d.parameters[k + 1]);
+        GCPnts_AbscissaPoint midpoint(curve, half, d.parameters[k]);
+        const double t =
+          midpoint.IsDone() ? midpoint.Parameter() : 0.5 * (d.parameters[k] + d.parameters[k + 1]);
+        mesh.mids.push_back(addNode(points, toEigen(curve.Value(t))));
+      }
+    }
+  }
+}
+
+bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& error)
+{
+  const TopoDS_Face face = TopoDS::Face(Faces(faceIndex).Oriented(TopAbs_FORWARD));
+  const BRepFaceSurface surface(face);
+
+  // Boundary loops in uv; boundaryMid maps a boundary segment (positions in the concatenated
+  // loops, as the face mesher numbers its boundary nodes) to the mid-node of its edge segment.
+  std::vector<BoundaryLoop> loops;
+  std::map<std::pair<int, int>, int> boundaryMid;
+  int position = 0;
+  for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next())
+  {
+    BoundaryLoop loop;
+    std::vector<int> segmentMid;
+    for (BRepTools_WireExplorer it(TopoDS::Wire(wires.Current()), face); it.More(); it.Next())
+    {
+      const TopoDS_Edge& edge = it.Current();
+      const int edgeIndex = Edges.FindIndex(edge);
+      double p0, p1;
+      const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, p0, p1);
+      if (edgeIndex == 0 || pcurve.IsNull())
+      {
+        error =
+          "edge " + std::to_string(edgeIndex - 1) + " has no curve in the face's parameter plane";
+        return false;
+      }
+      const EdgeMesh& mesh = EdgeMeshes[edgeIndex - 1];
+      const bool forward = edge.Orientation() != TopAbs_REVERSED;
+      const size_t n = mesh.nodes.size();
+      for (size_t j = 0; j + 1 < n; ++j)
+      {
+        const size_t k = forward ? j : n - 1 - j;
+        const gp_Pnt2d uv = pcurve->Value(mesh.parameters[k]);
+        loop.push_back({ Eigen::Vector2d(uv.X(), uv.Y()), mesh.nodes[k] });
+        const size_t segment = forward ? j : n - 2 - j;
+        segmentMid.push_back(Options.order == 2 ? mesh.mids[segment] : -1);
+      }
+    }
+    if (loop.empty())
+    {
+      continue;
+    }
+    const int size = static_cast<int>(loop.size());
+    for (int j = 0; j < size; ++j)
+    {
+      const int a = position + j, b = position + (j + 1) % size;
+      boundaryMid[{ std::min(a, b), std::max(a, b) }] = segmentMid[j];
+    }
+    position += size;
+    loops.push_back(std::move(loop));
+  }
+  if (loops.empty())
+  {
+    error = "the face has no boundary loop";
+    return false;
+  }
+
+  const FaceMesh mesh = afm::meshFace(surface, *Size, loops);
+  if (mesh.status != FaceMeshStatus::Ok)
+  {
+    error = mesh.message;
+    return false;
+  }
+  std::vector<int> global(mesh.nodes.size());
+  for (size_t i = 0; i < mesh.nodes.size(); ++i)
+  {
+    const FaceMeshNode& node = mesh.nodes[i];
+    global[i] = node.boundaryId >= 0 ? node.boundaryId : addNode(Result.points, node.point);
+  }
+  std::map<std::pair<int, int>, int> interiorMid;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    const auto& tri = mesh.triangles[t];
+    std::array<int, 6> cell = { global[tri[0]], global[tri[1]], global[tri[2]], -1, -1, -1 };
+    if (Options.order == 2)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = tri[k], b = tri[(k + 1) % 3];
+        const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+        int mid = -1;
+        if (mesh.onBoundary[t][k])
+        {
+          auto found = boundaryMid.find(key);
+          mid = found != boundaryMid.end() ? found->second : -1;
+        }
+        if (mid < 0)
+        {
+          auto found = interiorMid.find(key);
+          if (found == interiorMid.end())
+          {
+            const MidsideNode m = surfaceMidsideNode(surface, mesh.nodes[a].uv, mesh.nodes[b].uv);
+            found = interiorMid.emplace(key, addNode(Result.points, m.point)).first;
+          }
+          mid = found->second;
+        }
+        cell[3 + k] = mid;
+      }
+    }
+    out.triangles.push_back(cell);
+  }
+  return true;
+}
+
+// Every edge of a closed, consistently oriented surface is used once in each direction.
+void SurfaceMesher::checkClosed(int solidId, size_t firstTriangle)
+{
+  std::map<std::pair<int, int>, int> directed;
+  for (size_t t = firstTriangle; t < Result.triangles.size(); ++t)
+  {
+    const auto& n = Result.triangles[t].nodes;
+    for (int k = 0; k < 3; ++k)
+    {
+      ++directed[{ n[k], n[(k + 1) % 3] }];
+    }
+  }
+  std::ostringstream bad;
+  int count = 0;
+  for (const auto& [edge, uses] : directed)
+  {
+    const auto reverse = directed.find({ edge.second, edge.first });
+    const int back = reverse == directed.end() ? 0 : reverse->second;
+    if (uses == 1 && back == 1)
+    {
+      continue;
+    }
+    if (edge.first > edge.second && back > 0)
+    {
+      continue; // reported with its reverse
+    }
+    if (++count <= 10)
+    {
+      const Eigen::Vector3d& a = Result.points[edge.first];
+      const Eigen::Vector3d& b = Result.points[edge.second];
+      bad << "\n  edge (" << edge.first << ", " << edge.second << ") from (" << a.x() << ", "
+          << a.y() << ", " << a.z() << ") to (" << b.x() << ", " << b.y() << ", " << b.z()
+          << "): used " << uses << " time(s) this way and " << back << " the other way";
+    }
+  }
+  if (count > 0)
+  {
+    std::ostringstream msg;
+    msg << "the surface mesh of solid " << solidId
+        << " is not closed and consistently oriented: " << count << " bad edge(s)" << bad.str()
+        << (count > 10 ? "\n  ..." : "");
+    Result.errors.push_back(msg.str());
+  }
+}
+
+void SurfaceMesher::assembleSolids(const std::vector<FaceTriangles>& faces)
+{
+  auto emit = [&](const TopoDS_Shape& face, int solidId, bool flip)
+  {
+    const int faceId = Faces.FindIndex(face) - 1;
+    const bool reversed = (face.Orientation() == TopAbs_REVERSED) != flip;
+    for (const auto& t : faces[faceId].triangles)
+    {
+      Result.triangles.push_back({ reversed ? flipped(t) : t, faceId, solidId });
+    }
+  };
+  for (int s = 1; s <= Solids.Extent(); ++s)
+  {
+    GProp_GProps props;
+    BRepGProp::VolumeProperties(Solids(s), props);
+    const bool inverted = props.Mass() < 0; // a solid whose faces point inwards
+    const size_t first = Result.triangles.size();
+    bool complete = true;
+    for (TopExp_Explorer ex(Solids(s), TopAbs_FACE); ex.More(); ex.Next())
+    {
+      const int faceId = Faces.FindIndex(ex.Current()) - 1;
+      complete =
+        complete && std::find(Result.failedFaces.begin(), Result.failedFaces.end(), faceId) ==
+                      Result.failedFaces.end();
+      emit(ex.Current(), s - 1, inverted);
+    }
+    if (complete)
+    {
+      checkClosed(s - 1, first);
+    }
+  }
+  for (TopExp_Explorer ex(Shape, TopAbs_FACE, TopAbs_SOLID); ex.More(); ex.Next())
+  {
+    emit(ex.Current(), -1, false);
+  }
+}
+
+BRepSurfaceMeshResult SurfaceMesher::run()
+{
+  TopExp::MapShapes(Shape, TopAbs_FACE, Faces);
+  TopExp::MapShapes(Shape, TopAbs_EDGE, Edges);
+  TopExp::MapShapes(Shape, TopAbs_VERTEX, Vertices);
+  TopExp::MapShapes(Shape, TopAbs_SOLID, Solids);
+  buildSizeField();
+  meshEdges();
+  std::vector<FaceTriangles> faces(Faces.Extent());
+  for (int f = 1; f <= Faces.Extent(); ++f)
+  {
+    if (aborted())
+    {
+      Result.aborted = true;
+      return std::move(Result);
+    }
+    std::string error;
+    bool ok = false;
+    try
+    {
+      ok = meshFace(f, faces[f - 1], error);
+    }
+    catch (const Standard_Failure& failure)
+    {
+      error = std::string("OpenCASCADE failed: ") + failure.GetMessageString();
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+    if (!ok)
+    {
+      faces[f - 1].triangles.clear();
+      Result.failedFaces.push_back(f - 1);
+      Result.errors.push_back("face " + std::to_string(f - 1) + " could not be meshed: " + error);
+    }
+    if (Options.progress)
+    {
+      Options.progress(static_cast<double>(f) / Faces.Extent());
+    }
+  }
+  assembleSolids(faces);
+  return std::move(Result);
+}
+}
+
+BRepSurfaceMeshResult meshBRepSurface(const TopoDS_Shape& shape,
+                                      const BRepSurfaceMeshOptions& options)
+{
+  return SurfaceMesher(shape, options).run();
+}
+}

@@ -1,0 +1,52 @@
+// Meshes every face of a B-Rep shape into size-controlled (quadratic) triangles, conforming
+// across shared edges: each edge is discretized once, each face in its parameter plane by the
+// meshing core. Output: one oriented, closed triangle set per solid. OCCT stays in here and in
+// BRepFaceSurface; the VTK filter only sees the plain result.
+#ifndef afm_BRepSurfaceMesher_h
+#define afm_BRepSurfaceMesher_h
+
+#include <TopoDS_Shape.hxx>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace afm
+{
+struct BRepSurfaceMeshOptions
+{
+  int order = 2;                 // 1: 3-node triangles, 2: 6-node with mid-nodes on the geometry
+  double elementSize = 0;        // 0: automatic, 1/25 of the bounding-box diagonal
+  double minElementSize = 0;     // 0: elementSize / 100
+  double curvatureElements = 12; // elements per 2*pi radians of curvature; 0 = off
+  double growthRate = 1.3;       // largest ratio of neighbouring sizes
+  std::function<void(double)> progress;
+  std::function<bool()> abortRequested;
+};
+
+struct SurfaceMeshTriangle
+{
+  std::array<int, 6> nodes; // corners, then mid-nodes on edges (0,1), (1,2), (2,0); -1 if linear
+  int faceId;
+  int solidId; // -1 for faces of no solid
+};
+
+struct BRepSurfaceMeshResult
+{
+  bool aborted = false;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<SurfaceMeshTriangle> triangles; // outward-oriented per solid; shared faces twice
+  std::vector<int> failedFaces;               // FaceIds that could not be meshed
+  std::vector<std::string> errors;            // one message per failed face or open solid
+  std::vector<std::string> warnings;
+  double elementSize = 0; // the size used (after the automatic choice)
+};
+
+BRepSurfaceMeshResult meshBRepSurface(const TopoDS_Shape& shape,
+                                      const BRepSurfaceMeshOptions& options);
+}
+
+#endif

@@ -1,0 +1,69 @@
+/**
+ * @class vtkBRepSurfaceMesh
+ * @brief Size-controlled 3- or 6-node triangle mesh of every face of the exact B-Rep carried by
+ * the IGES B-Rep Reader's output (field-data string array "BRep").
+ *
+ * Each B-Rep edge is discretized once (spacing from the size field along its arc length) and
+ * shared by its faces; each face is meshed in its parameter plane with the surface metric. The
+ * triangles of each solid form a closed, outward-oriented surface (checked; offending edges are
+ * reported); a face shared by two solids is meshed once and output once per solid, oriented
+ * outwards for each. Order 2 gives VTK_QUADRATIC_TRIANGLE cells whose mid-nodes lie on the
+ * edge curves or on the surface.
+ *
+ * Output: vtkUnstructuredGrid with cell arrays FaceId, SolidId (-1 for faces of no solid),
+ * NormalizedRadiusRatio (2r/R of the corner triangle) and MinAngle (degrees); field data: the
+ * input's field data (BRep, counts, unit), FailedFaces, ElementSizeUsed.
+ */
+#ifndef vtkBRepSurfaceMesh_h
+#define vtkBRepSurfaceMesh_h
+
+#include "afmFiltersMeshingModule.h"
+
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class AFMFILTERSMESHING_EXPORT vtkBRepSurfaceMesh : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkBRepSurfaceMesh* New();
+  vtkTypeMacro(vtkBRepSurfaceMesh, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// 1: 3-node triangles; 2 (default): 6-node triangles with mid-nodes on the geometry.
+  vtkSetClampMacro(Order, int, 1, 2);
+  vtkGetMacro(Order, int);
+
+  /// Target (largest) edge length; 0 (default) chooses 1/20 of the bounding-box diagonal.
+  vtkSetClampMacro(ElementSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ElementSize, double);
+
+  /// Smallest edge length curvature refinement may ask for; 0: ElementSize / 100.
+  vtkSetClampMacro(MinElementSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinElementSize, double);
+
+  /// Elements per 2*pi radians of curvature (per full circle); 0 turns curvature sizing off.
+  vtkSetClampMacro(CurvatureElements, double, 0.0, 1000.0);
+  vtkGetMacro(CurvatureElements, double);
+
+  /// Largest ratio of neighbouring element sizes.
+  vtkSetClampMacro(GrowthRate, double, 1.01, 10.0);
+  vtkGetMacro(GrowthRate, double);
+
+protected:
+  vtkBRepSurfaceMesh();
+  ~vtkBRepSurfaceMesh() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkBRepSurfaceMesh(const vtkBRepSurfaceMesh&) = delete;
+  void operator=(const vtkBRepSurfaceMesh&) = delete;
+
+  int Order = 2;
+  double ElementSize = 0.0;
+  double MinElementSize = 0.0;
+  double CurvatureElements = 12.0;
+  double GrowthRate = 1.3;
+};
+
+#endif
