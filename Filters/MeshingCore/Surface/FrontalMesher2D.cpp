@@ -67,20 +67,20 @@ bool FrontalMesher2D::isFrontEdge(int t, int i) const
 
 int FrontalMesher2D::bestFrontEdge(int t) const
 {
-  // Build on the front edge closest to the target length: its ideal point is most reliable.
+  // Build on the front edge closest to the target length (in the triangle's metric): its ideal
+  // point is the most reliable.
   int best = -1;
   double bestScore = std::numeric_limits<double>::infinity();
   const Triangulation2D::Triangle& tr = mesh_.tri.triangle(t);
+  const Eigen::Matrix2d& m = data_[static_cast<std::size_t>(t)].metric;
   for (int i = 0; i < 3; ++i)
   {
     if (!isFrontEdge(t, i))
       continue;
-    const Eigen::Vector3d& p =
-      mesh_.xyz[static_cast<std::size_t>(tr.v[static_cast<std::size_t>(Triangulation2D::next(i))])];
-    const Eigen::Vector3d& q =
-      mesh_.xyz[static_cast<std::size_t>(tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))])];
-    const double length = (q - p).norm() / metric_.size(0.5 * (p + q));
-    const double score = std::abs(std::log(std::max(length, 1e-3)));
+    const Eigen::Vector2d e =
+      mesh_.tri.point(tr.v[static_cast<std::size_t>(Triangulation2D::next(i))]) -
+      mesh_.tri.point(tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))]);
+    const double score = std::abs(std::log(std::max(e.dot(m * e), 1e-6)));
     if (score < bestScore)
     {
       bestScore = score;
@@ -217,6 +217,7 @@ FrontalMesherReport FrontalMesher2D::run()
 {
   FrontalMesherReport report;
   data_.assign(static_cast<std::size_t>(mesh_.tri.triangleCount()), TriangleData());
+  data_.reserve(4 * data_.size() + 1024);
   for (int t = 0; t < mesh_.tri.triangleCount(); ++t)
     if (mesh_.tri.triangle(t).alive)
     {

@@ -14,7 +14,8 @@ namespace
 struct RingEdge
 {
   int triangle;
-  int a, b; // the edge opposite the node, counter-clockwise: (node, a, b) is the triangle
+  int a, b;       // the edge opposite the node, counter-clockwise: (node, a, b) is the triangle
+  bool collapsed; // dropped from the output: only its orientation matters
 };
 
 struct RingScore
@@ -36,7 +37,7 @@ RingScore scoreRing(const FaceTriangulation& mesh,
   {
     if (orient2dDeterminant(uv, mesh.tri.point(e.a), mesh.tri.point(e.b)) <= 0)
       return { 0.0, 0.0, false };
-    if (mesh.collapsed(e.triangle))
+    if (e.collapsed)
       continue;
     const double q = mesh.repeatsNode(node, e.a, e.b)
                        ? 0.0
@@ -74,11 +75,13 @@ int smoothInteriorNodes(FaceTriangulation& mesh, const SurfaceMetric& metric, in
       const Triangulation2D::Triangle& tr = tri.triangle(t);
       if (!tr.alive)
         continue;
+      const bool collapsed = mesh.collapsed(t);
       for (int i = 0; i < 3; ++i)
         rings[static_cast<std::size_t>(tr.v[static_cast<std::size_t>(i)])].push_back(
           { t,
             tr.v[static_cast<std::size_t>(Triangulation2D::next(i))],
-            tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))] });
+            tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))],
+            collapsed });
     }
     int passMoves = 0;
     for (int node = 0; node < tri.pointCount(); ++node)
