@@ -3,5 +3,6 @@ afm_add_gtest(afm_surface_tests
     FaceTestSupport.cpp
     TestCurveAndSize.cpp
     TestFaceMesher.cpp
+    TestFaceMesherRandom.cpp
     TestPredicates2D.cpp
   LIBS afm_surface)

@@ -22,7 +22,8 @@ TEST(Predicates2D, Orient2dIsExactNearCollinearPoints)
     for (int j = 0; j < 64; ++j)
     {
       const Eigen::Vector2d a(0.5 + i * ulp, 0.5 + j * ulp);
-      // Exactly: orient2dDeterminant = (ax - 24)(-12) - (ay - 24)(-12) = 12 (ay - ax), the sign of j - i.
+      // Exactly: orient2dDeterminant = (ax - 24)(-12) - (ay - 24)(-12) = 12 (ay - ax), the sign of
+      // j - i.
       const int exact = sign(static_cast<double>(j - i));
       EXPECT_EQ(sign(orient2dDeterminant(a, b, c)), exact) << i << " " << j;
       const double naive = (a.x() - c.x()) * (b.y() - c.y()) - (a.y() - c.y()) * (b.x() - c.x());
