@@ -66,7 +66,24 @@ struct BoundaryPoints
   std::vector<std::array<int, 2>> segments;
 };
 
-BoundaryPoints collectBoundary(const std::vector<BoundaryLoop>& loops, const SurfaceMetric& metric)
+// True when the whole uv segment maps to the 3D point of its ends (a pole or apex), as opposed
+// to a closed edge discretized with a single segment.
+bool degenerateOnSurface(const SurfaceMetric& metric,
+                         const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b)
+{
+  const Eigen::Vector3d pa = metric.point(a);
+  const double tolerance = 1e-6 * metric.size(pa);
+  for (double t : { 0.25, 0.5, 0.75, 1.0 })
+    if ((metric.point(a + t * (b - a)) - pa).norm() > tolerance)
+      return false;
+  return true;
+}
+
+bool collectBoundary(const std::vector<BoundaryLoop>& loops,
+                     const SurfaceMetric& metric,
+                     BoundaryPoints& result,
+                     std::string& message)
 {
   Eigen::Vector2d lo = loops[0][0].uv, hi = lo;
   for (const BoundaryLoop& loop : loops)
@@ -76,7 +93,6 @@ BoundaryPoints collectBoundary(const std::vector<BoundaryLoop>& loops, const Sur
       hi = hi.cwiseMax(node.uv);
     }
   const double extent = (hi - lo).norm();
-  BoundaryPoints result;
   for (const BoundaryLoop& loop : loops)
   {
     const int first = static_cast<int>(result.uv.size());
@@ -88,6 +104,15 @@ BoundaryPoints collectBoundary(const std::vector<BoundaryLoop>& loops, const Sur
       result.id.push_back(a.id);
       if (a.id != b.id)
         continue;
+      if (!degenerateOnSurface(metric, a.uv, b.uv))
+      {
+        std::ostringstream out;
+        out << "consecutive boundary nodes share id " << a.id << " but the surface between uv ("
+            << a.uv.transpose() << ") and (" << b.uv.transpose()
+            << ") is not one point: a closed edge needs at least three segments";
+        message = out.str();
+        return false;
+      }
       const int pieces = degenerateSubdivisions(metric, a.uv, b.uv, extent);
       for (int k = 1; k < pieces; ++k)
       {
@@ -99,7 +124,7 @@ BoundaryPoints collectBoundary(const std::vector<BoundaryLoop>& loops, const Sur
     for (int k = 0; k < count; ++k)
       result.segments.push_back({ { first + k, first + (k + 1) % count } });
   }
-  return result;
+  return true;
 }
 
 // The size the boundary spacing implies: each node asks for the mean 3D length of its segments,
@@ -167,7 +192,9 @@ FaceMesh meshFace(const ParametricSurface& surface,
     return failure(FaceMeshStatus::InvalidInput, message);
 
   const SurfaceMetric boundaryMetric(surface, sizeField);
-  const BoundaryPoints boundary = collectBoundary(loops, boundaryMetric);
+  BoundaryPoints boundary;
+  if (!collectBoundary(loops, boundaryMetric, boundary, message))
+    return failure(FaceMeshStatus::InvalidInput, message);
   const GradedSizeField boundarySizes =
     boundarySizeField(boundary, boundaryMetric, options.boundaryGrowthRate);
   const SurfaceMetric metric(

@@ -3,6 +3,7 @@
 #include "FaceTestSupport.h"
 #include "MidsideNode.h"
 #include "TestSurfaces.h"
+#include "TriangleQuality.h"
 
 #include <gtest/gtest.h>
 #include <iostream>
@@ -213,10 +214,22 @@ TEST(FaceMesher, VeryUnevenBoundarySpacing)
   appendSegment(loop, plane, coarse, ids, V2(1, 1), V2(0, 1));
   appendSegment(loop, plane, coarse, ids, V2(0, 1), V2(0, 0));
   const std::vector<BoundaryLoop> loops{ loop };
-  const MeshStatistics stats = meshAndCheck("uneven boundary", plane, coarse, loops);
+  FaceMesh mesh;
+  const MeshStatistics stats = meshAndCheck("uneven boundary", plane, coarse, loops, &mesh);
   EXPECT_NEAR(stats.area, 1.0, 1e-9);
-  // The corners where 0.01 meets 0.1 force a few small angles.
-  expectQuality(stats, 0.97, 10.0, 0.88);
+  expectQuality(stats, 0.98, 5.0, 0.93);
+  // Angles below 15 degrees only where a 0.1 segment meets the 0.01 ones, at (0,0) and (1,0).
+  for (const auto& t : mesh.triangles)
+  {
+    const Eigen::Vector3d& a = mesh.nodes[static_cast<std::size_t>(t[0])].point;
+    const Eigen::Vector3d& b = mesh.nodes[static_cast<std::size_t>(t[1])].point;
+    const Eigen::Vector3d& c = mesh.nodes[static_cast<std::size_t>(t[2])].point;
+    if (minimumAngleDegrees(a, b, c) >= 15)
+      continue;
+    const Eigen::Vector3d centroid = (a + b + c) / 3;
+    const double corner = std::min(centroid.norm(), (centroid - Eigen::Vector3d(1, 0, 0)).norm());
+    EXPECT_LT(corner, 0.15) << "small angle away from the spacing jump at " << centroid.transpose();
+  }
 }
 
 TEST(FaceMesher, SelfCrossingLoopIsRejected)
@@ -291,6 +304,77 @@ TEST(FaceMesher, MidsideNodesOfInteriorEdgesLieOnTheSurface)
       ++checked;
     }
   EXPECT_GT(checked, 100u);
+}
+
+} // namespace
+} // namespace afm::test
+
+namespace afm::test
+{
+namespace
+{
+TEST(FaceMesher, CurvatureSizedTorus)
+{
+  // Element size 1 everywhere, refined by curvature: 16 elements per 2 pi radians, so edges of
+  // about 2 pi 0.5 / 16 = 0.196 where the minor radius 0.5 dominates.
+  Torus torus(2.0, 0.5);
+  SizeParameters parameters;
+  parameters.elementSize = 1.0;
+  parameters.curvatureElements = 16;
+  parameters.growthRate = 1.3;
+  GradedSizeField size(parameters);
+  size.addSurfaceCurvature(torus, 0, 2 * M_PI, 0, 2 * M_PI, 32);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(torus,
+                                                     size,
+                                                     ids,
+                                                     { Eigen::Vector2d(0, 0),
+                                                       Eigen::Vector2d(2 * M_PI, 0),
+                                                       Eigen::Vector2d(2 * M_PI, 2 * M_PI),
+                                                       Eigen::Vector2d(0, 2 * M_PI) }) };
+  FaceMesh mesh;
+  const MeshStatistics stats = meshAndCheck("curvature torus", torus, size, loops, &mesh);
+  expectTargets(stats);
+  EXPECT_NEAR(stats.medianSizeRatio, 1.0, 0.2) << stats.summary();
+  EXPECT_GT(stats.sizeRatioP05, 0.6) << stats.summary();
+  EXPECT_LT(stats.sizeRatioP95, 1.4) << stats.summary();
+  const double exact = 4 * M_PI * M_PI * 2.0 * 0.5;
+  EXPECT_NEAR(stats.area, exact, 0.01 * exact);
+  // The curvature limit holds at the 32 x 32 samples and grows by at most (growth - 1) times
+  // the distance to the nearest sample, at most half a sample cell's diagonal.
+  const double cellDiagonal = std::hypot(2 * M_PI * 2.5 / 32, 2 * M_PI * 0.5 / 32);
+  const double bound = 2 * M_PI * 0.5 / 16 + 0.3 * 0.5 * cellDiagonal;
+  for (const FaceMeshNode& n : mesh.nodes)
+    EXPECT_LE(size.size(n.point), bound + 1e-9);
+  EXPECT_LT(stats.triangles, 3000u);
+  EXPECT_GT(stats.triangles, 1000u); // elementSize 1 alone would give about 130
+}
+
+TEST(FaceMesher, CoarseSeamStillConforms)
+{
+  // A cylinder whose circles have only two segments each: still a conforming tube.
+  Cylinder cylinder(1.0);
+  UniformSizeField size(0.2);
+  const BoundaryLoop loop{ { Eigen::Vector2d(0, 0), 0 },        { Eigen::Vector2d(M_PI, 0), 1 },
+                           { Eigen::Vector2d(2 * M_PI, 0), 0 }, { Eigen::Vector2d(2 * M_PI, 1), 2 },
+                           { Eigen::Vector2d(M_PI, 1), 3 },     { Eigen::Vector2d(0, 1), 2 } };
+  const FaceMesh mesh = meshFace(cylinder, size, { loop });
+  expectValidMesh(mesh, cylinder, { loop });
+}
+
+TEST(FaceMesher, SingleSegmentClosedEdgeIsRejected)
+{
+  // A closed circle given as one segment (both ends one node) is not a degenerate edge: the
+  // surface between its ends is a whole circle. The caller must use minSegments = 3.
+  Cylinder cylinder(1.0);
+  UniformSizeField size(0.2);
+  const BoundaryLoop loop{ { Eigen::Vector2d(0, 0), 0 },
+                           { Eigen::Vector2d(2 * M_PI, 0), 0 },
+                           { Eigen::Vector2d(2 * M_PI, 1), 1 },
+                           { Eigen::Vector2d(0, 1), 1 } };
+  const FaceMesh mesh = meshFace(cylinder, size, { loop });
+  EXPECT_EQ(mesh.status, FaceMeshStatus::InvalidInput);
+  EXPECT_NE(mesh.message.find("three segments"), std::string::npos) << mesh.message;
 }
 
 } // namespace
