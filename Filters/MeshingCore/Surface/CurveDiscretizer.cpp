@@ -62,7 +62,8 @@ CurveDiscretization discretizeCurve(const std::function<Eigen::Vector3d(double)>
     const double ds = (samples[i].x - samples[i - 1].x).norm();
     count[i] = count[i - 1] + 0.5 * ds * (1 / samples[i].h + 1 / samples[i - 1].h);
   }
-  const double total = count.back();
+  // A non-finite count (a curve or size field returning NaN) falls back to minSegments.
+  const double total = std::isfinite(count.back()) ? count.back() : 0.0;
   const int segments = std::clamp(static_cast<int>(std::lround(total)),
                                   std::max(options.minSegments, 1),
                                   std::max(options.maxSegments, 1));

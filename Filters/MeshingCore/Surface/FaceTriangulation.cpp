@@ -8,13 +8,6 @@
 namespace afm
 {
 
-int FaceTriangulation::addInteriorVertex(const Eigen::Vector2d& uv, const SurfaceMetric& metric)
-{
-  const int vertex = tri.addPoint(uv);
-  registerVertex(vertex, metric);
-  return vertex;
-}
-
 void FaceTriangulation::registerVertex(int vertex, const SurfaceMetric& metric)
 {
   const auto count = static_cast<std::size_t>(vertex) + 1;

@@ -25,8 +25,6 @@ struct FaceTriangulation
   /// Fills sharedKey from key (call once the boundary vertices have their ids).
   void markSharedKeys();
 
-  /// Adds an interior vertex at uv (3D point from the metric's surface).
-  int addInteriorVertex(const Eigen::Vector2d& uv, const SurfaceMetric& metric);
   /// Keeps xyz/key/movable in step with vertices the triangulation created itself.
   void registerVertex(int vertex, const SurfaceMetric& metric);
 

@@ -46,6 +46,8 @@ void FrontalMesher2D::computeCircle(int t)
   const Eigen::Vector2d x = system.inverse() * rhs;
   d.center = a + x;
   d.radius = std::sqrt(x.dot(d.metric * x));
+  if (!std::isfinite(d.radius))
+    d.radius = std::numeric_limits<double>::infinity(); // e.g. a size field returning NaN
 }
 
 bool FrontalMesher2D::inCircle(int t, const Eigen::Vector2d& x) const

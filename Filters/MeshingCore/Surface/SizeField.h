@@ -68,7 +68,6 @@ public:
                          int samples = 32);
 
   double size(const Eigen::Vector3d& x) const override;
-  const SizeParameters& parameters() const { return parameters_; }
   std::size_t sourceCount() const { return sources_.size(); }
 
 private:

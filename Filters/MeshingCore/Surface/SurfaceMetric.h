@@ -30,7 +30,7 @@ public:
   Eigen::Matrix2d metric(const Eigen::Vector2d& uv) const;
   /// True when the metric at uv is (nearly) singular, e.g. on a pole.
   bool singular(const Eigen::Matrix2d& m) const;
-  /// uv clamped into the surface's parameter rectangle.
+  /// uv clamped into the surface's parameter rectangle in its non-periodic directions.
   Eigen::Vector2d clamp(const Eigen::Vector2d& uv) const;
 
 private:

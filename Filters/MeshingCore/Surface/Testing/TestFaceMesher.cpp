@@ -350,6 +350,26 @@ TEST(FaceMesher, CurvatureSizedTorus)
   EXPECT_GT(stats.triangles, 1000u); // elementSize 1 alone would give about 130
 }
 
+TEST(FaceMesher, PatchAcrossThePeriodBoundary)
+{
+  // A cylinder patch whose uv range runs past u = 2 pi (as pcurves of such faces do).
+  Cylinder cylinder(1.5);
+  UniformSizeField size(0.1);
+  NodeRegistry ids;
+  const double u0 = 5.0, u1 = 2 * M_PI + 1.0;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(cylinder,
+                                                     size,
+                                                     ids,
+                                                     { Eigen::Vector2d(u0, 0),
+                                                       Eigen::Vector2d(u1, 0),
+                                                       Eigen::Vector2d(u1, 1),
+                                                       Eigen::Vector2d(u0, 1) }) };
+  const MeshStatistics stats = meshAndCheck("cylinder across period", cylinder, size, loops);
+  const double exact = 1.5 * (u1 - u0) * 1.0;
+  EXPECT_NEAR(stats.area, exact, 0.005 * exact);
+  expectTargets(stats);
+}
+
 TEST(FaceMesher, CoarseSeamStillConforms)
 {
   // A cylinder whose circles have only two segments each: still a conforming tube.
