@@ -42,8 +42,9 @@ struct FaceMesh
 {
   FaceMeshStatus status = FaceMeshStatus::Failed;
   std::string message;
-  /// Boundary nodes as given (loops concatenated, a closing repeat of the first node dropped),
-  /// then extra uv copies placed on degenerate edges (with the edge's id), then interior nodes.
+  /// Boundary nodes loop by loop, outer loop first, in the orientation the mesher gave the loops
+  /// (a closing repeat of the first node dropped), with the extra uv copies placed along
+  /// degenerate edges (carrying the edge's id) in sequence; then the interior nodes.
   std::vector<FaceMeshNode> nodes;
   /// Triangles as indices into nodes, counter-clockwise in uv, hence oriented along Su x Sv.
   /// Triangles on degenerate edges (zero area in 3D) are omitted.
