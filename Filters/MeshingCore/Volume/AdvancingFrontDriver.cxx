@@ -12,7 +12,6 @@ namespace afm
 namespace
 {
 constexpr int maxRecoveries = 60;
-constexpr double wedgePreference = 1.1; // closing the front is worth a little quality
 constexpr int candidatesTried = 8;
 } // namespace
 
@@ -105,19 +104,12 @@ bool AdvancingFrontDriver::advanceAtEdge(const FrontEdge& edge, int level)
       candidates.push_back(std::move(move));
   std::stable_sort(candidates.begin(),
                    candidates.end(),
-                   [](const Move& x, const Move& y)
-                   {
-                     const double wx =
-                       x.op == Operator::Digging ? x.quality : wedgePreference * x.quality;
-                     const double wy =
-                       y.op == Operator::Digging ? y.quality : wedgePreference * y.quality;
-                     return wx > wy;
-                   });
+                   [](const Move& x, const Move& y) { return x.score > y.score; });
   int tried = 0;
   for (const Move& move : candidates)
   {
     if (move.quality <= tolerances.minQuality)
-      break; // sorted: nothing after this passes the quality threshold either
+      continue;
     if (executeMove(State, move, tolerances, localSize))
       return true;
     if (++tried >= candidatesTried)
@@ -140,7 +132,7 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
   int level = 0;
   int successesSinceFill = 0;
   int recoveries = 0;
-  double removalRadius = 1.5;
+  Recovery recovery(State, Sizes);
   pushAllEdges();
   while (State.front.faceCount() > 0)
   {
@@ -169,13 +161,8 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
         // Stuck at the most relaxed checks: recover.
         if (++recoveries > maxRecoveries)
           break;
-        if (!recoverByNewElements(State, Sizes))
-        {
-          const int stuck = State.front.liveFaces().front();
-          if (recoverByRemovingElements(State, Sizes, stuck, removalRadius) == 0)
-            break;
-          removalRadius *= 1.5;
-        }
+        if (!recovery.recover())
+          break;
         level = 0;
       }
       successesSinceFill = 0;
@@ -197,13 +184,13 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
   reportProgress();
   if (State.front.faceCount() == 0)
     return Status::Success;
-  const Face stuck = State.front.face(State.front.liveFaces().front());
-  const Eigen::Vector3d& p = State.points[stuck[0]];
+  const int stuck = recovery.stuckNode();
+  const Eigen::Vector3d& p = State.points[stuck];
   std::ostringstream s;
   s.precision(10);
   s << "the advancing front could not be closed: " << State.front.faceCount()
-    << " front faces remain after " << recoveries - 1 << " recovery attempts; stuck near node "
-    << stuck[0] << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+    << " front faces remain after " << recoveries << " recovery attempts; stuck near node " << stuck
+    << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
   Message = s.str();
   return Status::Failed;
 }

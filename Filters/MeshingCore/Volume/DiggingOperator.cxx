@@ -49,6 +49,11 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
         ideal = p;
       Move move = diggingMoveAround(edge, newNodePlaceholder, p);
       move.quality = moveQuality(P, move);
+      // A key node off the size field would shrink (or coarsen) the front layer by layer:
+      // rank by quality times the fit of its mean edge length to the target size.
+      const double meanLength =
+        ((p - pa).norm() + (p - pb).norm() + (p - P[edge.c]).norm() + (p - P[edge.d]).norm()) / 4.0;
+      move.score = move.quality * std::exp(-std::abs(std::log(meanLength / size)));
       if (move.quality > 0)
         moves.push_back(std::move(move));
     }
@@ -69,6 +74,8 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
   {
     Move move = diggingMoveAround(edge, n, P[n]);
     move.quality = moveQuality(P, move);
+    move.score =
+      closingPreference * move.quality; // closes the front where a new node would crowd it
     if (move.quality > 0)
       moves.push_back(std::move(move));
   }

@@ -20,6 +20,8 @@ struct Move
   bool hasNewNode = false;
   Eigen::Vector3d newNode = Eigen::Vector3d::Zero();
   double quality = 0; // smallest S over the tets
+  double score = 0;   // for ranking candidates: quality weighted by how well the move follows
+                      // the size field and whether it closes the front
 };
 
 /// Smallest S = 3r/R over the move's tetrahedra (0 if any is inverted or flat).

@@ -67,6 +67,7 @@ std::optional<Move> octahedralMove(const MeshState& state, const FrontEdge& edge
   for (const Face& f : faces)
     move.tets.push_back({ f[1], f[0], f[2], newNodePlaceholder });
   move.quality = moveQuality(state.points, move);
+  move.score = move.quality;
   return move;
 }
 

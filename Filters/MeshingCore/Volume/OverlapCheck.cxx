@@ -37,9 +37,8 @@ bool passesOverlapCheck(const MeshState& state, const Tet& tet)
       ++newCount;
     }
   }
-  if (newCount == 0)
-    return true; // the tetrahedron closes a four-face pocket of the front exactly
-
+  // Even a tetrahedron whose four faces are all on the front (local finishing) must be checked:
+  // another front component (a cavity shell) may lie inside it.
   const Eigen::Vector3d &p0 = P[tet[0]], &p1 = P[tet[1]], &p2 = P[tet[2]], &p3 = P[tet[3]];
   const Box box{ p0.cwiseMin(p1).cwiseMin(p2).cwiseMin(p3),
                  p0.cwiseMax(p1).cwiseMax(p2).cwiseMax(p3) };

@@ -10,36 +10,39 @@ namespace afm
 {
 namespace
 {
-constexpr int largestSteinerComponent = 256;
+constexpr std::size_t largestSteinerComponent = 400;
+constexpr int rebuildRings = 4;
 constexpr int faceConnectionBudget = 4000;
+
+std::vector<int> componentOf(const Front& front, int seed, std::vector<char>& seen)
+{
+  std::vector<int> component{ seed };
+  seen[seed] = 1;
+  for (std::size_t next = 0; next < component.size(); ++next)
+  {
+    const Face& f = front.face(component[next]);
+    for (int i = 0; i < 3; ++i)
+      for (int g : front.facesAt(f[i]))
+      {
+        if (seen[g])
+          continue;
+        const Face& h = front.face(g);
+        if (std::find(h.begin(), h.end(), f[(i + 1) % 3]) == h.end())
+          continue;
+        seen[g] = 1;
+        component.push_back(g);
+      }
+  }
+  return component;
+}
 
 std::vector<std::vector<int>> frontComponents(const Front& front)
 {
   std::vector<std::vector<int>> components;
   std::vector<char> seen(front.faceIdBound(), 0);
   for (int seed : front.liveFaces())
-  {
-    if (seen[seed])
-      continue;
-    std::vector<int> component{ seed };
-    seen[seed] = 1;
-    for (std::size_t next = 0; next < component.size(); ++next)
-    {
-      const Face& f = front.face(component[next]);
-      for (int i = 0; i < 3; ++i)
-        for (int g : front.facesAt(f[i]))
-        {
-          if (seen[g])
-            continue;
-          const Face& h = front.face(g);
-          if (std::find(h.begin(), h.end(), f[(i + 1) % 3]) == h.end())
-            continue;
-          seen[g] = 1;
-          component.push_back(g);
-        }
-    }
-    components.push_back(std::move(component));
-  }
+    if (!seen[seed])
+      components.push_back(componentOf(front, seed, seen));
   return components;
 }
 
@@ -67,82 +70,145 @@ bool closeWithSteinerPoint(MeshState& state, const std::vector<int>& component)
   return executeMove(state, move, checkTolerances(checkLevelCount - 1), 0.0);
 }
 
-bool connectFaceToNearbyNode(MeshState& state, int faceId, const SizeField& sizes)
+std::vector<int> smallestComponent(const Front& front)
 {
-  const Face f = state.front.face(faceId);
-  const auto& P = state.points;
-  const Eigen::Vector3d centre = (P[f[0]] + P[f[1]] + P[f[2]]) / 3.0;
-  const double radius = 3.0 * std::max(meanEdgeLength(state, f), sizes.sizeAt(centre));
-  std::vector<int> nearby;
-  state.front.queryFaces(Box{ centre, centre }.inflated(radius), nearby);
-  std::vector<Move> moves;
-  std::vector<int> tried;
-  for (int g : nearby)
-    for (int n : state.front.face(g))
-    {
-      if (n == f[0] || n == f[1] || n == f[2] ||
-          std::find(tried.begin(), tried.end(), n) != tried.end())
-        continue;
-      tried.push_back(n);
-      Move move;
-      move.op = Operator::Recovery;
-      move.tets = { Tet{ f[1], f[0], f[2], n } };
-      move.quality = moveQuality(P, move);
-      if (move.quality > 0)
-        moves.push_back(std::move(move));
-    }
-  std::sort(
-    moves.begin(), moves.end(), [](const Move& x, const Move& y) { return x.quality > y.quality; });
-  for (const Move& move : moves)
-    if (executeMove(state, move, checkTolerances(checkLevelCount - 1), 0.0))
-      return true;
-  return false;
+  std::vector<int> best;
+  for (auto& component : frontComponents(front))
+    if (best.empty() || component.size() < best.size())
+      best = std::move(component);
+  return best;
 }
 } // namespace
 
-bool recoverByNewElements(MeshState& state, const SizeField& sizes)
+Recovery::Recovery(MeshState& state, const SizeField& sizes)
+  : State(state)
+  , Sizes(sizes)
+{
+}
+
+bool Recovery::recover()
+{
+  return closeSmallComponents() || rebuildAroundSmallestComponent() ||
+         connectFacesToNearbyNodes() || removeElementsNearStuckPlace();
+}
+
+int Recovery::stuckNode() const
+{
+  const std::vector<int> component = smallestComponent(State.front);
+  return component.empty() ? -1 : State.front.face(component.front())[0];
+}
+
+bool Recovery::closeSmallComponents()
 {
   bool progress = false;
-  for (const auto& component : frontComponents(state.front))
-    if (static_cast<int>(component.size()) <= largestSteinerComponent)
-      progress = closeWithSteinerPoint(state, component) || progress;
-  if (progress)
-    return true;
+  for (const auto& component : frontComponents(State.front))
+    if (component.size() <= largestSteinerComponent)
+      progress = closeWithSteinerPoint(State, component) || progress;
+  return progress;
+}
+
+bool Recovery::rebuildAroundSmallestComponent()
+{
+  std::vector<int> component = smallestComponent(State.front);
+  if (component.empty())
+    return false;
+  const int anchor = State.front.face(component.front())[0];
+  for (int ring = 0; ring < rebuildRings; ++ring)
+  {
+    // Remove every element touching a node of the component: the cavity grows by one ring.
+    std::vector<char> isComponentNode(State.points.size(), 0);
+    for (int f : component)
+      for (int n : State.front.face(f))
+        isComponentNode[n] = 1;
+    int removed = 0;
+    for (int t = 0; t < static_cast<int>(State.tets.size()); ++t)
+    {
+      if (!State.tetAlive[t])
+        continue;
+      const Tet& tet = State.tets[t];
+      if (std::any_of(tet.begin(), tet.end(), [&](int n) { return isComponentNode[n] != 0; }))
+      {
+        State.removeTet(t);
+        ++removed;
+      }
+    }
+    if (removed == 0 || State.front.facesAt(anchor).empty())
+      return removed > 0;
+    std::vector<char> seen(State.front.faceIdBound(), 0);
+    component = componentOf(State.front, State.front.facesAt(anchor).front(), seen);
+    if (component.size() > largestSteinerComponent)
+      return true; // the mesh changed; the front re-advances into the enlarged cavity
+    if (closeWithSteinerPoint(State, component))
+      return true;
+  }
+  return true;
+}
+
+bool Recovery::connectFacesToNearbyNodes()
+{
+  const CheckTolerances anyValid = checkTolerances(checkLevelCount - 1);
   int budget = faceConnectionBudget;
-  for (int f : state.front.liveFaces())
+  for (int faceId : State.front.liveFaces())
   {
     if (--budget < 0)
       break;
-    if (state.front.alive(f) && connectFaceToNearbyNode(state, f, sizes))
-      return true;
+    if (!State.front.alive(faceId))
+      continue;
+    const Face f = State.front.face(faceId);
+    const auto& P = State.points;
+    const Eigen::Vector3d centre = (P[f[0]] + P[f[1]] + P[f[2]]) / 3.0;
+    const double radius = 3.0 * std::max(meanEdgeLength(State, f), Sizes.sizeAt(centre));
+    std::vector<int> nearby;
+    State.front.queryFaces(Box{ centre, centre }.inflated(radius), nearby);
+    std::vector<Move> moves;
+    std::vector<int> tried;
+    for (int g : nearby)
+      for (int n : State.front.face(g))
+      {
+        if (n == f[0] || n == f[1] || n == f[2] ||
+            std::find(tried.begin(), tried.end(), n) != tried.end())
+          continue;
+        tried.push_back(n);
+        Move move;
+        move.op = Operator::Recovery;
+        move.tets = { Tet{ f[1], f[0], f[2], n } };
+        move.quality = moveQuality(P, move);
+        if (move.quality > 0)
+          moves.push_back(std::move(move));
+      }
+    std::sort(moves.begin(),
+              moves.end(),
+              [](const Move& x, const Move& y) { return x.quality > y.quality; });
+    for (const Move& move : moves)
+      if (executeMove(State, move, anyValid, 0.0))
+        return true;
   }
   return false;
 }
 
-int recoverByRemovingElements(MeshState& state,
-                              const SizeField& sizes,
-                              int stuckFace,
-                              double radiusFactor)
+bool Recovery::removeElementsNearStuckPlace()
 {
-  const Face f = state.front.face(stuckFace);
-  const auto& P = state.points;
-  const Eigen::Vector3d centre = (P[f[0]] + P[f[1]] + P[f[2]]) / 3.0;
-  const double radius = radiusFactor * std::max(meanEdgeLength(state, f), sizes.sizeAt(centre));
+  const int node = stuckNode();
+  if (node < 0)
+    return false;
+  const Eigen::Vector3d centre = State.points[node];
+  const double radius = RemovalRadius * Sizes.sizeAt(centre);
+  RemovalRadius *= 1.5;
   int removed = 0;
-  for (int t = 0; t < static_cast<int>(state.tets.size()); ++t)
+  for (int t = 0; t < static_cast<int>(State.tets.size()); ++t)
   {
-    if (!state.tetAlive[t])
+    if (!State.tetAlive[t])
       continue;
-    const Tet& tet = state.tets[t];
-    const bool near =
-      std::any_of(tet.begin(), tet.end(), [&](int n) { return (P[n] - centre).norm() < radius; });
-    if (near)
+    const Tet& tet = State.tets[t];
+    if (std::any_of(tet.begin(),
+                    tet.end(),
+                    [&](int n) { return (State.points[n] - centre).norm() < radius; }))
     {
-      state.removeTet(t);
+      State.removeTet(t);
       ++removed;
     }
   }
-  return removed;
+  return removed > 0;
 }
 
 } // namespace afm

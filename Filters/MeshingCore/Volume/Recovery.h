@@ -1,7 +1,11 @@
 // What the driver does when no operator passes the checks anywhere on the front, even at the
-// most relaxed level: (1) close a small front component from one Steiner point that sees all its
-// faces, (2) join a front face to any nearby front node the exact checks allow, (3) remove the
-// elements around the stuck place so the front can re-advance there differently.
+// most relaxed level, in this order:
+//  1. close each small front component from one Steiner point that sees all of its faces;
+//  2. remove the elements around the smallest stuck component ring by ring until the enlarged
+//     cavity has such a Steiner point, and fill it from there;
+//  3. join a front face to any nearby front node the exact checks allow;
+//  4. remove the elements near the stuck place so the front re-advances there.
+// Every step keeps the mesh valid: elements are only added through the exact checks.
 #pragma once
 
 #include "MeshState.h"
@@ -10,14 +14,25 @@
 namespace afm
 {
 
-/// Tries (1) and (2); true when it added elements.
-bool recoverByNewElements(MeshState& state, const SizeField& sizes);
+class Recovery
+{
+public:
+  Recovery(MeshState& state, const SizeField& sizes);
 
-/// Step (3): removes the live tetrahedra with a node within `radiusFactor` local sizes of the
-/// stuck place (a front face). Returns how many were removed.
-int recoverByRemovingElements(MeshState& state,
-                              const SizeField& sizes,
-                              int stuckFace,
-                              double radiusFactor);
+  /// Runs the steps above until one changes the mesh; false when none could.
+  bool recover();
+  /// Where the front is stuck (a node of the smallest remaining component).
+  int stuckNode() const;
+
+  bool closeSmallComponents();
+  bool rebuildAroundSmallestComponent();
+  bool connectFacesToNearbyNodes();
+  bool removeElementsNearStuckPlace();
+
+private:
+  MeshState& State;
+  const SizeField& Sizes;
+  double RemovalRadius = 1.5; // in local sizes; grows with every removal
+};
 
 } // namespace afm

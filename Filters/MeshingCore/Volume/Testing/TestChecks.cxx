@@ -86,6 +86,25 @@ TEST(OverlapCheck, RejectsAFrontNodeInsideTheNewTetrahedron)
   EXPECT_TRUE(passesOverlapCheck(*probe, Tet{ f[1], f[0], f[2], probeId }));
 }
 
+TEST(OverlapCheck, ClosingTetrahedronMustNotSwallowACavity)
+{
+  // A four-face front (a tetrahedral pocket) around a small cavity shell: the local-finishing
+  // tetrahedron consumes all four faces and creates none, yet it would cover the cavity.
+  SurfaceTriangulation s;
+  s.points = { Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1) };
+  s.triangles = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  const SurfaceTriangulation cavity = reversed(icosphere(0, 0.02, Vector3d(0.2, 0.2, 0.2)));
+  s.points.insert(s.points.end(), cavity.points.begin(), cavity.points.end());
+  for (auto t : cavity.triangles)
+    s.triangles.push_back({ t[0] + 4, t[1] + 4, t[2] + 4 });
+  auto state = stateWithFront(s);
+  EXPECT_FALSE(passesOverlapCheck(*state, Tet{ 0, 1, 2, 3 }));
+  auto empty = stateWithFront(SurfaceTriangulation{
+    std::vector<Vector3d>(s.points.begin(), s.points.begin() + 4),
+    std::vector<std::array<int, 3>>(s.triangles.begin(), s.triangles.begin() + 4) });
+  EXPECT_TRUE(passesOverlapCheck(*empty, Tet{ 0, 1, 2, 3 }));
+}
+
 TEST(OverlapCheck, ExactForAnApexOneUlpBeyondAFrontFace)
 {
   // A flat front face at z = 1 above the base; an apex exactly on it conflicts, one ulp below

@@ -77,6 +77,18 @@ TEST(Surfaces, HollowSphere)
   EXPECT_NEAR(o.report.volume, 4.0 / 3.0 * M_PI * (1 - 0.125), 0.2);
 }
 
+TEST(Surfaces, CubeWithTinyCavity)
+{
+  // Sizes differ by 50x between the shells; the cavity must stay empty.
+  SurfaceTriangulation s = subdividedCube(4);
+  const SurfaceTriangulation cavity = reversed(icosphere(1, 0.02, Eigen::Vector3d(0.5, 0.5, 0.5)));
+  const int offset = static_cast<int>(s.points.size());
+  s.points.insert(s.points.end(), cavity.points.begin(), cavity.points.end());
+  for (auto t : cavity.triangles)
+    s.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  meshAndCheck("cube-tiny-cavity", s);
+}
+
 TEST(Surfaces, SchonhardtPrism)
 {
   const auto o = meshAndCheck("schonhardt", twistedPrism(30));
