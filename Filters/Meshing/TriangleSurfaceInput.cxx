@@ -73,6 +73,12 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
       result.error = msg.str();
       return result;
     }
+    const int solid = solidIds ? static_cast<int>(solidIds->GetComponent(c, 0)) : 0;
+    if (solid < 0)
+    {
+      ++result.skippedOpenTriangles;
+      continue;
+    }
     input->GetCellPoints(c, ids);
     std::array<vtkIdType, 3> corners = { canonical[ids->GetId(0)],
                                          canonical[ids->GetId(1)],
@@ -90,7 +96,6 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
     {
       ++linear;
     }
-    const int solid = solidIds ? static_cast<int>(solidIds->GetComponent(c, 0)) : 0;
     trianglesBySolid[solid].push_back(corners);
   }
   if (linear > 0 && quadratic > 0)

@@ -29,12 +29,14 @@ struct TriangleSurfaceInput
   std::string error;
   bool quadratic = false; // every triangle is VTK_QUADRATIC_TRIANGLE
   std::vector<SolidSurface> solids;
+  int skippedOpenTriangles = 0; // triangles with SolidId < 0: faces that bound no solid
   // Mid-node of each quadratic boundary edge: (min, max) input corner id -> input mid id.
   std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> edgeMidNodes;
 };
 
 // Reads the triangles of `input`, merging points with identical coordinates, and groups them by
-// the cell array "SolidId" when present. Other cell types than (quadratic) triangles, vertices
+// the cell array "SolidId" when present (triangles with a negative SolidId, faces of no solid,
+// are skipped and counted). Other cell types than (quadratic) triangles, vertices
 // and lines give an error.
 TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input);
 }

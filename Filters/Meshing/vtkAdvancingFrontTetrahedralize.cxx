@@ -65,6 +65,12 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
     vtkErrorMacro(<< "Invalid input surface: " << surface.error);
     return 0;
   }
+  if (surface.skippedOpenTriangles > 0)
+  {
+    vtkWarningMacro(
+      << surface.skippedOpenTriangles
+      << " triangles with a negative SolidId (faces that bound no solid) are ignored");
+  }
   const bool quadratic =
     this->Order == ORDER_QUADRATIC || (this->Order == ORDER_FROM_INPUT && surface.quadratic);
 

@@ -1,24 +1,43 @@
-"""afm-mesh: read a CAD model with the AdvancingFrontMesher plugin and report on it.
+"""afm-mesh: mesh a CAD model into tetrahedra with the AdvancingFrontMesher plugin.
 
 Run by pvpython (the build writes a `bin/afm-mesh` wrapper that does so):
 
-    afm-mesh MODEL.igs [--sewing-tolerance T] [--unit MM] [--plugin PATH]
+    afm-mesh MODEL.igs [-o MESH.vtu] [--element-size H] [--order 1|2] [...]
 
-Prints the B-Rep summary (solids, shells, faces, edges, free edges, volume, bounding box,
-length unit) and exits non-zero with the reader's message when the file cannot be read.
+Reads the model (IGES, STEP or BRep), meshes its faces (B-Rep Surface Mesh), fills every solid
+with tetrahedra (Advancing Front Tetrahedralize), writes the mesh in any format ParaView writes
+by extension (.vtu, .vtk, .e/.exo, ...) and prints the B-Rep summary and a quality report.
+With --summary-only it only reads the model and prints the B-Rep summary. On failure it exits
+non-zero with the message and writes nothing.
 """
 import argparse
 import os
 import sys
+import time
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog="afm-mesh", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(prog="afm-mesh", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("model", help="CAD file: .igs/.iges, .stp/.step or .brep")
+    p.add_argument("-o", "--output", default="",
+                   help="mesh file to write; the extension picks the format (.vtu, .vtk, .e, .exo)")
+    p.add_argument("--element-size", type=float, default=0.0,
+                   help="target element size in the model's unit; 0 = 1/20 of the bounding-box diagonal")
+    p.add_argument("--min-element-size", type=float, default=0.0,
+                   help="smallest size curvature refinement may ask for; 0 = element size / 100")
+    p.add_argument("--curvature-elements", type=float, default=12.0,
+                   help="elements per full turn of curvature (0 = off)")
+    p.add_argument("--growth-rate", type=float, default=1.3,
+                   help="largest ratio of neighbouring element sizes")
+    p.add_argument("--order", type=int, choices=(1, 2), default=2,
+                   help="1: 4-node tetrahedra, 2: 10-node tetrahedra with curved boundary mid-nodes")
     p.add_argument("--sewing-tolerance", type=float, default=1e-3,
-                   help="largest sewing gap, relative to the bounding-box diagonal (default 1e-3)")
+                   help="largest sewing gap, relative to the bounding-box diagonal")
     p.add_argument("--unit", default="",
                    help="output length unit (MM, CM, M, IN, FT, ...); default: the file's unit")
+    p.add_argument("--summary-only", action="store_true",
+                   help="only read the model and print its B-Rep summary")
     p.add_argument("--plugin", default=os.environ.get("AFM_PLUGIN", ""),
                    help="path of AdvancingFrontMesher.so (default: $AFM_PLUGIN)")
     return p.parse_args(argv)
@@ -45,13 +64,89 @@ class MessageCollector:
         algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
 
 
-def field(fd, name):
-    a = fd.GetAbstractArray(name)
+class Progress:
+    """A one-line progress display on a terminal (nothing when output is redirected)."""
+
+    def __init__(self, proxy, label):
+        from paraview.vtk.vtkCommonCore import vtkCommand
+        self.label = label
+        self.tty = sys.stderr.isatty()
+        proxy.GetClientSideObject().AddObserver(vtkCommand.ProgressEvent, self.update)
+
+    def update(self, algorithm, event):
+        if self.tty:
+            sys.stderr.write("\r%-28s %3d%%" % (self.label, int(100 * algorithm.GetProgress())))
+            sys.stderr.flush()
+
+    def done(self):
+        if self.tty:
+            sys.stderr.write("\r%-28s done\n" % self.label)
+
+
+def field(data, name):
+    a = data.GetFieldData().GetAbstractArray(name)
     if a is None or a.GetNumberOfTuples() == 0:
         return None
     if a.GetNumberOfComponents() > 1:
         return [a.GetComponent(0, k) for k in range(a.GetNumberOfComponents())]
     return a.GetValue(0)
+
+
+def run_stage(proxy, label, messages):
+    progress = Progress(proxy, label)
+    start = time.time()
+    proxy.UpdatePipeline()
+    progress.done()
+    for text in messages.warnings:
+        print("warning: " + text, file=sys.stderr)
+    del messages.warnings[:]
+    return time.time() - start
+
+
+def fail(messages, what):
+    print("afm-mesh: " + ("\n".join(messages.errors) or what), file=sys.stderr)
+    return 1
+
+
+def print_summary(model, fd_owner):
+    unit = field(fd_owner, "LengthUnit")
+    print("model        %s" % model)
+    print("unit         %s (file: %s)" % (unit, field(fd_owner, "FileLengthUnit")))
+    print("solids       %d" % field(fd_owner, "NumberOfSolids"))
+    print("shells       %d (closed: %d)" % (field(fd_owner, "NumberOfShells"),
+                                          field(fd_owner, "NumberOfClosedShells")))
+    print("faces        %d" % field(fd_owner, "NumberOfFaces"))
+    print("edges        %d (free: %d)" % (field(fd_owner, "NumberOfEdges"),
+                                        field(fd_owner, "NumberOfFreeEdges")))
+    print("volume       %.6g %s^3" % (field(fd_owner, "Volume"), unit))
+    print("bounding box [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] %s"
+          % tuple(field(fd_owner, "Bounds") + [unit]))
+    sew = field(fd_owner, "SewingToleranceUsed")
+    if sew:
+        print("sewn at      %.3g %s" % (sew, unit))
+
+
+def print_quality(mesh, histogram, surface, seconds):
+    from paraview.vtk.util.numpy_support import vtk_to_numpy
+    n = int(field(mesh, "NumberOfElements"))
+    print("surface      %d triangles (element size %.4g), %.2f s"
+          % (surface.GetNumberOfCells(), field(surface, "ElementSizeUsed"), seconds[0]))
+    order = 10 if mesh.GetNumberOfCells() and mesh.GetCellType(0) == 24 else 4
+    print("volume mesh  %d tetrahedra (%d-node), %d nodes, %.2f s"
+          % (n, order, mesh.GetNumberOfPoints(), seconds[1]))
+    print("quality S=3r/R  min %.3f  mean %.3f  S>=0.8 %.1f%%"
+          % (field(mesh, "MinNormalizedRadiusRatio"), field(mesh, "MeanNormalizedRadiusRatio"),
+             100 * field(mesh, "FractionNormalizedRadiusRatioAtLeast0.8")))
+    print("dihedral angles  min %.2f deg" % field(mesh, "SmallestDihedralAngle"))
+    sj = mesh.GetCellData().GetArray("ScaledJacobian")
+    if sj is not None and n:
+        values = vtk_to_numpy(sj)
+        print("scaled Jacobian  min %.3f  (%d elements <= 0)" % (values.min(), int((values <= 0).sum())))
+    counts = [histogram.GetColumnByName("Count").GetValue(i) for i in range(10)]
+    print("histogram of S:")
+    for i, count in enumerate(counts):
+        bar = "#" * int(round(50.0 * count / max(1, max(counts))))
+        print("  %.1f-%.1f %8d %s" % (0.1 * i, 0.1 * (i + 1), count, bar))
 
 
 def main(argv):
@@ -64,29 +159,53 @@ def main(argv):
     reader = IGESBRepReader(FileName=os.path.abspath(args.model),  # noqa: F821 (from the plugin)
                             SewingTolerance=args.sewing_tolerance, OutputUnit=args.unit)
     messages = MessageCollector(reader)
-    reader.UpdatePipeline()
+    run_stage(reader, "reading", messages)
     data = simple.servermanager.Fetch(reader)
-    fd = data.GetFieldData() if data is not None else None
-    for text in messages.warnings:
-        print("warning: " + text, file=sys.stderr)
-    if messages.errors or fd is None or fd.GetAbstractArray("BRep") is None:
-        print("afm-mesh: " + ("\n".join(messages.errors) or "reading failed"), file=sys.stderr)
+    if messages.errors or data is None or field(data, "BRep") is None:
+        return fail(messages, "reading failed")
+    print_summary(args.model, data)
+    if args.summary_only:
+        return 0
+    if field(data, "NumberOfSolids") == 0:
+        print("afm-mesh: %s has no closed solid to fill with tetrahedra (%d free edges)"
+              % (args.model, field(data, "NumberOfFreeEdges")), file=sys.stderr)
         return 1
-    b = field(fd, "Bounds")
-    unit = field(fd, "LengthUnit")
-    print("model        %s" % args.model)
-    print("unit         %s (file: %s)" % (unit, field(fd, "FileLengthUnit")))
-    print("solids       %d" % field(fd, "NumberOfSolids"))
-    print("shells       %d (closed: %d)" % (field(fd, "NumberOfShells"),
-                                          field(fd, "NumberOfClosedShells")))
-    print("faces        %d" % field(fd, "NumberOfFaces"))
-    print("edges        %d (free: %d)" % (field(fd, "NumberOfEdges"),
-                                        field(fd, "NumberOfFreeEdges")))
-    print("volume       %.6g %s^3" % (field(fd, "Volume"), unit))
-    print("bounding box [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] %s" % tuple(b + [unit]))
-    sew = field(fd, "SewingToleranceUsed")
-    if sew:
-        print("sewn at      %.3g %s" % (sew, unit))
+
+    surface = BRepSurfaceMesh(Input=reader, Order=args.order,  # noqa: F821
+                              ElementSize=args.element_size,
+                              MinElementSize=args.min_element_size,
+                              CurvatureElements=args.curvature_elements,
+                              GrowthRate=args.growth_rate)
+    surface_messages = MessageCollector(surface)
+    t_surface = run_stage(surface, "surface mesh", surface_messages)
+    if surface_messages.errors:
+        return fail(surface_messages, "surface meshing failed")
+    tets = AdvancingFrontTetrahedralize(Input=surface, GrowthRate=args.growth_rate)  # noqa: F821
+    tet_messages = MessageCollector(tets)
+    t_volume = run_stage(tets, "advancing front", tet_messages)
+    if tet_messages.errors:
+        return fail(tet_messages, "tetrahedralization failed")
+    mesh = simple.servermanager.Fetch(tets)
+    histogram = simple.servermanager.Fetch(tets, idx=1)
+    print_quality(mesh, histogram, simple.servermanager.Fetch(surface), (t_surface, t_volume))
+
+    if args.output:
+        # Write next to the target, then rename: a failed write leaves no half-written mesh.
+        out = os.path.abspath(args.output)
+        base, ext = os.path.splitext(out)
+        partial = base + ".partial" + ext
+        try:
+            simple.SaveData(partial, proxy=simple.OutputPort(tets, 0))
+        except Exception as error:  # noqa: BLE001 (report whatever the writer raised)
+            if os.path.exists(partial):
+                os.remove(partial)
+            print("afm-mesh: cannot write %s: %s" % (out, error), file=sys.stderr)
+            return 1
+        if not os.path.exists(partial):
+            print("afm-mesh: cannot write %s (no writer for '%s'?)" % (out, ext), file=sys.stderr)
+            return 1
+        os.replace(partial, out)
+        print("wrote        %s" % out)
     return 0
 
 

@@ -42,7 +42,8 @@ struct FaceKey
 }
 
 std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& solids,
-  double tolerance, std::vector<std::string>& warnings)
+                                             double tolerance,
+                                             std::vector<std::string>& warnings)
 {
   if (solids.size() < 2)
   {
@@ -85,8 +86,8 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
   if (glued.size() != solids.size())
   {
     warnings.emplace_back("some solids overlap (gluing them would give " +
-      std::to_string(glued.size()) + " solids instead of " + std::to_string(solids.size()) +
-      "); they are kept as they are");
+                          std::to_string(glued.size()) + " solids instead of " +
+                          std::to_string(solids.size()) + "); they are kept as they are");
     return solids;
   }
   return glued;
@@ -108,7 +109,7 @@ bool hasCoincidentFaces(const std::vector<TopoDS_Shape>& faces, double tolerance
     {
       const double areaTol = std::max(keys[i].area, keys[j].area) * 1e-6 + tolerance * tolerance;
       if (std::abs(keys[i].area - keys[j].area) > areaTol ||
-        keys[i].centre.Distance(keys[j].centre) > tolerance)
+          keys[i].centre.Distance(keys[j].centre) > tolerance)
       {
         continue;
       }
@@ -122,8 +123,7 @@ bool hasCoincidentFaces(const std::vector<TopoDS_Shape>& faces, double tolerance
   return false;
 }
 
-std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces,
-  double tolerance)
+std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces, double tolerance)
 {
   BOPAlgo_MakerVolume maker;
   TopTools_ListOfShape arguments;

@@ -160,6 +160,19 @@ bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
   }
   GProp_GProps props;
   BRepGProp::VolumeProperties(solid, props);
+  // SolidFromShell can orient the shell inwards (seen on OCCT's BIGES.igs): then build the solid
+  // from the shell as sewn, or reversed, whichever encloses a positive volume.
+  for (const TopoDS_Shape& candidate : { TopoDS_Shape(shell), shell.Reversed() })
+  {
+    if (props.Mass() > 0)
+    {
+      break;
+    }
+    BRep_Builder builder;
+    builder.MakeSolid(solid);
+    builder.Add(solid, candidate);
+    BRepGProp::VolumeProperties(solid, props);
+  }
   return props.Mass() > 0;
 }
 
@@ -167,8 +180,9 @@ bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
 // shell that closes (loose faces of an assembly, with coincident faces, go through Maker
 // Volume instead). Touching solids are glued so they share their common faces. Open shells and
 // lone faces are kept too.
-TopoDS_Shape buildSolids(const TopoDS_Shape& input, double relativeSewingTolerance,
-  BRepLoadResult& result)
+TopoDS_Shape buildSolids(const TopoDS_Shape& input,
+                         double relativeSewingTolerance,
+                         BRepLoadResult& result)
 {
   std::vector<TopoDS_Shape> solids, openParts;
   for (TopExp_Explorer ex(input, TopAbs_SOLID); ex.More(); ex.Next())
@@ -205,7 +219,8 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input, double relativeSewingToleran
     else
     {
       BRep_Builder builder;
-      auto addShellOrSolid = [&](const TopoDS_Shell& shell) {
+      auto addShellOrSolid = [&](const TopoDS_Shell& shell)
+      {
         TopoDS_Solid solid;
         if (solidFromClosedShell(shell, solid))
           solids.push_back(solid);
@@ -227,8 +242,8 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input, double relativeSewingToleran
     }
   }
 
-  solids = glueTouchingSolids(solids, std::max(maxTolerance * 1e-3, Precision::Confusion()),
-    result.warnings);
+  solids = glueTouchingSolids(
+    solids, std::max(maxTolerance * 1e-3, Precision::Confusion()), result.warnings);
   BRep_Builder builder;
   TopoDS_Compound compound;
   builder.MakeCompound(compound);
@@ -354,8 +369,9 @@ TopoDS_Shape scaled(const TopoDS_Shape& shape, double factor)
 std::string canonicalUnitName(const std::string& unitName)
 {
   static const char* names[][2] = { { "MILLIMETRE", "MM" }, { "MILLIMETER", "MM" },
-    { "METRE", "M" }, { "METER", "M" }, { "MICRON", "UM" }, { "INCH", "IN" }, { "FOOT", "FT" },
-    { "MILE", "MI" } };
+                                    { "METRE", "M" },       { "METER", "M" },
+                                    { "MICRON", "UM" },     { "INCH", "IN" },
+                                    { "FOOT", "FT" },       { "MILE", "MI" } };
   const std::string u = upper(trim(unitName));
   for (const auto& pair : names)
   {

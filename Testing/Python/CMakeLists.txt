@@ -24,6 +24,15 @@ afm_add_python_test(tetrahedralize.pvpython LABEL tetrahedralize
 afm_add_python_test(main.job LABEL reader
   COMMAND ${AFM_PVPYTHON} ${here}/test_main_job.py)
 
+# Every Data model through reader -> surface mesh -> tetrahedralize, checked by meshcheck.py.
+foreach(model cube cylinder sphere torus box_with_hole two_boxes cylinder_with_holes
+    connecting_rod object_with_holes forging_die)
+  afm_add_python_test(pipeline.${model} LABEL pipeline
+    COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${PROJECT_SOURCE_DIR}/Data/${model}.igs)
+endforeach()
+afm_add_python_test(pipeline.box_with_hole_trimmed.linear LABEL pipeline
+  COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${PROJECT_SOURCE_DIR}/Data/box_with_hole_trimmed.igs --order 1)
+
 find_program(AFM_MPIRUN mpirun)
 find_program(AFM_PVBATCH pvbatch)
 if(AFM_MPIRUN AND AFM_PVBATCH)
@@ -41,6 +50,14 @@ if(corpus_files)
     get_filename_component(n "${f}" NAME)
     afm_add_python_test(corpus.reader.${n} LABEL corpus TIMEOUT 300
       COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py ${n})
+  endforeach()
+  # Files whose expect column is "solid" also go through the whole pipeline.
+  file(STRINGS "${AFM_CORPUS_DIR}/README.md" solid_rows REGEX "^\\| `[^`]+` \\| solid \\|")
+  foreach(row IN LISTS solid_rows)
+    string(REGEX REPLACE "^\\| `([^`]+)`.*" "\\1" n "${row}")
+    afm_add_python_test(corpus.pipeline.${n} LABEL corpus TIMEOUT 900
+      COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${n}
+        --min-good-angle-fraction 0 --min-mean-radius-ratio 0)
   endforeach()
 else()
   afm_add_python_test(corpus.reader LABEL corpus COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py none)

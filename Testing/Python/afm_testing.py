@@ -37,6 +37,27 @@ def field(data, name):
     return a.GetValue(0)
 
 
+MESHCHECK = os.path.join(SOURCE_DIR, "..", "shared", "tools", "meshcheck.py")
+
+
+def meshcheck(mesh, surface=None, array="NormalizedRadiusRatio"):
+    """The independent checker's JSON report on `mesh`, or None when meshcheck.py is absent."""
+    import subprocess
+    if not os.path.exists(MESHCHECK):
+        print("meshcheck.py not present: independent checks skipped")
+        return None
+    cmd = ["/usr/bin/python3", MESHCHECK, mesh]
+    if surface:
+        cmd += ["--surface", surface]
+    if array:
+        cmd += ["--array", array]
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        return json.loads(p.stdout)
+    except ValueError:
+        return {"ok": False, "error": p.stdout[-2000:] + p.stderr[-2000:]}
+
+
 class Messages:
     """Errors and warnings an algorithm reports (builtin session)."""
 

@@ -4,7 +4,6 @@ independent meshcheck.py; the histogram port and summary; empty, open and non-tr
 import json
 import math
 import os
-import subprocess
 import tempfile
 
 from paraview import simple
@@ -17,19 +16,6 @@ import afm_testing as T
 T.load_plugin(globals())
 c = T.Checker()
 tmp = tempfile.mkdtemp()
-MESHCHECK = os.path.join(T.SOURCE_DIR, "..", "shared", "tools", "meshcheck.py")
-
-
-def meshcheck(mesh, surface):
-    if not os.path.exists(MESHCHECK):
-        print("meshcheck.py not present: independent checks skipped")
-        return None
-    p = subprocess.run(["/usr/bin/python3", MESHCHECK, mesh, "--surface", surface,
-                        "--array", "NormalizedRadiusRatio"], stdout=subprocess.PIPE, text=True)
-    report = json.loads(p.stdout)
-    return report
-
-
 def mesh_and_check(name, surface_proxy, expect_order):
     surf_file = os.path.join(tmp, name + "_surface.vtu" if expect_order == 2 else name + "_surface.vtp")
     simple.SaveData(surf_file, proxy=surface_proxy)
@@ -49,7 +35,7 @@ def mesh_and_check(name, surface_proxy, expect_order):
             "%s: ScaledJacobian presence" % name)
     c.check(data.GetCellType(0) == (24 if expect_order == 2 else 10), "%s: cell type %d" % (name, data.GetCellType(0)))
     c.check(T.field(data, "NumberOfElements") == n, "%s: summary count" % name)
-    report = meshcheck(mesh_file, surf_file)
+    report = T.meshcheck(mesh_file, surf_file)
     if report is not None:
         c.check(report["ok"], "%s: meshcheck failed: %s" % (name, json.dumps(report)[:2000]))
         c.check(report.get("array_max_abs_diff", 1) < 1e-9, "%s: our S differs from meshcheck's" % name)

@@ -1,0 +1,103 @@
+"""pvpython: one CAD file through IGES B-Rep Reader -> B-Rep Surface Mesh -> Advancing Front
+Tetrahedralize. The surface of every solid must be closed and outward oriented and of good
+quality; the tetrahedra must pass the independent meshcheck.py (valid, conforming to the
+surface, exact volume, our S equal to its S).
+
+    pipeline_case.py FILE [--order 1|2] [--min-good-angle-fraction F]
+FILE is a path, or a name in ../shared/corpus (skipped when the corpus is absent)."""
+import argparse
+import json
+import os
+import sys
+import tempfile
+from collections import Counter
+
+from paraview import simple
+from paraview.vtk.util.numpy_support import vtk_to_numpy
+from paraview.vtk.vtkCommonDataModel import vtkPolyData, vtkCellArray
+from paraview.vtk.vtkIOXML import vtkXMLPolyDataWriter
+
+import afm_testing as T
+
+parser = argparse.ArgumentParser()
+parser.add_argument("file")
+parser.add_argument("--order", type=int, default=2)
+parser.add_argument("--min-good-angle-fraction", type=float, default=0.97,
+                    help="fraction of surface triangles whose smallest angle is >= 30 degrees")
+parser.add_argument("--min-mean-radius-ratio", type=float, default=0.9,
+                    help="least mean 2r/R of the surface triangles")
+args = parser.parse_args()
+path = args.file
+if not os.path.isabs(path):
+    path = os.path.join(T.CORPUS_DIR, path)
+    if not os.path.exists(path):
+        print("corpus file %s absent: skipped" % path)
+        sys.exit(T.SKIP)
+name = os.path.basename(path)
+
+T.load_plugin(globals())
+c = T.Checker()
+tmp = tempfile.mkdtemp()
+reader = IGESBRepReader(FileName=path)  # noqa: F821
+surface = BRepSurfaceMesh(Input=reader, Order=args.order)  # noqa: F821
+messages = T.Messages(surface)
+surface.UpdatePipeline()
+surf = simple.servermanager.Fetch(surface)
+c.check(not messages.errors, "%s: surface errors %s" % (name, messages.errors))
+solid_ids = vtk_to_numpy(surf.GetCellData().GetArray("SolidId"))
+min_angle = vtk_to_numpy(surf.GetCellData().GetArray("MinAngle"))
+ratio = vtk_to_numpy(surf.GetCellData().GetArray("NormalizedRadiusRatio"))
+good = (min_angle >= 30).mean()
+print("%s: %d surface triangles, min angle >= 30 deg: %.2f%%, smallest %.1f deg, mean 2r/R %.3f"
+      % (name, surf.GetNumberOfCells(), 100 * good, min_angle.min(), ratio.mean()))
+c.check(good >= args.min_good_angle_fraction, "%s: only %.2f%% of triangles have angles >= 30 deg"
+        % (name, 100 * good))
+c.check(ratio.mean() >= args.min_mean_radius_ratio, "%s: mean 2r/R %.3f < %.3f"
+        % (name, ratio.mean(), args.min_mean_radius_ratio))
+
+# Each solid's triangles: every edge once in each direction (closed and consistently oriented).
+triangles = [[surf.GetCell(i).GetPointId(k) for k in range(3)] for i in range(surf.GetNumberOfCells())]
+for sid in sorted(set(solid_ids.tolist()) - {-1}):
+    directed = Counter()
+    for t, s in zip(triangles, solid_ids):
+        if s == sid:
+            for k in range(3):
+                directed[(t[k], t[(k + 1) % 3])] += 1
+    bad = [e for e, n in directed.items() if n != 1 or directed.get((e[1], e[0]), 0) != 1]
+    c.check(not bad, "%s: solid %d surface not closed/oriented at %d edges" % (name, sid, len(bad)))
+
+# The boundary the tetrahedra must have: solid triangles, minus faces shared by two solids.
+solid_tris = [tuple(t) for t, s in zip(triangles, solid_ids) if s >= 0]
+keys = Counter(frozenset(t) for t in solid_tris)
+boundary = [t for t in solid_tris if keys[frozenset(t)] == 1]
+poly = vtkPolyData()
+poly.SetPoints(surf.GetPoints())
+cells = vtkCellArray()
+for t in boundary:
+    cells.InsertNextCell(3, t)
+poly.SetPolys(cells)
+surface_file = os.path.join(tmp, "surface.vtp")
+w = vtkXMLPolyDataWriter()
+w.SetFileName(surface_file)
+w.SetInputData(poly)
+w.Write()
+
+tets = AdvancingFrontTetrahedralize(Input=surface)  # noqa: F821
+tet_messages = T.Messages(tets)
+tets.UpdatePipeline()
+c.check(not tet_messages.errors, "%s: tetrahedralization errors %s" % (name, tet_messages.errors))
+c.check(all("no solid" in w for w in tet_messages.warnings), "%s: warnings %s" % (name, tet_messages.warnings))
+mesh_file = os.path.join(tmp, "mesh.vtu")
+simple.SaveData(mesh_file, proxy=simple.OutputPort(tets, 0))
+mesh = simple.servermanager.Fetch(tets)
+c.check(mesh.GetNumberOfCells() > 0, "%s: no tetrahedra" % name)
+report = T.meshcheck(mesh_file, surface_file)
+if report is not None:
+    c.check(report["ok"], "%s: meshcheck: %s" % (name, json.dumps(report)[:3000]))
+    c.check(report.get("array_max_abs_diff", 1.0) < 1e-9, "%s: S differs from meshcheck's" % name)
+    q = report["quality"]
+    print("%s: %d tets (order %d), mean S %.3f, min S %.3f, S>=0.8 %.1f%%, min dihedral %.2f, "
+          "volume rel. diff %.2g" % (name, report["tets"], report["order"], q["S_mean"], q["S_min"],
+                                     100 * q["S_frac_ge_0.8"], q["dihedral_min_deg"],
+                                     report["volume_rel_diff"]))
+c.close()
