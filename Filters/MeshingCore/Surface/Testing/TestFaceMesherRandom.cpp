@@ -3,8 +3,10 @@
 #include "FaceMesher.h"
 #include "FaceTestSupport.h"
 #include "TestSurfaces.h"
+#include "TriangleQuality.h"
 
 #include <gtest/gtest.h>
+#include <iostream>
 #include <random>
 
 namespace afm::test
@@ -178,6 +180,57 @@ TEST(FaceMesherRandom, CurvedPatchesWithHoles)
     const MeshStatistics stats = measure(mesh, size);
     EXPECT_GE(stats.meanRadiusRatio, 0.9) << stats.summary();
     EXPECT_GE(stats.fractionAbove30, 0.97) << stats.summary();
+  }
+}
+
+TEST(FaceMesherHard, NeedleCornersCombsAndTinyEdges)
+{
+  Plane plane;
+  UniformSizeField size(0.1);
+  struct Case
+  {
+    const char* name;
+    std::vector<std::vector<V2>> polygons; // outer, then holes
+  };
+  std::vector<V2> comb{ V2(0, 0), V2(2, 0), V2(2, 1) };
+  for (int k = 9; k >= 0; --k) // slots 0.1 wide and 0.8 deep, 0.1 apart
+  {
+    comb.push_back(V2(0.2 * k + 0.15, 1));
+    comb.push_back(V2(0.2 * k + 0.15, 0.2));
+    comb.push_back(V2(0.2 * k + 0.05, 0.2));
+    comb.push_back(V2(0.2 * k + 0.05, 1));
+  }
+  comb.push_back(V2(0, 1));
+  const std::vector<Case> cases{
+    { "needle (5 degree corner)", { { V2(0, 0), V2(2, 0), V2(2 * std::cos(0.087), 2 * std::sin(0.087)) } } },
+    { "comb", { comb } },
+    { "tiny edge", { { V2(0, 0), V2(1, 0), V2(1, 1), V2(1e-6, 1), V2(0, 1) } } },
+    { "hole nearly touching", { { V2(0, 0), V2(1, 0), V2(1, 1), V2(0, 1) },
+                                { V2(0.2, 0.2), V2(0.2, 0.8), V2(0.999, 0.8), V2(0.999, 0.2) } } },
+    { "nearly collinear zigzag", { { V2(0, 0), V2(0.5, 1e-9), V2(1, 0), V2(1, 1), V2(0, 1) } } },
+  };
+  for (const Case& c : cases)
+  {
+    SCOPED_TRACE(c.name);
+    NodeRegistry ids;
+    std::vector<BoundaryLoop> loops;
+    for (const auto& polygon : c.polygons)
+      loops.push_back(polygonLoop(plane, size, ids, polygon));
+    const FaceMesh mesh = meshFace(plane, size, loops);
+    expectValidMesh(mesh, plane, loops);
+    const MeshStatistics stats = measure(mesh, size);
+    std::cout << "[quality] " << c.name << ": " << stats.summary() << std::endl;
+    // Small angles only at the boundary: every triangle below 15 degrees has a boundary node.
+    for (const auto& t : mesh.triangles)
+    {
+      const FaceMeshNode& a = mesh.nodes[static_cast<std::size_t>(t[0])];
+      const FaceMeshNode& b = mesh.nodes[static_cast<std::size_t>(t[1])];
+      const FaceMeshNode& d = mesh.nodes[static_cast<std::size_t>(t[2])];
+      if (minimumAngleDegrees(a.point, b.point, d.point) < 15)
+      {
+        EXPECT_TRUE(a.boundaryId >= 0 || b.boundaryId >= 0 || d.boundaryId >= 0);
+      }
+    }
   }
 }
 
