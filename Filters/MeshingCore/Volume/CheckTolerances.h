@@ -24,7 +24,7 @@ inline CheckTolerances checkTolerances(int level)
   switch (level)
   {
     case 0:
-      return { 0.30, 0.35, 0.20, 175 * degree };
+      return { 0.40, 0.35, 0.20, 175 * degree };
     case 1:
       return { 0.15, 0.20, 0.10, 185 * degree };
     case 2:

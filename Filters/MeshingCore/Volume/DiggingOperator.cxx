@@ -39,8 +39,8 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
   const double height = std::sqrt(size * size - halfEdge * halfEdge);
   const double half = 0.5 * edge.angle;
   Eigen::Vector3d ideal = mid;
-  for (double turn : { 0.0, -0.25, 0.25 })
-    for (double scale : { 1.0, 0.85, 1.15, 0.7 })
+  for (double turn : { 0.0, -0.15, 0.15, -0.3, 0.3 })
+    for (double scale : { 1.0, 0.9, 1.1, 0.8, 1.2 })
     {
       const double phi = half * (1.0 + turn);
       const Eigen::Vector3d direction = std::cos(phi) * u1 + std::sin(phi) * inward;
@@ -50,10 +50,11 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
       Move move = diggingMoveAround(edge, newNodePlaceholder, p);
       move.quality = moveQuality(P, move);
       // A key node off the size field would shrink (or coarsen) the front layer by layer:
-      // rank by quality times the fit of its mean edge length to the target size.
+      // rank by quality times the (square root of the) fit of its mean edge length to the
+      // target size. Weaker weights refine the mesh, stronger ones cost quality.
       const double meanLength =
         ((p - pa).norm() + (p - pb).norm() + (p - P[edge.c]).norm() + (p - P[edge.d]).norm()) / 4.0;
-      move.score = move.quality * std::exp(-std::abs(std::log(meanLength / size)));
+      move.score = move.quality * std::exp(-0.5 * std::abs(std::log(meanLength / size)));
       if (move.quality > 0)
         moves.push_back(std::move(move));
     }
@@ -74,8 +75,7 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
   {
     Move move = diggingMoveAround(edge, n, P[n]);
     move.quality = moveQuality(P, move);
-    move.score =
-      closingPreference * move.quality; // closes the front where a new node would crowd it
+    move.score = move.quality;
     if (move.quality > 0)
       moves.push_back(std::move(move));
   }

@@ -14,7 +14,7 @@ std::optional<Move> localFinishingMove(const MeshState& state, const FrontEdge& 
   move.op = Operator::LocalFinishing;
   move.tets = { tet };
   move.quality = moveQuality(state.points, move);
-  move.score = closingPreference * move.quality;
+  move.score = move.quality;
   return move;
 }
 

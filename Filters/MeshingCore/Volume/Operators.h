@@ -11,10 +11,6 @@
 namespace afm
 {
 
-/// Ranking bonus for moves that close the front (corner tetrahedra, existing key nodes) over
-/// moves that add a node.
-constexpr double closingPreference = 1.1;
-
 /// The corner tetrahedron on IE, (b,a,c,d): it consumes LF and RF (and any other of its faces
 /// already on the front). Trimming, wedging, splitting and local finishing all build it.
 Tet cornerTet(const FrontEdge& edge);

@@ -16,7 +16,7 @@ std::optional<Move> splittingMove(const MeshState& state, const FrontEdge& edge)
   move.op = Operator::Splitting;
   move.tets = { tet };
   move.quality = moveQuality(state.points, move);
-  move.score = closingPreference * move.quality;
+  move.score = move.quality;
   return move;
 }
 

@@ -14,7 +14,7 @@ std::optional<Move> trimmingMove(const MeshState& state, const FrontEdge& edge)
   move.op = Operator::Trimming;
   move.tets = { tet };
   move.quality = moveQuality(state.points, move);
-  move.score = closingPreference * move.quality;
+  move.score = move.quality;
   return move;
 }
 
