@@ -111,36 +111,41 @@ int countFreeEdges(const TopoDS_Shape& shape)
 }
 
 // Sews loose faces at tolerances growing by decades up to maxTolerance, keeping the first
-// result without free edges (or the one with the fewest).
-TopoDS_Shape sewFaces(const std::vector<TopoDS_Shape>& faces,
-                      double maxTolerance,
-                      double& toleranceUsed)
+// result without free edges (or the one with the fewest). Sewing first runs without cutting
+// edges: cutting joins an edge to part of a longer one, which is needed when CAD faces are split
+// differently on the two sides of an edge, but it also fuses separate bodies that merely touch
+// along a line (a box standing on a larger box) into one non-manifold shell.
+TopoDS_Shape sewFaces(const std::vector<TopoDS_Shape>& faces, double maxTolerance,
+  double& toleranceUsed)
 {
   TopoDS_Shape best;
   int bestFree = -1;
-  for (double tol = maxTolerance * 1e-3; tol <= maxTolerance * 1.0001; tol *= 10)
+  for (const bool cutting : { false, true })
   {
-    BRepBuilderAPI_Sewing sewing(tol);
-    for (const auto& f : faces)
+    for (double tol = maxTolerance * 1e-3; tol <= maxTolerance * 1.0001; tol *= 10)
     {
-      sewing.Add(f);
-    }
-    sewing.Perform();
-    TopoDS_Shape sewn = sewing.SewedShape();
-    if (sewn.IsNull())
-    {
-      continue;
-    }
-    const int freeEdges = countFreeEdges(sewn);
-    if (bestFree < 0 || freeEdges < bestFree)
-    {
-      best = sewn;
-      bestFree = freeEdges;
-      toleranceUsed = tol;
-    }
-    if (freeEdges == 0)
-    {
-      break;
+      BRepBuilderAPI_Sewing sewing(tol, Standard_True, Standard_True, cutting, Standard_False);
+      for (const auto& f : faces)
+      {
+        sewing.Add(f);
+      }
+      sewing.Perform();
+      TopoDS_Shape sewn = sewing.SewedShape();
+      if (sewn.IsNull())
+      {
+        continue;
+      }
+      const int freeEdges = countFreeEdges(sewn);
+      if (bestFree < 0 || freeEdges < bestFree)
+      {
+        best = sewn;
+        bestFree = freeEdges;
+        toleranceUsed = tol;
+      }
+      if (freeEdges == 0)
+      {
+        return best;
+      }
     }
   }
   return best;
