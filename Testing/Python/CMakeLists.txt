@@ -19,6 +19,8 @@ endfunction()
 set(here "${CMAKE_CURRENT_SOURCE_DIR}")
 afm_add_python_test(reader.pvpython LABEL reader
   COMMAND ${AFM_PVPYTHON} ${here}/test_reader_pipeline.py)
+afm_add_python_test(surface.pvpython LABEL surface
+  COMMAND ${AFM_PVPYTHON} ${here}/test_surface_mesh.py)
 afm_add_python_test(tetrahedralize.pvpython LABEL tetrahedralize
   COMMAND ${AFM_PVPYTHON} ${here}/test_tetrahedralize_filter.py)
 afm_add_python_test(main.job LABEL reader
