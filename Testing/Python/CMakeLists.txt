@@ -40,6 +40,7 @@ find_program(AFM_PVBATCH pvbatch)
 if(AFM_MPIRUN AND AFM_PVBATCH)
   afm_add_python_test(reader.mpi LABEL mpi
     COMMAND ${AFM_MPIRUN} --allow-run-as-root --oversubscribe -np 2 ${AFM_PVBATCH} ${here}/mpi_reader.py)
+  afm_add_python_test(pipeline.mpi LABEL mpi COMMAND /usr/bin/python3 ${here}/test_mpi_pipeline.py)
 endif()
 
 afm_add_python_test(reader.gui LABEL gui COMMAND ${AFM_PVPYTHON} ${here}/test_gui.py)
