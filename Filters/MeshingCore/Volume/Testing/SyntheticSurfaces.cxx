@@ -176,24 +176,30 @@ SurfaceTriangulation hollowSphere(int level, bool cavityOrientedOutward)
 
 SurfaceTriangulation twistedPrism(double twistDegrees,
                                   double topScale,
-                                  const Eigen::Vector3d& topShift)
+                                  const Eigen::Vector3d& topShift,
+                                  int sides)
 {
   SurfaceTriangulation s;
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < sides; ++i)
   {
-    const double angle = 2 * M_PI * i / 3;
+    const double angle = 2 * M_PI * i / sides;
     s.points.push_back(Eigen::Vector3d(std::cos(angle), std::sin(angle), 0));
   }
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < sides; ++i)
   {
-    const double angle = 2 * M_PI * i / 3 + twistDegrees * M_PI / 180;
+    const double angle = 2 * M_PI * i / sides + twistDegrees * M_PI / 180;
     s.points.push_back(
       topShift + Eigen::Vector3d(topScale * std::cos(angle), topScale * std::sin(angle), 1.2));
   }
-  s.triangles = { { 0, 2, 1 }, { 3, 4, 5 } };
-  for (int i = 0; i < 3; ++i)
+  // Bottom and top polygons as fans, the bottom facing down.
+  for (int i = 1; i + 1 < sides; ++i)
   {
-    const int a0 = i, a1 = (i + 1) % 3, b0 = 3 + i, b1 = 3 + (i + 1) % 3;
+    s.triangles.push_back({ 0, i + 1, i });
+    s.triangles.push_back({ sides, sides + i, sides + i + 1 });
+  }
+  for (int i = 0; i < sides; ++i)
+  {
+    const int a0 = i, a1 = (i + 1) % sides, b0 = sides + i, b1 = sides + (i + 1) % sides;
     // Split the side quad (a0,a1,b1,b0) along the diagonal a0-b1, the reflex one for a
     // positive twist.
     s.triangles.push_back({ a0, a1, b1 });

@@ -40,12 +40,14 @@ SurfaceTriangulation torus(double R, double r, int nu, int nv);
 /// (the wrong way for a cavity), to test that orientation is detected.
 SurfaceTriangulation hollowSphere(int level, bool cavityOrientedOutward = false);
 
-/// Triangular prism whose top is twisted by `twistDegrees` with the side quads split along the
-/// reflex diagonals: 30 degrees gives the Schonhardt polyhedron, which cannot be split into
-/// tetrahedra without a new node. `topScale` and `topShift` distort it further.
+/// Prism over a regular polygon (triangle by default) whose top is twisted by `twistDegrees` with
+/// the side quads split along the reflex diagonals: 30 degrees gives the Schonhardt polyhedron,
+/// which cannot be split into tetrahedra without a new node. `topScale` and `topShift` distort it
+/// further.
 SurfaceTriangulation twistedPrism(double twistDegrees,
                                   double topScale = 1.0,
-                                  const Eigen::Vector3d& topShift = Eigen::Vector3d::Zero());
+                                  const Eigen::Vector3d& topShift = Eigen::Vector3d::Zero(),
+                                  int sides = 3);
 
 /// Subdivided cube with a few nodes moved to make needle and cap triangles.
 SurfaceTriangulation cubeWithPoorTriangles();

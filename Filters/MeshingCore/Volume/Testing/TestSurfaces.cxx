@@ -103,6 +103,16 @@ TEST(Surfaces, TwistedOctahedron)
   EXPECT_EQ(count(o, Operator::Octahedral), 8);
 }
 
+TEST(Surfaces, TwistedSquarePrismNeedsASteinerPoint)
+{
+  // The four-sided analogue of Schonhardt's polyhedron: no corner tetrahedron fits and it is no
+  // octahedron, so the front closes only through the Steiner-point recovery.
+  const auto o =
+    meshAndCheck("twisted-square-prism", twistedPrism(10, 1.0, Eigen::Vector3d::Zero(), 4));
+  EXPECT_EQ(count(o, Operator::Recovery), 12); // one tetrahedron per face around one node
+  EXPECT_EQ(o.result.points.size(), 9u);
+}
+
 TEST(Surfaces, ThinPlate)
 {
   meshAndCheck("thin-plate", thinPlate());
