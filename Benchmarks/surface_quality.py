@@ -1,0 +1,129 @@
+"""Surface-mesh quality of our B-Rep Surface Mesh beside gmsh 2D, on every Data model.
+
+Run with pvpython (it loads the plugin):
+
+    pvpython Benchmarks/surface_quality.py [--models cube,sphere] [--divisions 20,40]
+
+For each model and each nominal size h = bounding-box diagonal / D (D = 20 is our default
+ElementSize; 40 is a finer explicit size) it meshes the B-Rep IGES file with our filter and with
+gmsh -2 (Mesh.Algorithm 1 MeshAdapt and 6 Frontal-Delaunay) at the same settings: largest size h,
+smallest h/100, 12 elements per 2*pi of curvature (ours: ElementSize, MinElementSize,
+CurvatureElements; gmsh: -clmax, -clmin, Mesh.MeshSizeFromCurvature). The quality of every tool's
+triangles is computed here by the same code (benchlib.triangle_quality, corner nodes only):
+fraction with minimum angle >= 30 deg, minimum angle, number below 15 deg, mean 2r/R.
+Seconds: ours is the surface filter's update (edges and faces, reader excluded); gmsh's is its
+own reported wall time of the 1D plus 2D steps (file loading excluded).
+Writes Benchmarks/results/surface_quality.md.
+"""
+import argparse
+import os
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchlib as bl  # noqa: E402
+
+GMSH_ALGORITHMS = ((1, "gmsh MeshAdapt"), (6, "gmsh Frontal-Delaunay"))
+CURVATURE_ELEMENTS = 12
+MIN_SIZE_RATIO = 0.01
+
+
+def our_surface(simple, model, divisions):
+    """Meshes the model with IGESBRepReader -> BRepSurfaceMesh; returns (stats, h) or (failure, h)."""
+    from paraview.vtk.util.numpy_support import vtk_to_numpy
+    reader = simple.IGESBRepReader(FileName=os.path.join(bl.DATA, model + ".igs"))
+    reader.UpdatePipeline()
+    bounds = simple.servermanager.Fetch(reader).GetFieldData().GetArray("Bounds")
+    b = [bounds.GetComponent(0, k) for k in range(6)]
+    h = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5 / divisions
+    surface = simple.BRepSurfaceMesh(Input=reader, ElementSize=h, MinElementSize=MIN_SIZE_RATIO * h,
+                                     CurvatureElements=CURVATURE_ELEMENTS)
+    start = time.time()
+    surface.UpdatePipeline()
+    seconds = time.time() - start
+    mesh = simple.servermanager.Fetch(surface)
+    simple.Delete(surface)
+    simple.Delete(reader)
+    if mesh is None or mesh.GetNumberOfCells() == 0:
+        return "failed: no triangles", h
+    failed = mesh.GetFieldData().GetAbstractArray("FailedFaces")
+    points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    offsets = vtk_to_numpy(mesh.GetCells().GetOffsetsArray())
+    conn = vtk_to_numpy(mesh.GetCells().GetConnectivityArray())
+    triangles = conn[offsets[:-1, None] + [0, 1, 2]]
+    stats = bl.triangle_stats(points, triangles)
+    stats["seconds"] = seconds
+    if failed is not None and failed.GetNumberOfTuples():
+        stats["note"] = "%d faces failed" % failed.GetNumberOfTuples()
+    return stats, h
+
+
+def gmsh_surface(model, h, algorithm, workdir):
+    """Meshes the model's IGES file with gmsh -2 at size h; returns its stats or a failure text."""
+    out = os.path.join(workdir, "%s_%d.msh" % (model, algorithm))
+    cmd = ["gmsh", os.path.join(bl.DATA, model + ".igs"), "-2", "-format", "msh2",
+           "-clmax", repr(h), "-clmin", repr(MIN_SIZE_RATIO * h),
+           "-setnumber", "Mesh.Algorithm", str(algorithm),
+           "-setnumber", "Mesh.MeshSizeFromCurvature", str(CURVATURE_ELEMENTS),
+           "-o", out]
+    result = bl.run(cmd, timeout=600)
+    if not result.ok or not os.path.exists(out):
+        return result.failure()
+    points, elements = bl.read_msh2(out)
+    os.remove(out)
+    if 2 not in elements:
+        return "failed: no triangles"
+    stats = bl.triangle_stats(points, elements[2])
+    walls = [bl.gmsh_wall(result.output, d) for d in (1, 2)]
+    stats["seconds"] = sum(w for w in walls if w is not None)
+    return stats
+
+
+def row(model, h, tool, stats):
+    """One table row: the measured columns, or the failure text across them."""
+    if isinstance(stats, str):
+        return [model, bl.fmt(h), tool, stats, None, None, None, None, None]
+    name = tool + (" (%s)" % stats["note"] if "note" in stats else "")
+    return [model, bl.fmt(h), name, stats["triangles"], "%.2f%%" % (100 * stats["frac_ge30"]),
+            "%.1f" % stats["min_angle"], stats["below15"], "%.3f" % stats["mean_ratio"],
+            "%.2f" % stats["seconds"]]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--models", default=",".join(bl.DATA_MODELS))
+    parser.add_argument("--divisions", default="20,40",
+                        help="sizes as bounding-box diagonal / D; 20 is our default ElementSize")
+    args = parser.parse_args()
+    from paraview import simple
+    simple.LoadPlugin(bl.PLUGIN, ns=simple.__dict__)
+    headers = ["model", "h", "mesher", "triangles", "min angle >= 30°", "min angle °",
+               "# < 15°", "mean 2r/R", "seconds"]
+    tables = []
+    with tempfile.TemporaryDirectory() as workdir:
+        for divisions in [int(d) for d in args.divisions.split(",")]:
+            rows = []
+            for model in args.models.split(","):
+                ours, h = our_surface(simple, model, divisions)
+                rows.append(row(model, h, "ours (BRepSurfaceMesh)", ours))
+                for algorithm, name in GMSH_ALGORITHMS:
+                    rows.append(row(model, h, name, gmsh_surface(model, h, algorithm, workdir)))
+                print("\n".join(" ".join(str(c) for c in r) for r in rows[-3:]), flush=True)
+            caption = "h = bounding-box diagonal / %d%s" % (
+                divisions, " (our default ElementSize)" if divisions == 20 else "")
+            tables.append((caption, bl.markdown_table(headers, rows)))
+    bl.write_results(
+        "surface_quality", "Surface mesh quality: ours vs gmsh 2D",
+        ["Same IGES file (`Data/NAME.igs`, B-Rep form) and the same nominal size for every "
+         "mesher: largest size h, smallest h/100, %d elements per 2π of curvature. Quality "
+         "from the triangles' corner nodes, computed by `benchlib.triangle_quality` for every "
+         "tool. Our target (issue 3): ≥ 99%% of triangles with minimum angle ≥ 30°, none "
+         "below 15° except forced by a sharp boundary corner, mean 2r/R ≥ 0.9. Seconds: our "
+         "filter's update (edges and faces); gmsh's own wall time for 1D + 2D. Timings are "
+         "wall-clock on a shared machine (see the load average)." % CURVATURE_ELEMENTS],
+        tables)
+
+
+if __name__ == "__main__":
+    main()
