@@ -5,6 +5,7 @@ add_library(afm_surface
   CurveDiscretizer.cpp
   EdgeSwap2D.cpp
   FaceMesher.cpp
+  FaceMidsideNodes.cpp
   FaceTriangulation.cpp
   FrontalMesher2D.cpp
   MeshSmoother2D.cpp

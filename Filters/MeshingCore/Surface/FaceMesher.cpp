@@ -64,6 +64,7 @@ struct BoundaryPoints
   std::vector<Eigen::Vector2d> uv;
   std::vector<int> id;
   std::vector<std::array<int, 2>> segments;
+  std::vector<Eigen::Vector2d> degenerateDirection; // zero off degenerate edges
 };
 
 // True when the whole uv segment maps to the 3D point of its ends (a pole or apex), as opposed
@@ -123,6 +124,14 @@ bool collectBoundary(const std::vector<BoundaryLoop>& loops,
     const int count = static_cast<int>(result.uv.size()) - first;
     for (int k = 0; k < count; ++k)
       result.segments.push_back({ { first + k, first + (k + 1) % count } });
+  }
+  result.degenerateDirection.assign(result.uv.size(), Eigen::Vector2d::Zero());
+  for (const auto& s : result.segments)
+  {
+    const auto a = static_cast<std::size_t>(s[0]), b = static_cast<std::size_t>(s[1]);
+    if (result.id[a] == result.id[b])
+      result.degenerateDirection[a] = result.degenerateDirection[b] =
+        (result.uv[b] - result.uv[a]).normalized();
   }
   return true;
 }
@@ -233,7 +242,10 @@ FaceMesh meshFace(const ParametricSurface& surface,
   for (std::size_t k = 0; k < boundary.uv.size(); ++k)
   {
     nodeOf[k + kFirstBoundaryVertex] = static_cast<int>(k);
-    result.nodes.push_back({ boundary.uv[k], mesh.xyz[k + kFirstBoundaryVertex], boundary.id[k] });
+    result.nodes.push_back({ boundary.uv[k],
+                             mesh.xyz[k + kFirstBoundaryVertex],
+                             boundary.id[k],
+                             boundary.degenerateDirection[k] });
   }
   for (int t = 0; t < mesh.tri.triangleCount(); ++t)
   {
@@ -265,7 +277,10 @@ FaceMesh meshFace(const ParametricSurface& surface,
       if (node < 0)
       {
         node = static_cast<int>(result.nodes.size());
-        result.nodes.push_back({ mesh.tri.point(v), mesh.xyz[static_cast<std::size_t>(v)], -1 });
+        result.nodes.push_back({ mesh.tri.point(v),
+                                 mesh.xyz[static_cast<std::size_t>(v)],
+                                 -1,
+                                 Eigen::Vector2d::Zero() });
       }
       triangle[static_cast<std::size_t>(k)] = node;
       // Edge (v_k, v_k+1) is the edge opposite v_k+2.

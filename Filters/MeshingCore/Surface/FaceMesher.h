@@ -36,6 +36,10 @@ struct FaceMeshNode
   Eigen::Vector2d uv;
   Eigen::Vector3d point;
   int boundaryId; ///< the caller's id for boundary nodes, -1 for new interior nodes
+  /// Unit uv direction of the degenerate edge (pole, apex) the node lies on; zero elsewhere.
+  /// Every point of that uv line is the node, so an edge towards it is best followed in uv to
+  /// the foot of the perpendicular (see computeMidsideNodes).
+  Eigen::Vector2d degenerateDirection;
 };
 
 struct FaceMesh

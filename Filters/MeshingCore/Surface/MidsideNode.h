@@ -20,4 +20,12 @@ MidsideNode surfaceMidsideNode(const ParametricSurface& surface,
                                const Eigen::Vector2d& a,
                                const Eigen::Vector2d& b);
 
+/// The surface point closest to the chord midpoint of S(a) S(b): Gauss-Newton projection started
+/// at surfaceMidsideNode(a, b). Where the uv segment is a poor image of the 3D edge (long steps in
+/// u near a pole), this keeps the quadratic edge close to its chord; elsewhere the two agree to
+/// second order. Falls back to the uv-segment node if the projection does not get closer.
+MidsideNode projectedMidsideNode(const ParametricSurface& surface,
+                                 const Eigen::Vector2d& a,
+                                 const Eigen::Vector2d& b);
+
 } // namespace afm

@@ -167,6 +167,11 @@ TEST(MidsideNode, EquidistantPointOnTheSurface)
   EXPECT_LT((patch.point(m.uv.x(), m.uv.y()) - m.point).norm(), 1e-15);
   const Eigen::Vector2d uvMid = 0.5 * (a + b);
   EXPECT_GT((m.uv - uvMid).norm(), 0.05); // the metric matters here
+  // The projected node is on the surface, nearer the chord midpoint, and nearly equidistant.
+  const MidsideNode p = projectedMidsideNode(patch, a, b);
+  EXPECT_LT((patch.point(p.uv.x(), p.uv.y()) - p.point).norm(), 1e-15);
+  EXPECT_LE((p.point - 0.5 * (pa + pb)).norm(), (m.point - 0.5 * (pa + pb)).norm());
+  EXPECT_NEAR((p.point - pa).norm(), (p.point - pb).norm(), 0.01 * (pa - pb).norm());
   // On a cylinder: on the circle, halfway in angle.
   test::Cylinder cylinder(3.0);
   const MidsideNode c = surfaceMidsideNode(cylinder, { 0.2, 0.0 }, { 1.0, 1.0 });

@@ -1,5 +1,6 @@
 // Face meshes of the synthetic surfaces: validity, conformity, area, quality and size.
 #include "FaceMesher.h"
+#include "FaceMidsideNodes.h"
 #include "FaceTestSupport.h"
 #include "MidsideNode.h"
 #include "TestSurfaces.h"
@@ -279,31 +280,64 @@ TEST(FaceMesher, ReversedOuterLoopIsFixed)
   EXPECT_NEAR(stats.area, 1.0, 1e-9);
 }
 
-TEST(FaceMesher, MidsideNodesOfInteriorEdgesLieOnTheSurface)
+TEST(FaceMesher, MidsideNodesAreSharedAndOnTheSurface)
 {
+  // A whole sphere: seams and poles make uv copies of nodes, which must share mid-side nodes.
   Sphere sphere(2.0);
   UniformSizeField size(0.3);
   NodeRegistry ids;
-  const std::vector<BoundaryLoop> loops{ polygonLoop(
-    sphere, size, ids, { V2(0.2, -0.6), V2(2.0, -0.6), V2(2.0, 0.8), V2(0.2, 0.8) }) };
-  const FaceMesh mesh = meshFace(sphere, size, loops);
+  BoundaryLoop loop;
+  appendSegment(loop, sphere, size, ids, V2(0, -M_PI / 2), V2(2 * M_PI, -M_PI / 2));
+  appendSegment(loop, sphere, size, ids, V2(2 * M_PI, -M_PI / 2), V2(2 * M_PI, M_PI / 2));
+  appendSegment(loop, sphere, size, ids, V2(2 * M_PI, M_PI / 2), V2(0, M_PI / 2));
+  appendSegment(loop, sphere, size, ids, V2(0, M_PI / 2), V2(0, -M_PI / 2));
+  const FaceMesh mesh = meshFace(sphere, size, { loop });
   ASSERT_EQ(mesh.status, FaceMeshStatus::Ok) << mesh.message;
-  std::size_t checked = 0;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-    {
-      if (mesh.onBoundary[t][static_cast<std::size_t>(k)])
-        continue;
-      const FaceMeshNode& a =
-        mesh.nodes[static_cast<std::size_t>(mesh.triangles[t][static_cast<std::size_t>(k)])];
-      const FaceMeshNode& b = mesh.nodes[static_cast<std::size_t>(
-        mesh.triangles[t][static_cast<std::size_t>((k + 1) % 3)])];
-      const MidsideNode m = surfaceMidsideNode(sphere, a.uv, b.uv);
-      EXPECT_NEAR(m.point.norm(), 2.0, 1e-12);
-      EXPECT_NEAR((m.point - a.point).norm(), (m.point - b.point).norm(), 1e-9);
-      ++checked;
-    }
-  EXPECT_GT(checked, 100u);
+  for (MidsideRule rule : { MidsideRule::UvSegment, MidsideRule::ClosestToChord })
+  {
+    const FaceMidsideNodes mid = computeMidsideNodes(sphere, mesh, rule);
+    ASSERT_EQ(mid.triangleNodes.size(), mesh.triangles.size());
+    double worstOffset = 0; // distance to the chord midpoint relative to the edge length
+    // A closed triangulated surface has 3F/2 edges.
+    EXPECT_EQ(mid.nodes.size(), 3 * mesh.triangles.size() / 2);
+    std::vector<int> uses(mid.nodes.size(), 0);
+    std::size_t interior = 0;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+      {
+        const int e = mid.triangleNodes[t][static_cast<std::size_t>(k)];
+        ++uses[static_cast<std::size_t>(e)];
+        const MidsideNode& m = mid.nodes[static_cast<std::size_t>(e)];
+        const Eigen::Vector3d& a =
+          mesh.nodes[static_cast<std::size_t>(mesh.triangles[t][static_cast<std::size_t>(k)])]
+            .point;
+        const Eigen::Vector3d& b = mesh
+                                     .nodes[static_cast<std::size_t>(
+                                       mesh.triangles[t][static_cast<std::size_t>((k + 1) % 3)])]
+                                     .point;
+        EXPECT_NEAR(m.point.norm(), 2.0, 1e-12);
+        if (mid.onBoundary[static_cast<std::size_t>(e)])
+          continue;
+        ++interior;
+        const double length = (a - b).norm();
+        EXPECT_NEAR((m.point - a).norm(), (m.point - b).norm(), 1e-7 * length);
+        const double offset = (m.point - 0.5 * (a + b)).norm();
+        worstOffset = std::max(worstOffset, offset / length);
+        // The projection of the chord midpoint onto the sphere: exactly the sagitta.
+        if (rule == MidsideRule::ClosestToChord)
+        {
+          EXPECT_NEAR(offset, 2.0 - std::sqrt(4.0 - 0.25 * length * length), 1e-7 * length);
+        }
+      }
+    for (int u : uses)
+      EXPECT_EQ(u, 2); // every edge of the closed sphere is shared by two triangles
+    EXPECT_GT(interior, 100u);
+    std::cout << "[midside] rule " << static_cast<int>(rule) << ": largest offset from the chord "
+              << "midpoint / edge length " << worstOffset << std::endl;
+    // The uv-segment rule bends edges that run along a latitude near a pole (the node stays on the
+    // latitude circle); the projection keeps every edge at its sagitta, a few percent here.
+    EXPECT_LT(worstOffset, rule == MidsideRule::ClosestToChord ? 0.04 : 0.3);
+  }
 }
 
 } // namespace

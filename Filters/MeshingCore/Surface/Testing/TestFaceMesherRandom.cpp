@@ -202,11 +202,13 @@ TEST(FaceMesherHard, NeedleCornersCombsAndTinyEdges)
   }
   comb.push_back(V2(0, 1));
   const std::vector<Case> cases{
-    { "needle (5 degree corner)", { { V2(0, 0), V2(2, 0), V2(2 * std::cos(0.087), 2 * std::sin(0.087)) } } },
+    { "needle (5 degree corner)",
+      { { V2(0, 0), V2(2, 0), V2(2 * std::cos(0.087), 2 * std::sin(0.087)) } } },
     { "comb", { comb } },
     { "tiny edge", { { V2(0, 0), V2(1, 0), V2(1, 1), V2(1e-6, 1), V2(0, 1) } } },
-    { "hole nearly touching", { { V2(0, 0), V2(1, 0), V2(1, 1), V2(0, 1) },
-                                { V2(0.2, 0.2), V2(0.2, 0.8), V2(0.999, 0.8), V2(0.999, 0.2) } } },
+    { "hole nearly touching",
+      { { V2(0, 0), V2(1, 0), V2(1, 1), V2(0, 1) },
+        { V2(0.2, 0.2), V2(0.2, 0.8), V2(0.999, 0.8), V2(0.999, 0.2) } } },
     { "nearly collinear zigzag", { { V2(0, 0), V2(0.5, 1e-9), V2(1, 0), V2(1, 1), V2(0, 1) } } },
   };
   for (const Case& c : cases)
