@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace afm
@@ -161,6 +162,33 @@ GradedSizeField boundarySizeField(const BoundaryPoints& boundary,
       ++count[static_cast<std::size_t>(v)];
     }
   }
+  // A seam node appears twice in uv. The surface path between its copies goes once around the
+  // periodic direction; fewer than about 3.5 elements around it leave no room for interior
+  // nodes that would not join both copies, so ask for smaller ones there.
+  std::vector<std::pair<Eigen::Vector3d, double>> seamSources;
+  std::map<int, std::vector<std::size_t>> copies;
+  for (std::size_t v = 0; v < boundary.uv.size(); ++v)
+    if (boundary.degenerateDirection[v].isZero())
+      copies[boundary.id[v]].push_back(v);
+  for (const auto& [id, nodes] : copies)
+  {
+    if (nodes.size() != 2)
+      continue;
+    const Eigen::Vector2d& a = boundary.uv[nodes[0]];
+    const Eigen::Vector2d& b = boundary.uv[nodes[1]];
+    double around = 0;
+    Eigen::Vector3d previous = metric.point(a);
+    for (int k = 1; k <= 16; ++k)
+    {
+      const Eigen::Vector3d x = metric.point(a + (b - a) * (k / 16.0));
+      around += (x - previous).norm();
+      previous = x;
+    }
+    const double h = around / 3.5;
+    if (h < 0.9 * metric.size(xyz[nodes[0]]))
+      seamSources.emplace_back(xyz[nodes[0]], h);
+  }
+
   SizeParameters parameters;
   parameters.elementSize = std::max(4 * coarsest, 1e-300);
   parameters.growthRate = growthRate;
@@ -172,6 +200,8 @@ GradedSizeField boundarySizeField(const BoundaryPoints& boundary,
     if (count[v] > 0 && h < 0.9 * metric.size(xyz[v]))
       field.addSizeSource(xyz[v], h);
   }
+  for (const auto& [x, h] : seamSources)
+    field.addSizeSource(x, h);
   return field;
 }
 

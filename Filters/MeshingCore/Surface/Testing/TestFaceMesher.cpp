@@ -404,6 +404,30 @@ TEST(FaceMesher, PatchAcrossThePeriodBoundary)
   expectTargets(stats);
 }
 
+TEST(FaceMesher, TubeThinnerThanTheElementSize)
+{
+  // Circumference 2.5 h: the mesher refines across the seam (about 3.5 elements around) rather
+  // than leave a tube without interior nodes.
+  Cylinder cylinder(0.02);
+  UniformSizeField size(0.05);
+  NodeRegistry ids;
+  BoundaryLoop loop;
+  appendEdge(
+    loop, cylinder, size, ids, [](double t) { return Eigen::Vector2d(2 * M_PI * t, 0); }, 3);
+  appendSegment(
+    loop, cylinder, size, ids, Eigen::Vector2d(2 * M_PI, 0), Eigen::Vector2d(2 * M_PI, 1));
+  appendEdge(
+    loop, cylinder, size, ids, [](double t) { return Eigen::Vector2d(2 * M_PI * (1 - t), 1); }, 3);
+  appendSegment(loop, cylinder, size, ids, Eigen::Vector2d(0, 1), Eigen::Vector2d(0, 0));
+  FaceMesh mesh;
+  const MeshStatistics stats = meshAndCheck("thin tube", cylinder, size, { loop }, &mesh);
+  expectTargets(stats);
+  EXPECT_GT(mesh.interiorNodeCount(), 20u);
+  // The triangulated tube has a triangular cross-section at the ends: area below the cylinder's.
+  EXPECT_GT(stats.area, 0.8 * 2 * M_PI * 0.02);
+  EXPECT_LT(stats.area, 2 * M_PI * 0.02);
+}
+
 TEST(FaceMesher, CoarseSeamStillConforms)
 {
   // A cylinder whose circles have only two segments each: still a conforming tube.
