@@ -25,18 +25,33 @@ int orient3dExact(const Eigen::Vector3d& a,
                   const Eigen::Vector3d& c,
                   const Eigen::Vector3d& d)
 {
-  const Expansion ux = Expansion::difference(b.x(), a.x());
-  const Expansion uy = Expansion::difference(b.y(), a.y());
-  const Expansion uz = Expansion::difference(b.z(), a.z());
-  const Expansion vx = Expansion::difference(c.x(), a.x());
-  const Expansion vy = Expansion::difference(c.y(), a.y());
-  const Expansion vz = Expansion::difference(c.z(), a.z());
-  const Expansion wx = Expansion::difference(d.x(), a.x());
-  const Expansion wy = Expansion::difference(d.y(), a.y());
-  const Expansion wz = Expansion::difference(d.z(), a.z());
-  const Expansion det =
-    ux * (vy * wz - vz * wy) + uy * (vz * wx - vx * wz) + uz * (vx * wy - vy * wx);
-  return det.sign();
+  // det = ux (vy wz - vz wy) + uy (vz wx - vx wz) + uz (vx wy - vy wx) on exact differences,
+  // in stack buffers sized for the worst case (2-term differences).
+  double u[3][2], v[3][2], w[3][2];
+  int nu[3], nv[3], nw[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    nu[k] = expansion::difference(b[k], a[k], u[k]);
+    nv[k] = expansion::difference(c[k], a[k], v[k]);
+    nw[k] = expansion::difference(d[k], a[k], w[k]);
+  }
+  double scratch[64];
+  double terms[3][64];
+  int nTerms[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    double first[8], second[8], minor[16];
+    const int n1 = expansion::product(v[i], nv[i], w[j], nw[j], first, scratch);
+    int n2 = expansion::product(v[j], nv[j], w[i], nw[i], second, scratch);
+    expansion::negate(second, n2);
+    const int nMinor = expansion::sum(first, n1, second, n2, minor);
+    nTerms[k] = expansion::product(minor, nMinor, u[k], nu[k], terms[k], scratch);
+  }
+  double partial[128], det[192];
+  const int nPartial = expansion::sum(terms[0], nTerms[0], terms[1], nTerms[1], partial);
+  const int nDet = expansion::sum(partial, nPartial, terms[2], nTerms[2], det);
+  return expansion::sign(det, nDet);
 }
 
 int orient3d(const Eigen::Vector3d& a,

@@ -127,7 +127,13 @@ void AdvancingFrontDriver::reportProgress()
 TetrahedralizeResult::Status AdvancingFrontDriver::run()
 {
   using Status = TetrahedralizeResult::Status;
-  const long long maxSteps = 400LL * State.front.faceCount() + 200000000LL / 64;
+  // A generous bound on the loop: many times the element count the size field implies (about
+  // 8.5 regular tetrahedra per h^3).
+  const double smallest = std::max(Sizes.minimumSize(), 1e-300);
+  const double expectedTets =
+    std::min(1e9, 8.5 * EnclosedVolume / (smallest * smallest * smallest));
+  const long long maxSteps =
+    64LL * (State.front.faceCount() + static_cast<long long>(expectedTets)) + 1000000LL;
   long long steps = 0;
   int level = 0;
   int successesSinceFill = 0;

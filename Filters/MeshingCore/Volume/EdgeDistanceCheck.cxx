@@ -7,23 +7,37 @@ namespace afm
 
 bool passesEdgeDistanceCheck(const MeshState& state, int u, int v, double minDistance)
 {
-  if (!(minDistance > 0))
+  return passesEdgeDistanceCheck(state, { { u, v } }, minDistance);
+}
+
+bool passesEdgeDistanceCheck(const MeshState& state,
+                             const std::vector<std::pair<int, int>>& edges,
+                             double minDistance)
+{
+  if (!(minDistance > 0) || edges.empty())
     return true;
-  const Eigen::Vector3d& pu = state.points[u];
-  const Eigen::Vector3d& pv = state.points[v];
+  const auto& P = state.points;
+  Box box{ P[edges.front().first], P[edges.front().first] };
+  for (const auto& [u, v] : edges)
+    box = box.merged({ P[u].cwiseMin(P[v]), P[u].cwiseMax(P[v]) });
   thread_local std::vector<int> nearby;
   nearby.clear();
-  state.front.queryFaces(Box{ pu.cwiseMin(pv), pu.cwiseMax(pv) }.inflated(minDistance), nearby);
+  state.front.queryFaces(box.inflated(minDistance), nearby);
   for (int g : nearby)
   {
     const Face& f = state.front.face(g);
     for (int i = 0; i < 3; ++i)
     {
       const int x = f[i], y = f[(i + 1) % 3];
-      if (x == u || x == v || y == u || y == v)
-        continue;
-      if (segmentSegmentDistance(pu, pv, state.points[x], state.points[y]) < minDistance)
-        return false;
+      if (x > y)
+        continue; // each front edge is in a face as x->y with x < y too
+      for (const auto& [u, v] : edges)
+      {
+        if (x == u || x == v || y == u || y == v)
+          continue;
+        if (segmentSegmentDistance(P[u], P[v], P[x], P[y]) < minDistance)
+          return false;
+      }
     }
   }
   return true;

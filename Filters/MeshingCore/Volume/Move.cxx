@@ -70,20 +70,18 @@ bool executeMove(MeshState& state,
   // Edge-based distance check on the edges the move creates.
   if (tolerances.edgeDistance > 0)
   {
-    const double minDistance = tolerances.edgeDistance * localSize;
-    std::vector<std::pair<int, int>> checked;
+    std::vector<std::pair<int, int>> newEdges;
     for (const Tet& t : tets)
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)
         {
-          const int u = std::min(t[i], t[j]), v = std::max(t[i], t[j]);
-          if (state.front.hasEdge(u, v) ||
-              std::find(checked.begin(), checked.end(), std::make_pair(u, v)) != checked.end())
-            continue;
-          checked.emplace_back(u, v);
-          if (!passesEdgeDistanceCheck(state, u, v, minDistance))
-            return giveUp(0);
+          const auto edge = std::make_pair(std::min(t[i], t[j]), std::max(t[i], t[j]));
+          if (!state.front.hasEdge(edge.first, edge.second) &&
+              std::find(newEdges.begin(), newEdges.end(), edge) == newEdges.end())
+            newEdges.push_back(edge);
         }
+    if (!passesEdgeDistanceCheck(state, newEdges, tolerances.edgeDistance * localSize))
+      return giveUp(0);
   }
 
   // Overlap check for each tetrahedron against the front as the move's earlier tetrahedra left it.

@@ -41,6 +41,7 @@ SizeField::SizeField(const std::vector<Eigen::Vector3d>& points,
   {
     Origin = Eigen::Vector3d::Zero();
     Values.assign(1, Cap);
+    Minimum = Cap;
     return;
   }
 
@@ -102,6 +103,7 @@ SizeField::SizeField(const std::vector<Eigen::Vector3d>& points,
           }
         }
   }
+  Minimum = *std::min_element(Values.begin(), Values.end());
 }
 
 double SizeField::sizeAt(const Eigen::Vector3d& x) const

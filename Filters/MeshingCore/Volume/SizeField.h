@@ -22,6 +22,7 @@ public:
 
   double sizeAt(const Eigen::Vector3d& x) const;
   double maximumSize() const { return Cap; }
+  double minimumSize() const { return Minimum; }
 
 private:
   int cellIndex(int i, int j, int k) const { return (k * Dims[1] + j) * Dims[0] + i; }
@@ -31,6 +32,7 @@ private:
   std::array<int, 3> Dims{ 1, 1, 1 };
   std::vector<double> Values; // at grid nodes
   double Cap = 0;
+  double Minimum = 0;
   double Slope = 0.2;
 };
 
