@@ -9,7 +9,7 @@ memory is its own). Prints one JSON line with the measurements.
         SecondsVolumeMeshing, memory the process's peak RSS before and after the volume step
     pvpython afm_steps.py pipeline MODEL.igs --out MESH.vtu
         reader -> surface (default settings) -> tetrahedralize (default settings), writing the
-        tet mesh, its linear surface (MESH_surface.vtu) and the S values (MESH_S.npy)
+        tet mesh and its linear surface (MESH_surface.vtu)
 """
 import argparse
 import json
@@ -114,7 +114,6 @@ def volume(simple, args):
 
 
 def pipeline(simple, args):
-    from paraview.vtk.util.numpy_support import vtk_to_numpy
     reader = simple.IGESBRepReader(FileName=os.path.abspath(args.input))
     reader.UpdatePipeline()
     surf = simple.BRepSurfaceMesh(Input=reader, Order=1)
@@ -140,9 +139,6 @@ def pipeline(simple, args):
         result["error"] = "; ".join(errors.messages)
         return result
     save_vtu(simple, tets, args.out)
-    s = data.GetCellData().GetArray("NormalizedRadiusRatio")
-    is_tet = np.isin(vtk_to_numpy(data.GetCellTypesArray()), (10, 24))
-    np.save(base + "_S.npy", vtk_to_numpy(s)[is_tet])
     return result
 
 

@@ -35,6 +35,12 @@ def model_info(name):
         return next(m for m in json.load(f)["models"] if m["name"] == name)
 
 
+def diagonal(name):
+    """Bounding-box diagonal of a Data model (our default ElementSize is 1/20 of it)."""
+    b = model_info(name)["original"]["bbox"]
+    return ((b[3] - b[0]) ** 2 + (b[4] - b[1]) ** 2 + (b[5] - b[2]) ** 2) ** 0.5
+
+
 class Run:
     """Outcome of one external command: exit status, wall seconds, peak RSS (KB), output."""
 
@@ -103,9 +109,19 @@ def machine():
                              capture_output=True, text=True)
         versions.append("%s %s" % (pkg, out.stdout.strip() or "missing"))
     load = os.getloadavg()[0]
-    return ("%s; Debian %s; nproc %d; CPU %s; load average at start %.1f; %s"
+    return ("%s; Debian %s; nproc %d; CPU %s; load average at start %.1f; %s; %s"
             % (datetime.date.today().isoformat(), _debian(), os.cpu_count(), cpu, load,
-               ", ".join(versions)))
+               ", ".join(versions), _build_source()))
+
+
+def _build_source():
+    """Which source the plugin was built from: the commit, and whether files were modified."""
+    git = ["git", "-C", REPO]
+    head = subprocess.run(git + ["rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    dirty = subprocess.run(git + ["status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True)
+    return "source: commit %s%s" % (head.stdout.strip() or "?",
+                                    " with uncommitted changes" if dirty.stdout.strip() else "")
 
 
 def _debian():
@@ -192,6 +208,33 @@ def write_legacy_vtk(path, points, tets):
         np.savetxt(f, np.hstack([np.full((len(tets), 1), 4), tets]), fmt="%d")
         f.write("CELL_TYPES %d\n" % len(tets))
         np.savetxt(f, np.full(len(tets), 10), fmt="%d")
+
+
+def match_count(mesh_at, target, size, tries, exponent):
+    """Runs mesh_at(size) -> row until row["tets"] is within 20% of target (at most `tries` runs).
+
+    The count is taken to follow size**exponent (-3 for a length, -1 for a volume bound); after
+    two runs the exponent is re-estimated from them (a secant step in log-log), since surface
+    refinement makes a CAD model's count grow slower than the nominal size predicts; a count
+    that hardly changes with the size ends the search. Returns the last row, its note saying
+    when the count stayed unmatched.
+    """
+    import math
+    history, row = [], None
+    for _ in range(tries):
+        row = mesh_at(size)
+        if "failed" in row or not target or abs(row["tets"] / target - 1) <= 0.2:
+            return row
+        history.append((math.log(size), math.log(row["tets"])))
+        if len(history) >= 2 and history[-1][0] != history[-2][0]:
+            slope = (history[-1][1] - history[-2][1]) / (history[-1][0] - history[-2][0])
+            if slope > -0.1:
+                row["note"] = (row.get("note", "") + "; count does not follow the size").lstrip("; ")
+                return row
+            exponent = max(slope, -6.0)
+        size = math.exp(history[-1][0] + (math.log(target) - history[-1][1]) / exponent)
+    row["note"] = (row.get("note", "") + "; count not matched in %d tries" % tries).lstrip("; ")
+    return row
 
 
 def markdown_table(headers, rows):

@@ -2,12 +2,12 @@
 
 Run with pvpython (it loads the plugin):
 
-    pvpython Benchmarks/surface_quality.py [--models cube,sphere] [--divisions 20,40]
+    pvpython Benchmarks/surface_quality.py [--models cube,sphere] [--divisions 40,80]
 
-For each model and each nominal size h = bounding-box diagonal / D (D = 20 is our default
-ElementSize; 40 is a finer explicit size) it meshes the B-Rep IGES file with our filter and with
-gmsh -2 (Mesh.Algorithm 1 MeshAdapt and 6 Frontal-Delaunay) at the same settings: largest size h,
-smallest h/100, 12 elements per 2*pi of curvature (ours: ElementSize, MinElementSize,
+For each model, first at our filter's default settings (h = the ElementSizeUsed it reports),
+then at each explicit size h = bounding-box diagonal / D (D = 40 by default), it meshes the B-Rep
+IGES file with our filter and with gmsh -2 (Mesh.Algorithm 1 MeshAdapt and 6 Frontal-Delaunay)
+at the same settings: largest size h, smallest h/100, 12 elements per 2*pi of curvature (ours: ElementSize, MinElementSize,
 CurvatureElements; gmsh: -clmax, -clmin, Mesh.MeshSizeFromCurvature). The quality of every tool's
 triangles is computed here by the same code (benchlib.triangle_quality, corner nodes only):
 fraction with minimum angle >= 30 deg, minimum angle, number below 15 deg, mean 2r/R.
@@ -30,15 +30,19 @@ MIN_SIZE_RATIO = 0.01
 
 
 def our_surface(simple, model, divisions):
-    """Meshes the model with IGESBRepReader -> BRepSurfaceMesh; returns (stats, h) or (failure, h)."""
+    """Meshes the model with IGESBRepReader -> BRepSurfaceMesh at h = diagonal / divisions, or
+    at the filter's defaults when divisions is None; returns (stats or failure text, h used)."""
     from paraview.vtk.util.numpy_support import vtk_to_numpy
     reader = simple.IGESBRepReader(FileName=os.path.join(bl.DATA, model + ".igs"))
     reader.UpdatePipeline()
-    bounds = simple.servermanager.Fetch(reader).GetFieldData().GetArray("Bounds")
-    b = [bounds.GetComponent(0, k) for k in range(6)]
-    h = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5 / divisions
-    surface = simple.BRepSurfaceMesh(Input=reader, ElementSize=h, MinElementSize=MIN_SIZE_RATIO * h,
-                                     CurvatureElements=CURVATURE_ELEMENTS)
+    if divisions is None:
+        surface = simple.BRepSurfaceMesh(Input=reader)
+    else:
+        bounds = simple.servermanager.Fetch(reader).GetFieldData().GetArray("Bounds")
+        b = [bounds.GetComponent(0, k) for k in range(6)]
+        h = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5 / divisions
+        surface = simple.BRepSurfaceMesh(Input=reader, ElementSize=h, MinElementSize=MIN_SIZE_RATIO * h,
+                                         CurvatureElements=CURVATURE_ELEMENTS)
     start = time.time()
     surface.UpdatePipeline()
     seconds = time.time() - start
@@ -46,7 +50,8 @@ def our_surface(simple, model, divisions):
     simple.Delete(surface)
     simple.Delete(reader)
     if mesh is None or mesh.GetNumberOfCells() == 0:
-        return "failed: no triangles", h
+        return "failed: no triangles", None
+    h = mesh.GetFieldData().GetArray("ElementSizeUsed").GetValue(0)
     failed = mesh.GetFieldData().GetAbstractArray("FailedFaces")
     points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
     offsets = vtk_to_numpy(mesh.GetCells().GetOffsetsArray())
@@ -93,8 +98,8 @@ def row(model, h, tool, stats):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--models", default=",".join(bl.DATA_MODELS))
-    parser.add_argument("--divisions", default="20,40",
-                        help="sizes as bounding-box diagonal / D; 20 is our default ElementSize")
+    parser.add_argument("--divisions", default="40",
+                        help="explicit sizes as bounding-box diagonal / D, after the default pass")
     args = parser.parse_args()
     from paraview import simple
     simple.LoadPlugin(bl.PLUGIN, ns=simple.__dict__)
@@ -102,16 +107,18 @@ def main():
                "# < 15°", "mean 2r/R", "seconds"]
     tables = []
     with tempfile.TemporaryDirectory() as workdir:
-        for divisions in [int(d) for d in args.divisions.split(",")]:
+        for divisions in [None] + [int(d) for d in args.divisions.split(",") if d]:
             rows = []
             for model in args.models.split(","):
                 ours, h = our_surface(simple, model, divisions)
                 rows.append(row(model, h, "ours (BRepSurfaceMesh)", ours))
                 for algorithm, name in GMSH_ALGORITHMS:
-                    rows.append(row(model, h, name, gmsh_surface(model, h, algorithm, workdir)))
+                    rows.append(row(model, h, name, gmsh_surface(model, h, algorithm, workdir)
+                                    if h else "failed: no size to match"))
                 print("\n".join(" ".join(str(c) for c in r) for r in rows[-3:]), flush=True)
-            caption = "h = bounding-box diagonal / %d%s" % (
-                divisions, " (our default ElementSize)" if divisions == 20 else "")
+            caption = ("our default settings (ElementSize 0: 1/20 of the diagonal of OCCT's "
+                       "bounding box of the shape, poles included; h = the size it used)"
+                       if divisions is None else "h = bounding-box diagonal / %d" % divisions)
             tables.append((caption, bl.markdown_table(headers, rows)))
     bl.write_results(
         "surface_quality", "Surface mesh quality: ours vs gmsh 2D",
