@@ -233,9 +233,14 @@ SurfaceTriangulation cubeWithPoorTriangles()
 
 double enclosedVolume(const SurfaceTriangulation& surface)
 {
+  // About one of the surface's own points, so that far-off or tiny models keep their digits.
+  const Eigen::Vector3d origin =
+    surface.points.empty() ? Eigen::Vector3d::Zero() : surface.points.front();
   double volume = 0;
   for (const auto& t : surface.triangles)
-    volume += surface.points[t[0]].dot(surface.points[t[1]].cross(surface.points[t[2]])) / 6.0;
+    volume += (surface.points[t[0]] - origin)
+                .dot((surface.points[t[1]] - origin).cross(surface.points[t[2]] - origin)) /
+              6.0;
   return volume;
 }
 

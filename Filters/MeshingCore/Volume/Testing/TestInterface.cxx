@@ -165,3 +165,21 @@ TEST(Interface, ElementSizeCapsTheInteriorSize)
   EXPECT_TRUE(checkMesh(cube, b).valid());
   EXPECT_LT(a.tets.size(), b.tets.size()); // growing into the interior makes fewer elements
 }
+
+TEST(Interface, TinyHugeAndFarOffModels)
+{
+  // Exact predicates and size-relative tolerances: the same surface meshes at any scale and far
+  // from the origin.
+  for (double scale : { 1e-6, 1e6 })
+    for (double offset : { 0.0, 1e7 })
+    {
+      SurfaceTriangulation s = boxWithHoles(1);
+      for (auto& p : s.points)
+        p = p * scale + Eigen::Vector3d(offset, -offset, 2 * offset);
+      const auto result = run(s);
+      ASSERT_EQ(result.status, Status::Success) << scale << " " << offset << ": " << result.message;
+      const MeshReport report = checkMesh(s, result);
+      EXPECT_TRUE(report.valid()) << scale << " " << offset << ": " << report.summary();
+      EXPECT_GT(report.meanQuality, 0.6);
+    }
+}
