@@ -1,10 +1,12 @@
-// Benchmark of the volume step (not a test): tets per second on icospheres and tori of growing
-// size, and on a cube with an interior element size. Usage: afm_volume_benchmark [max level]
+// Benchmark of the volume step (not a test): tets per CPU second (the machine may be shared) on
+// icospheres and tori of growing size, and on a cube with an interior element size.
+// Usage: afm_volume_benchmark [max icosphere level, default 5]
 #include "MeshValidation.h"
 #include "SyntheticSurfaces.h"
 
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 
 using namespace afm;
@@ -17,13 +19,16 @@ void run(const std::string& name,
          const TetrahedralizeOptions& options = {})
 {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   const TetrahedralizeResult result = tetrahedralize(surface, options);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   const MeshReport report = checkMesh(surface, result);
   std::cout << name << ": " << surface.triangles.size() << " triangles -> " << report.tets
-            << " tets in " << seconds << " s = " << static_cast<long>(report.tets / seconds)
-            << " tets/s; "
+            << " tets in " << seconds << " s wall, " << cpuSeconds
+            << " s CPU = " << static_cast<long>(report.tets / cpuSeconds)
+            << " tets per CPU second; "
             << (result.status == TetrahedralizeResult::Status::Success ? "ok" : result.message)
             << "; " << report.summary() << std::endl;
 }
