@@ -3,7 +3,7 @@
 # Idempotent: when everything is already installed it only checks and exits.
 set -eu
 
-PACKAGES="cmake g++ make git ca-certificates
+PACKAGES="cmake g++ make git ca-certificates libgtest-dev libgmock-dev clang-format
 paraview paraview-dev python3-paraview python3-numpy
 libeigen3-dev
 libocct-data-exchange-dev libocct-modeling-algorithms-dev
