@@ -215,26 +215,26 @@ def match_count(mesh_at, target, size, tries, exponent):
 
     The count is taken to follow size**exponent (-3 for a length, -1 for a volume bound); after
     two runs the exponent is re-estimated from them (a secant step in log-log), since surface
-    refinement makes a CAD model's count grow slower than the nominal size predicts; a count
-    that hardly changes with the size ends the search. Returns the last row, its note saying
-    when the count stayed unmatched.
+    refinement makes a CAD model's count grow slower than the nominal size predicts. A step
+    changes the size by at most a factor e. Returns the matched row, or else the closest one
+    with a note saying the count stayed unmatched.
     """
     import math
-    history, row = [], None
+    history, best = [], None
     for _ in range(tries):
         row = mesh_at(size)
         if "failed" in row or not target or abs(row["tets"] / target - 1) <= 0.2:
             return row
+        if best is None or abs(math.log(row["tets"] / target)) < abs(math.log(best["tets"] / target)):
+            best = row
         history.append((math.log(size), math.log(row["tets"])))
         if len(history) >= 2 and history[-1][0] != history[-2][0]:
             slope = (history[-1][1] - history[-2][1]) / (history[-1][0] - history[-2][0])
-            if slope > -0.1:
-                row["note"] = (row.get("note", "") + "; count does not follow the size").lstrip("; ")
-                return row
-            exponent = max(slope, -6.0)
-        size = math.exp(history[-1][0] + (math.log(target) - history[-1][1]) / exponent)
-    row["note"] = (row.get("note", "") + "; count not matched in %d tries" % tries).lstrip("; ")
-    return row
+            exponent = min(max(slope, -6.0), -0.5)
+        step = (math.log(target) - history[-1][1]) / exponent
+        size = math.exp(history[-1][0] + min(max(step, -1.0), 1.0))
+    best["note"] = (best.get("note", "") + "; count not matched in %d tries" % tries).lstrip("; ")
+    return best
 
 
 def markdown_table(headers, rows):

@@ -22,6 +22,7 @@ Writes Benchmarks/results/volume_speed.md.
 """
 import argparse
 import json
+import math
 import os
 import re
 import sys
@@ -100,7 +101,10 @@ def tetgen(smesh, target, volume, tries, timeout):
         prefix = smesh[:-len(".smesh")] + ".1"
         if not run.ok:
             return {"tool": row["tool"], "failed": run.failure()}
-        count = int(re.search(r"Mesh tetrahedra:\s*(\d+)", run.output).group(1))
+        found = re.search(r"Mesh tetrahedra:\s*(\d+)", run.output)
+        if not found:
+            return {"tool": row["tool"], "failed": "failed: no tetrahedra reported"}
+        count = int(found.group(1))
         seconds = re.search(r"Total running seconds:\s*([0-9.]+)", run.output)
         row.update(tets=count, seconds=float(seconds.group(1)) if seconds else run.seconds,
                    peak_kb=run.peak_kb, added_kb=run.peak_kb, setting="a=%.3g" % bound)
@@ -154,18 +158,10 @@ def table_row(case, row):
             "yes" if row.get("valid") else "no", (row.get("setting", "") + " " + row.get("note", "")).strip() or None]
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--max-tets", type=int, default=TARGETS[-1],
-                        help="largest target count (10000 and 100000 make a quick run)")
-    parser.add_argument("--model", default="sphere", help="Data model whose surface is meshed")
-    parser.add_argument("--timeout", type=float, default=1800, help="seconds per tool run")
-    parser.add_argument("--tries", type=int, default=3, help="runs per peer to match the count")
-    parser.add_argument("--keep", default="", help="folder to keep the surfaces in")
-    args = parser.parse_args()
+def measure(args, workroot):
+    """All cases up to --max-tets; returns the table rows and every tool's (tets, seconds)."""
     calibration = TETS_PER_UNIT_VOLUME_H3
-    rows = []
-    workroot = args.keep or tempfile.mkdtemp(prefix="afm-bench-")
+    rows, timings = [], {}
     for target in [t for t in TARGETS if t <= args.max_tets]:
         workdir = os.path.join(workroot, "n%d" % target)
         os.makedirs(workdir, exist_ok=True)
@@ -188,8 +184,43 @@ def main():
         results.append(gmsh(prefix + ".stl", 1, "gmsh Delaunay", matched, h, args.tries, args.timeout))
         results.append(gmsh(prefix + ".stl", 10, "gmsh HXT", matched, h, args.tries, args.timeout))
         for r in results:
+            if "tets" in r and "failed" not in r:
+                timings.setdefault(r["tool"], []).append((r["tets"], r["seconds"]))
             rows.append(table_row(case, r))
             print(" | ".join(str(c) for c in rows[-1]), flush=True)
+    return rows, timings
+
+
+def growth_table(timings):
+    """Exponent p of seconds ~ tets^p between successive cases (1 = linear; n log n from 10^5 to
+    10^6 is about 1.08), per tool."""
+    pairs = max((len(v) for v in timings.values()), default=0) - 1
+    headers = ["mesher"] + ["p, case %d→%d" % (i + 1, i + 2) for i in range(pairs)]
+    rows = []
+    for tool, points in timings.items():
+        cells = []
+        for (n1, t1), (n2, t2) in zip(points, points[1:]):
+            usable = t1 > 0 and t2 > 0 and n2 != n1
+            cells.append("%.2f" % (math.log(t2 / t1) / math.log(n2 / n1)) if usable else None)
+        rows.append([tool] + cells + [None] * (pairs - len(cells)))
+    return bl.markdown_table(headers, rows)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--max-tets", type=int, default=TARGETS[-1],
+                        help="largest target count (10000 and 100000 make a quick run)")
+    parser.add_argument("--model", default="sphere", help="Data model whose surface is meshed")
+    parser.add_argument("--timeout", type=float, default=1800, help="seconds per tool run")
+    parser.add_argument("--tries", type=int, default=3, help="runs per peer to match the count")
+    parser.add_argument("--keep", default="", help="folder to keep the surfaces in")
+    args = parser.parse_args()
+    if args.keep:
+        os.makedirs(args.keep, exist_ok=True)
+        rows, timings = measure(args, args.keep)
+    else:
+        with tempfile.TemporaryDirectory(prefix="afm-bench-") as workroot:
+            rows, timings = measure(args, workroot)
     headers = ["surface", "mesher", "tets", "seconds", "tets/s", "peak RSS MB", "KB/tet added",
                "mean S", "min S", "min dihedral °", "valid", "setting / note"]
     bl.write_results(
@@ -203,7 +234,8 @@ def main():
          "by tets. S = 3r/R and dihedral angles from meshcheck.py, which also checks validity "
          "and conformity with the surface (valid). Per-run time limit %d s. Goal (issue 4): "
          "≥ 100k tets/s, ≤ 0.5 KB/tet, n log n growth." % (args.model, args.timeout)],
-        [("", bl.markdown_table(headers, rows))])
+        [("", bl.markdown_table(headers, rows)),
+         ("Growth of the time with the count (seconds ~ tets^p)", growth_table(timings))])
 
 
 if __name__ == "__main__":
