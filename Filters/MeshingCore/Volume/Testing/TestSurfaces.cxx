@@ -58,7 +58,9 @@ TEST(Surfaces, Icosphere)
 
 TEST(Surfaces, Torus)
 {
-  meshAndCheck("torus", torus(2.0, 0.7, 32, 12));
+  // The ring must be cut for the region to become simply connected: splitting does it here.
+  const auto o = meshAndCheck("torus", torus(2.0, 0.7, 32, 12));
+  EXPECT_GT(count(o, Operator::Splitting), 0);
 }
 
 TEST(Surfaces, BoxWithOneHole)
@@ -68,7 +70,8 @@ TEST(Surfaces, BoxWithOneHole)
 
 TEST(Surfaces, BoxWithThreeHoles)
 {
-  meshAndCheck("box-3-holes", boxWithHoles(3));
+  const auto o = meshAndCheck("box-3-holes", boxWithHoles(3));
+  EXPECT_GT(count(o, Operator::Splitting), 0);
 }
 
 TEST(Surfaces, HollowSphere)
