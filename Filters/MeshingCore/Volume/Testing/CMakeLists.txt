@@ -13,7 +13,7 @@ target_compile_options(afm_volume_benchmark PRIVATE ${AFM_WARNING_FLAGS})
 add_library(afm_volume_fixtures STATIC FrontFixtures.cxx)
 target_link_libraries(afm_volume_fixtures PUBLIC afm_volume_testing)
 target_compile_options(afm_volume_fixtures PRIVATE ${AFM_WARNING_FLAGS})
-afm_add_gtest(afm_volume_operator_tests SOURCES TestOperators.cxx TestChecks.cxx LIBS afm_volume_fixtures)
+afm_add_gtest(afm_volume_operator_tests SOURCES TestOperators.cxx TestChecks.cxx TestRecovery.cxx LIBS afm_volume_fixtures)
 afm_add_gtest(afm_volume_interface_tests SOURCES TestInterface.cxx LIBS afm_volume_testing)
 
 # Independent check of written meshes with the project's meshcheck.py (needs VTK's Python
