@@ -242,15 +242,16 @@ FaceMesh meshFace(const ParametricSurface& surface,
   FaceTriangulation mesh;
   if (!buildConstrainedDelaunay(boundary.uv, boundary.segments, mesh.tri, message))
     return failure(FaceMeshStatus::InvalidInput, message);
-  mesh.registerVertex(mesh.tri.pointCount() - 1, metric);
+  // The bounding triangle's vertices lie far outside the face: never evaluate the surface there.
   for (int v = 0; v < mesh.tri.pointCount(); ++v)
   {
-    mesh.movable[static_cast<std::size_t>(v)] = false;
-    if (v >= kFirstBoundaryVertex)
-      mesh.key[static_cast<std::size_t>(v)] =
-        boundary.id[static_cast<std::size_t>(v - kFirstBoundaryVertex)];
+    const bool input = v >= kFirstBoundaryVertex;
+    mesh.xyz.push_back(input ? metric.point(mesh.tri.point(v)) : Eigen::Vector3d::Zero());
+    mesh.key.push_back(input ? boundary.id[static_cast<std::size_t>(v - kFirstBoundaryVertex)]
+                             : -1 - v);
+    mesh.movable.push_back(false);
+    mesh.sharedKey.push_back(false);
   }
-
   mesh.markSharedKeys();
   FrontalMesher2D frontal(mesh, metric, options.frontal);
   const FrontalMesherReport report = frontal.run();

@@ -48,7 +48,7 @@ MidsideNode projectedMidsideNode(const ParametricSurface& surface,
     bool improved = false;
     for (double scale = 1.0; scale > 1e-4 && !improved; scale *= 0.5)
     {
-      const Eigen::Vector2d uv = node.uv + scale * step;
+      const Eigen::Vector2d uv = surface.clampParameters(node.uv + scale * step);
       const Eigen::Vector3d x = surface.point(uv.x(), uv.y());
       const double candidate = (x - target).squaredNorm();
       if (candidate < distance)

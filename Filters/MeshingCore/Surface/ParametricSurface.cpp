@@ -23,6 +23,13 @@ SurfaceSecondDerivatives ParametricSurface::secondDerivatives(double u, double v
   return result;
 }
 
+Eigen::Vector2d ParametricSurface::clampParameters(const Eigen::Vector2d& uv) const
+{
+  const double u = uPeriod() > 0 ? uv.x() : std::clamp(uv.x(), uMin(), uMax());
+  const double v = vPeriod() > 0 ? uv.y() : std::clamp(uv.y(), vMin(), vMax());
+  return { u, v };
+}
+
 Eigen::Vector3d ParametricSurface::normal(double u, double v) const
 {
   const SurfaceDerivatives d = derivatives(u, v);

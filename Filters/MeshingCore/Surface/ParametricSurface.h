@@ -42,6 +42,11 @@ public:
   virtual double uPeriod() const { return 0.0; }
   virtual double vPeriod() const { return 0.0; }
 
+  /// uv clamped into the parameter rectangle in the non-periodic directions (a face may run
+  /// across the period boundary of a periodic one). Everything the mesher evaluates goes through
+  /// here or lies between boundary nodes, so surfaces are never asked for far-away points.
+  Eigen::Vector2d clampParameters(const Eigen::Vector2d& uv) const;
+
   /// Unnormalized normal Su x Sv, the orientation of counter-clockwise uv triangles.
   Eigen::Vector3d normal(double u, double v) const;
 

@@ -35,12 +35,7 @@ bool SurfaceMetric::singular(const Eigen::Matrix2d& m) const
 
 Eigen::Vector2d SurfaceMetric::clamp(const Eigen::Vector2d& uv) const
 {
-  // Periodic directions are left alone: a face may run across the period boundary.
-  const double u =
-    surface_.uPeriod() > 0 ? uv.x() : std::clamp(uv.x(), surface_.uMin(), surface_.uMax());
-  const double v =
-    surface_.vPeriod() > 0 ? uv.y() : std::clamp(uv.y(), surface_.vMin(), surface_.vMax());
-  return { u, v };
+  return surface_.clampParameters(uv);
 }
 
 } // namespace afm

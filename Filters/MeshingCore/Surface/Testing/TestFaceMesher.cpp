@@ -428,6 +428,21 @@ TEST(FaceMesher, TubeThinnerThanTheElementSize)
   EXPECT_LT(stats.area, 2 * M_PI * 0.02);
 }
 
+TEST(FaceMesher, NeverEvaluatesOutsideTheParameterRange)
+{
+  // The face fills the whole parameter rectangle, so any step outside would be caught.
+  WarpedPatch patch;
+  const DomainCheckingSurface checked(patch, 0.25, 1.0, 0.0, 1.0);
+  UniformSizeField size(0.05);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    checked, size, ids, { V2(0.25, 0), V2(1, 0), V2(1, 1), V2(0.25, 1) }) };
+  const FaceMesh mesh = meshFace(checked, size, loops);
+  expectValidMesh(mesh, checked, loops);
+  computeMidsideNodes(checked, mesh, MidsideRule::ClosestToChord);
+  EXPECT_EQ(checked.outside(), 0);
+}
+
 TEST(FaceMesher, CoarseSeamStillConforms)
 {
   // A cylinder whose circles have only two segments each: still a conforming tube.

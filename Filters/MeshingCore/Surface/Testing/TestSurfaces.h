@@ -164,4 +164,51 @@ private:
   static double bump(double x, double y) { return 2 * x * (1 - x) * y * (1 - y) * (x + y); }
 };
 
+/// Wraps a surface with a tighter parameter rectangle and counts evaluations outside it (in the
+/// non-periodic directions): OCCT surfaces may fail far outside their range.
+class DomainCheckingSurface : public ParametricSurface
+{
+public:
+  DomainCheckingSurface(const ParametricSurface& surface,
+                        double u0,
+                        double u1,
+                        double v0,
+                        double v1)
+    : surface_(surface)
+    , u0_(u0)
+    , u1_(u1)
+    , v0_(v0)
+    , v1_(v1)
+  {
+  }
+  Eigen::Vector3d point(double u, double v) const override
+  {
+    check(u, v);
+    return surface_.point(u, v);
+  }
+  SurfaceDerivatives derivatives(double u, double v) const override
+  {
+    check(u, v);
+    return surface_.derivatives(u, v);
+  }
+  double uMin() const override { return u0_; }
+  double uMax() const override { return u1_; }
+  double vMin() const override { return v0_; }
+  double vMax() const override { return v1_; }
+  double uPeriod() const override { return surface_.uPeriod(); }
+  double vPeriod() const override { return surface_.vPeriod(); }
+  int outside() const { return outside_; }
+
+private:
+  void check(double u, double v) const
+  {
+    const bool uBad = uPeriod() == 0 && (u < u0_ || u > u1_);
+    const bool vBad = vPeriod() == 0 && (v < v0_ || v > v1_);
+    outside_ += (uBad || vBad) ? 1 : 0;
+  }
+  const ParametricSurface& surface_;
+  double u0_, u1_, v0_, v1_;
+  mutable int outside_ = 0;
+};
+
 } // namespace afm::test
