@@ -21,7 +21,6 @@ public:
             double growthRate);
 
   double sizeAt(const Eigen::Vector3d& x) const;
-  double maximumSize() const { return Cap; }
   double minimumSize() const { return Minimum; }
 
 private:
