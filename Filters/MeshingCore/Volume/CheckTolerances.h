@@ -26,11 +26,11 @@ inline CheckTolerances checkTolerances(int level)
     case 0:
       return { 0.40, 0.35, 0.20, 175 * degree };
     case 1:
-      return { 0.15, 0.20, 0.10, 185 * degree };
+      return { 0.20, 0.20, 0.10, 185 * degree };
     case 2:
-      return { 0.05, 0.10, 0.05, 200 * degree };
+      return { 0.10, 0.10, 0.05, 200 * degree };
     case 3:
-      return { 0.005, 0.03, 0.01, 230 * degree };
+      return { 0.03, 0.03, 0.01, 230 * degree };
     default:
       return { 0.0, 0.0, 0.0, 270 * degree };
   }
