@@ -7,6 +7,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace afm::test
@@ -242,16 +243,37 @@ void expectValidMesh(const FaceMesh& mesh,
 
   // Edge conformity by node id.
   std::map<std::pair<int, int>, int> loopUses; // undirected id pair -> directed uses in loops
-  std::map<std::pair<int, int>, int> loopDirection;
-  for (const BoundaryLoop& loop : loops)
+  // Directed loop edges in the orientation a face needs: the loop of largest |area| runs
+  // counter-clockwise, the holes clockwise (computed here independently of the mesher).
+  std::size_t outer = 0;
+  auto area = [](const BoundaryLoop& loop)
+  {
+    double a = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const Eigen::Vector2d& p = loop[i].uv;
+      const Eigen::Vector2d& q = loop[(i + 1) % loop.size()].uv;
+      a += p.x() * q.y() - p.y() * q.x();
+    }
+    return a;
+  };
+  for (std::size_t l = 1; l < loops.size(); ++l)
+    if (std::abs(area(loops[l])) > std::abs(area(loops[outer])))
+      outer = l;
+  std::set<std::pair<int, int>> loopDirection;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const bool reversed = (l == outer) != (area(loops[l]) > 0);
+    const BoundaryLoop& loop = loops[l];
     for (std::size_t i = 0; i < loop.size(); ++i)
     {
       const int a = loop[i].id, b = loop[(i + 1) % loop.size()].id;
       if (a == b)
         continue;
       ++loopUses[{ std::min(a, b), std::max(a, b) }];
-      loopDirection[{ a, b }] += 1;
+      loopDirection.insert(reversed ? std::make_pair(b, a) : std::make_pair(a, b));
     }
+  }
   std::map<std::pair<int, int>, int> directed;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
@@ -272,9 +294,8 @@ void expectValidMesh(const FaceMesh& mesh,
       directed.count({ edge.second, edge.first }) ? directed.at({ edge.second, edge.first }) : 0;
     if (boundary)
     {
-      // A true boundary segment: once, in the loop direction (the outer loop was given
-      // counter-clockwise and holes clockwise).
-      const bool ok = count == 1 && reverse == 0;
+      // A true boundary segment: once, in the direction of its oriented loop.
+      const bool ok = count == 1 && reverse == 0 && loopDirection.count(edge) == 1;
       if (!ok)
       {
         ++bad;

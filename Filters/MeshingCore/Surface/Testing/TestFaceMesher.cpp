@@ -6,6 +6,7 @@
 #include "TestSurfaces.h"
 #include "TriangleQuality.h"
 
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 #include <iostream>
 
@@ -441,6 +442,45 @@ TEST(FaceMesher, NeverEvaluatesOutsideTheParameterRange)
   expectValidMesh(mesh, checked, loops);
   computeMidsideNodes(checked, mesh, MidsideRule::ClosestToChord);
   EXPECT_EQ(checked.outside(), 0);
+}
+
+TEST(FaceMeshChecker, DetectsDefects)
+{
+  // The checker every face test relies on must catch a flipped, a missing and an overlapping
+  // triangle.
+  Plane plane;
+  UniformSizeField size(0.2);
+  NodeRegistry ids;
+  const std::vector<BoundaryLoop> loops{ polygonLoop(
+    plane, size, ids, { V2(0, 0), V2(1, 0), V2(1, 1), V2(0, 1) }) };
+  const FaceMesh good = meshFace(plane, size, loops);
+  expectValidMesh(good, plane, loops);
+  FaceMesh flipped = good;
+  std::swap(flipped.triangles[3][0], flipped.triangles[3][1]);
+  // Runs the checker with its failures intercepted; counts those mentioning `what`.
+  auto failures = [&](const FaceMesh& mesh, const std::string& what)
+  {
+    ::testing::TestPartResultArray results;
+    {
+      ::testing::ScopedFakeTestPartResultReporter reporter(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
+      expectValidMesh(mesh, plane, loops);
+    }
+    int count = 0;
+    for (int i = 0; i < results.size(); ++i)
+      count += std::string(results.GetTestPartResult(i).message()).find(what) != std::string::npos;
+    return count;
+  };
+  EXPECT_GT(failures(flipped, "counter-clockwise"), 0);
+  FaceMesh missing = good;
+  missing.triangles.pop_back();
+  missing.onBoundary.pop_back();
+  EXPECT_GT(failures(missing, "non-conforming"), 0);
+  FaceMesh doubled = good;
+  doubled.triangles.push_back(good.triangles[5]);
+  doubled.onBoundary.push_back(good.onBoundary[5]);
+  EXPECT_GT(failures(doubled, "overlapping"), 0);
+  EXPECT_EQ(failures(good, ""), 0);
 }
 
 TEST(FaceMesher, CoarseSeamStillConforms)
