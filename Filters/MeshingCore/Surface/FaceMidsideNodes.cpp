@@ -46,21 +46,11 @@ FaceMidsideNodes computeMidsideNodes(const ParametricSurface& surface,
         const Eigen::Vector2d& ua = mesh.nodes[static_cast<std::size_t>(a)].uv;
         const Eigen::Vector2d& ub = mesh.nodes[static_cast<std::size_t>(b)].uv;
         const bool boundary = mesh.onBoundary[t][static_cast<std::size_t>(k)];
-        if (boundary)
-        {
-          const Eigen::Vector2d mid = 0.5 * (ua + ub);
-          result.nodes.push_back({ mid, surface.point(mid.x(), mid.y()) });
-        }
-        else
-        {
-          const Eigen::Vector2d uvA =
-            towardsDegenerate(ub, mesh.nodes[static_cast<std::size_t>(a)]);
-          const Eigen::Vector2d uvB =
-            towardsDegenerate(ua, mesh.nodes[static_cast<std::size_t>(b)]);
-          result.nodes.push_back(rule == MidsideRule::UvSegment
-                                   ? surfaceMidsideNode(surface, uvA, uvB)
-                                   : projectedMidsideNode(surface, uvA, uvB));
-        }
+        const Eigen::Vector2d uvA = towardsDegenerate(ub, mesh.nodes[static_cast<std::size_t>(a)]);
+        const Eigen::Vector2d uvB = towardsDegenerate(ua, mesh.nodes[static_cast<std::size_t>(b)]);
+        result.nodes.push_back(rule == MidsideRule::UvSegment
+                                 ? surfaceMidsideNode(surface, uvA, uvB)
+                                 : projectedMidsideNode(surface, uvA, uvB));
         result.onBoundary.push_back(boundary);
       }
       entries[static_cast<std::size_t>(k)] = it->second;

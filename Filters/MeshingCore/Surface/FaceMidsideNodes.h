@@ -14,9 +14,9 @@ struct FaceMidsideNodes
   /// One entry per distinct 3D edge of the face (edges are identified by node ids, so the uv
   /// copies of a pole or seam node count as one node).
   std::vector<MidsideNode> nodes;
-  /// True for boundary segments: their entry is a placeholder (the surface point of the uv
-  /// midpoint) that the caller replaces by the node on the 3D curve, which the faces sharing the
-  /// B-Rep edge must agree on.
+  /// True for boundary segments. Their entry is this face's surface node (as for interior
+  /// edges); the caller replaces it by the node on the 3D curve, so that every face sharing the
+  /// B-Rep edge uses the same one.
   std::vector<bool> onBoundary;
   /// Per triangle, the entry of edges (0,1), (1,2), (2,0): VTK's quadratic-triangle order.
   std::vector<std::array<int, 3>> triangleNodes;
