@@ -12,7 +12,7 @@ add_library(afm_surface
   MidsideNode.cpp
   ParametricSurface.cpp
   Predicates2D.cpp
-  SizeField.cpp
+  SizeFunction.cpp
   SurfaceMetric.cpp
   Triangulation2D.cpp
   TriangleQuality.cpp)

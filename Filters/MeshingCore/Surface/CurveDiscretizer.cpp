@@ -18,7 +18,7 @@ struct Sample
 CurveDiscretization discretizeCurve(const std::function<Eigen::Vector3d(double)>& curve,
                                     double t0,
                                     double t1,
-                                    const SizeField& sizeField,
+                                    const SizeFunction& sizeField,
                                     const CurveDiscretizationOptions& options)
 {
   auto sampleAt = [&](double t)

@@ -1,6 +1,6 @@
 #pragma once
 // Nodes along a 3D curve spaced by the size field (the discretization of one B-Rep edge).
-#include "SizeField.h"
+#include "SizeFunction.h"
 
 #include <Eigen/Core>
 #include <functional>
@@ -28,7 +28,7 @@ struct CurveDiscretizationOptions
 CurveDiscretization discretizeCurve(const std::function<Eigen::Vector3d(double)>& curve,
                                     double t0,
                                     double t1,
-                                    const SizeField& sizeField,
+                                    const SizeFunction& sizeField,
                                     const CurveDiscretizationOptions& options = {});
 
 } // namespace afm

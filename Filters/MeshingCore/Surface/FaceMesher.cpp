@@ -221,7 +221,7 @@ std::size_t FaceMesh::interiorNodeCount() const
 }
 
 FaceMesh meshFace(const ParametricSurface& surface,
-                  const SizeField& sizeField,
+                  const SizeFunction& sizeField,
                   const std::vector<BoundaryLoop>& inputLoops,
                   const FaceMesherOptions& options)
 {

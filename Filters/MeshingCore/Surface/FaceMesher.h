@@ -2,7 +2,7 @@
 // Size-controlled triangle mesh of one trimmed parametric face.
 #include "FrontalMesher2D.h"
 #include "ParametricSurface.h"
-#include "SizeField.h"
+#include "SizeFunction.h"
 
 #include <Eigen/Core>
 #include <array>
@@ -72,7 +72,7 @@ struct FaceMesherOptions
 /// made counter-clockwise, the others are holes made clockwise. Boundary nodes are never moved
 /// and boundary segments never split (degenerate segments get extra uv copies of their node).
 FaceMesh meshFace(const ParametricSurface& surface,
-                  const SizeField& sizeField,
+                  const SizeFunction& sizeField,
                   const std::vector<BoundaryLoop>& loops,
                   const FaceMesherOptions& options = {});
 

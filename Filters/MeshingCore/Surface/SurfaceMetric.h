@@ -2,7 +2,7 @@
 // The Riemannian metric the uv mesher works in: first fundamental form scaled by 1 / h^2,
 // so that a unit metric length is one target element length on the surface.
 #include "ParametricSurface.h"
-#include "SizeField.h"
+#include "SizeFunction.h"
 
 #include <Eigen/Core>
 
@@ -15,8 +15,8 @@ public:
   /// The target size is the smaller of sizeField and, when given, boundarySizeField (the size
   /// the face's own boundary spacing implies, so that the mesh grades away from a fine edge).
   SurfaceMetric(const ParametricSurface& surface,
-                const SizeField& sizeField,
-                const SizeField* boundarySizeField = nullptr)
+                const SizeFunction& sizeField,
+                const SizeFunction* boundarySizeField = nullptr)
     : surface_(surface)
     , sizeField_(sizeField)
     , boundarySizeField_(boundarySizeField)
@@ -35,8 +35,8 @@ public:
 
 private:
   const ParametricSurface& surface_;
-  const SizeField& sizeField_;
-  const SizeField* boundarySizeField_;
+  const SizeFunction& sizeField_;
+  const SizeFunction* boundarySizeField_;
 };
 
 } // namespace afm

@@ -24,7 +24,7 @@ int NodeRegistry::idFor(const Eigen::Vector3d& x)
 
 void appendEdge(BoundaryLoop& loop,
                 const ParametricSurface& surface,
-                const SizeField& size,
+                const SizeFunction& size,
                 NodeRegistry& registry,
                 const std::function<Eigen::Vector2d(double)>& uvCurve,
                 int minSegments)
@@ -43,7 +43,7 @@ void appendEdge(BoundaryLoop& loop,
 
 void appendSegment(BoundaryLoop& loop,
                    const ParametricSurface& surface,
-                   const SizeField& size,
+                   const SizeFunction& size,
                    NodeRegistry& registry,
                    const Eigen::Vector2d& a,
                    const Eigen::Vector2d& b)
@@ -53,7 +53,7 @@ void appendSegment(BoundaryLoop& loop,
 }
 
 BoundaryLoop polygonLoop(const ParametricSurface& surface,
-                         const SizeField& size,
+                         const SizeFunction& size,
                          NodeRegistry& registry,
                          const std::vector<Eigen::Vector2d>& corners)
 {
@@ -64,7 +64,7 @@ BoundaryLoop polygonLoop(const ParametricSurface& surface,
 }
 
 BoundaryLoop circleLoop(const ParametricSurface& surface,
-                        const SizeField& size,
+                        const SizeFunction& size,
                         NodeRegistry& registry,
                         const Eigen::Vector2d& center,
                         double radius)
@@ -94,7 +94,7 @@ std::string MeshStatistics::summary() const
   return out.str();
 }
 
-MeshStatistics measure(const FaceMesh& mesh, const SizeField& size)
+MeshStatistics measure(const FaceMesh& mesh, const SizeFunction& size)
 {
   MeshStatistics s;
   s.triangles = mesh.triangles.size();

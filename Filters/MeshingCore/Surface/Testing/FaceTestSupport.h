@@ -4,7 +4,7 @@
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "ParametricSurface.h"
-#include "SizeField.h"
+#include "SizeFunction.h"
 
 #include <functional>
 #include <string>
@@ -28,7 +28,7 @@ private:
 /// by the size field; the end node is left for the next edge of the loop.
 void appendEdge(BoundaryLoop& loop,
                 const ParametricSurface& surface,
-                const SizeField& size,
+                const SizeFunction& size,
                 NodeRegistry& registry,
                 const std::function<Eigen::Vector2d(double)>& uvCurve,
                 int minSegments = 1);
@@ -36,20 +36,20 @@ void appendEdge(BoundaryLoop& loop,
 /// Appends a straight uv segment from a to b.
 void appendSegment(BoundaryLoop& loop,
                    const ParametricSurface& surface,
-                   const SizeField& size,
+                   const SizeFunction& size,
                    NodeRegistry& registry,
                    const Eigen::Vector2d& a,
                    const Eigen::Vector2d& b);
 
 /// A closed loop along the uv polygon through the corners (each side one edge).
 BoundaryLoop polygonLoop(const ParametricSurface& surface,
-                         const SizeField& size,
+                         const SizeFunction& size,
                          NodeRegistry& registry,
                          const std::vector<Eigen::Vector2d>& corners);
 
 /// A uv circle (counter-clockwise unless reversed).
 BoundaryLoop circleLoop(const ParametricSurface& surface,
-                        const SizeField& size,
+                        const SizeFunction& size,
                         NodeRegistry& registry,
                         const Eigen::Vector2d& center,
                         double radius);
@@ -68,7 +68,7 @@ struct MeshStatistics
   std::string summary() const;
 };
 
-MeshStatistics measure(const FaceMesh& mesh, const SizeField& size);
+MeshStatistics measure(const FaceMesh& mesh, const SizeFunction& size);
 
 /// Asserts (gtest) everything a face mesh must satisfy: status Ok, every triangle counter-
 /// clockwise in uv and along Su x Sv in 3D, no two triangles overlapping in uv, edge conformity by

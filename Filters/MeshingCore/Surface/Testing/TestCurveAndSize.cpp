@@ -1,7 +1,7 @@
 // Curve discretization, size fields, triangle quality and mid-side nodes.
 #include "CurveDiscretizer.h"
 #include "MidsideNode.h"
-#include "SizeField.h"
+#include "SizeFunction.h"
 #include "TestSurfaces.h"
 #include "TriangleQuality.h"
 
@@ -86,7 +86,7 @@ TEST(CurveDiscretizer, SpacingFollowsAGradedField)
   }
 }
 
-TEST(SizeField, CurvatureGrowthAndBounds)
+TEST(SizeFunction, CurvatureGrowthAndBounds)
 {
   SizeParameters parameters;
   parameters.elementSize = 1.0;
@@ -118,7 +118,7 @@ TEST(SizeField, CurvatureGrowthAndBounds)
   EXPECT_DOUBLE_EQ(tight.size(Eigen::Vector3d::Zero()), 0.05);
 }
 
-TEST(SizeField, CurvatureOffMeansElementSize)
+TEST(SizeFunction, CurvatureOffMeansElementSize)
 {
   SizeParameters parameters;
   parameters.elementSize = 0.3;

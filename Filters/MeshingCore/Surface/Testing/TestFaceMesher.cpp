@@ -18,7 +18,7 @@ using V2 = Eigen::Vector2d;
 
 MeshStatistics meshAndCheck(const std::string& name,
                             const ParametricSurface& surface,
-                            const SizeField& size,
+                            const SizeFunction& size,
                             const std::vector<BoundaryLoop>& loops,
                             FaceMesh* out = nullptr)
 {

@@ -10,16 +10,17 @@
 namespace afm
 {
 
-/// Target edge length at a 3D point.
-class SizeField
+/// Target edge length at a 3D point. (Not named SizeField: the volume core has an unrelated
+/// afm::SizeField, and both libraries link into one module.)
+class SizeFunction
 {
 public:
-  virtual ~SizeField() = default;
+  virtual ~SizeFunction() = default;
   virtual double size(const Eigen::Vector3d& x) const = 0;
 };
 
 /// The same size everywhere.
-class UniformSizeField : public SizeField
+class UniformSizeField : public SizeFunction
 {
 public:
   explicit UniformSizeField(double h)
@@ -45,7 +46,7 @@ struct SizeParameters
 /// where the sources (x_i, h_i) come from curvature samples (h_i = 2 pi rho_i / N) or local sizes.
 /// The slope (growthRate - 1) makes the sizes of neighbouring elements differ by at most about
 /// growthRate. Queries use a uniform grid of sources and stop once no closer cell can win.
-class GradedSizeField : public SizeField
+class GradedSizeField : public SizeFunction
 {
 public:
   explicit GradedSizeField(const SizeParameters& parameters);

@@ -1,4 +1,4 @@
-#include "SizeField.h"
+#include "SizeFunction.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
