@@ -8,8 +8,8 @@ memory is its own). Prints one JSON line with the measurements.
         AdvancingFrontTetrahedralize on that surface; seconds are the filter's own
         SecondsVolumeMeshing, memory the process's peak RSS before and after the volume step
     pvpython afm_steps.py pipeline MODEL.igs --out MESH.vtu
-        reader -> surface (default settings) -> tetrahedralize (default settings), writing the
-        tet mesh and its linear surface (MESH_surface.vtu)
+        reader -> surface -> tetrahedralize at default settings except Order 1 (linear, as the
+        peers' meshes), writing the tet mesh and its surface (MESH_surface.vtu)
 """
 import argparse
 import json
@@ -25,6 +25,7 @@ import benchlib as bl  # noqa: E402
 
 
 def peak_rss_kb():
+    """This process's peak resident memory so far (KB, Linux)."""
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 
 

@@ -192,6 +192,19 @@ def meshcheck(mesh, surface=None, timeout=3600):
         return {"ok": False, "error": result.output.strip()[-200:]}
 
 
+def meshcheck_problems(report):
+    """What made meshcheck reject a mesh, as a short text ('' when it passed)."""
+    if report.get("ok"):
+        return ""
+    keys = ("error", "nonpositive_volume", "faces_shared_by_more_than_two",
+            "boundary_edges_not_shared_by_two", "surface_triangles_missing",
+            "boundary_faces_not_in_surface", "inconsistent_mid_nodes")
+    found = ["%s %s" % (k, report[k]) for k in keys if report.get(k)]
+    if report.get("volume_rel_diff", 0) >= 1e-8:
+        found.append("volume_rel_diff %.2g" % report["volume_rel_diff"])
+    return "meshcheck: " + (", ".join(found) or "not ok")
+
+
 def gmsh_wall(log, dim):
     """Wall seconds gmsh itself reports for meshing dimension dim ('Done meshing 3D (Wall 1.2s')."""
     found = re.findall(r"Done meshing %dD \(Wall ([0-9.eE+-]+)s" % dim, log)

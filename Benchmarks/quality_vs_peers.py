@@ -40,6 +40,7 @@ def measured(tool, mesh, seconds, note="", surface=None):
     if "quality" not in report:
         return {"tool": tool, "failed": "failed: meshcheck: " + str(report.get("error"))[:120]}
     q = report["quality"]
+    note = "; ".join(n for n in (note, bl.meshcheck_problems(report)) if n)
     return {"tool": tool, "tets": report["tets"], "seconds": seconds, "note": note,
             "mean_s": q["S_mean"], "frac08": q["S_frac_ge_0.8"], "min_s": q["S_min"],
             "min_dihedral": q["dihedral_min_deg"], "valid": report["ok"],
@@ -56,9 +57,12 @@ def ours(model, workdir, timeout):
     result = json.loads(found[-1])
     if "error" in result:
         return {"tool": "ours", "failed": "failed: " + result["error"][:160]}, result.get("element_size")
+    # A face shared by two solids is in our surface once per solid but is no boundary face of
+    # the conforming tet mesh, so the exact boundary = surface check applies to one solid only.
+    single = bl.model_info(model)["original"]["solids"] == 1
     row = measured("ours", out, result["surface_seconds"] + result["volume_seconds"],
                    "h=%.3g (default), %d triangles" % (result["element_size"], result["triangles"]),
-                   surface=out[:-4] + "_surface.vtu")
+                   surface=out[:-4] + "_surface.vtu" if single else None)
     return row, result["element_size"]
 
 
@@ -177,10 +181,12 @@ def main():
          "sizes adjusted until their tet count is within ±20%% of ours (tets / ours). Linear "
          "tetrahedra. S = 3r/R, fraction S ≥ 0.8, min S and min dihedral angle from "
          "meshcheck.py for every tool; valid = positive volumes, conforming, closed boundary, "
-         "volume enclosed (and, for ours, boundary = our surface mesh). Seconds: ours surface + "
-         "volume filters; gmsh its 1D+2D+3D wall times; Netgen GenerateMesh or "
-         "GenerateVolumeMesh. Targets (issue 5): mean S ≥ 0.87 and above every peer, ≥ 85%% "
-         "with S ≥ 0.8, min dihedral ≥ 10°, min S ≥ 0.2. Per-run time limit %d s." % args.timeout,
+         "volume enclosed (and, for ours on one-solid models, boundary = our surface mesh). "
+         "Seconds: ours surface + volume filters; gmsh its 1D+2D+3D wall times; Netgen "
+         "GenerateMesh or GenerateVolumeMesh. Netgen (STEP) keeps one coarse surface whatever "
+         "maxh (this module's limitation), so its rows are not at our surface resolution. "
+         "Targets (issue 5): mean S ≥ 0.87 and above every peer, ≥ 85%% with S ≥ 0.8, min "
+         "dihedral ≥ 10°, min S ≥ 0.2. Per-run time limit %d s." % args.timeout,
          "![S histograms](s_histograms.png)" if histograms else ""],
         [("", bl.markdown_table(headers, rows))])
 

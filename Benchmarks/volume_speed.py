@@ -71,11 +71,7 @@ def checked(mesh, surface, row):
     row.update(tets=report.get("tets", row.get("tets")), mean_s=q.get("S_mean"), min_s=q.get("S_min"),
                min_dihedral=q.get("dihedral_min_deg"), valid=report.get("ok"))
     if not report.get("ok"):
-        problems = [k for k in ("nonpositive_volume", "faces_shared_by_more_than_two",
-                                "boundary_edges_not_shared_by_two", "surface_triangles_missing",
-                                "boundary_faces_not_in_surface", "error") if report.get(k)]
-        row["note"] = (row.get("note", "") + " meshcheck: " + ", ".join(
-            "%s %s" % (k, report[k]) for k in problems)).strip()
+        row["note"] = (row.get("note", "") + " " + bl.meshcheck_problems(report)).strip()
     return row
 
 
