@@ -1,0 +1,12 @@
+# afm_highorder: validity and repair of 10-node (quadratic) tetrahedra: exact Bezier bounds of the
+# Jacobian determinant, and the repair of curved elements that are inverted anywhere.
+add_library(afm_highorder
+  QuadraticTetJacobian.cxx
+  CurvedMeshRepair.cxx)
+target_include_directories(afm_highorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(afm_highorder PUBLIC Eigen3::Eigen)
+target_compile_options(afm_highorder PRIVATE ${AFM_WARNING_FLAGS})
+
+if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

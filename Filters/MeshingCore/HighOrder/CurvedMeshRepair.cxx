@@ -1,0 +1,463 @@
+#include "CurvedMeshRepair.h"
+
+#include "QuadraticTetJacobian.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+// Strategy, in order of preference (each step only accepts changes that make no valid element
+// invalid, so the number of invalid elements never grows):
+//  1. Curvature propagation. Inversions next to a curved boundary come from interior edges left
+//     straight while the boundary edges beside them bend: the boundary bulge is pushed into the
+//     element. The displacement of every mid-node from its straight edge midpoint is extended into
+//     the free mid-nodes around the invalid elements as a discrete harmonic field (Jacobi sweeps of
+//     the mean of the mid-nodes sharing an element), applied as one block (full, half, quarter).
+//  2. Local optimization. For each still-invalid element, pattern search (gradient step from finite
+//     differences, then the six axis steps, halving on failure) over its free nodes, then over the
+//     free nodes of the elements sharing a corner with it. A move is accepted only when no valid
+//     element around the moved nodes becomes invalid and the sorted scores of those elements
+//     improve lexicographically (the worst first: "never reduce the worst validity nearby") or the
+//     number of invalid ones drops. Score: the scaled Jacobian for valid elements (> 0), the
+//     normalized minimum Bezier coefficient for invalid ones (<= 0), so raising it drives the
+//     certified bound positive. A moved free corner carries its free edge mid-nodes by half its
+//     displacement, so the moved edges keep their curvature.
+//  3. Straightening (last resort, optional). A fixed mid-node of a still-invalid element is moved
+//  to
+//     its straight midpoint (the one that helps the element most), then step 2 runs again.
+// Deterministic: every loop runs in index order, all work is bounded.
+
+namespace afm
+{
+namespace
+{
+
+using Eigen::Vector3d;
+
+const int kEdgeEnds[6][2] = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 0, 3 }, { 1, 3 }, { 2, 3 } };
+
+struct Move
+{
+  int node;
+  Vector3d position;
+};
+
+class Repairer
+{
+public:
+  Repairer(std::vector<Vector3d>& points,
+           const std::vector<std::array<int, 10>>& tets,
+           const std::vector<bool>& fixed)
+    : points_(points)
+    , tets_(tets)
+    , fixed_(fixed)
+    , nodeTets_(points.size())
+    , edgeEnds_(points.size(), { -1, -1 })
+    , cornerMids_(points.size())
+  {
+    for (int t = 0; t < int(tets.size()); ++t)
+    {
+      for (int k = 0; k < 10; ++k)
+        nodeTets_[tets[t][k]].push_back(t);
+      for (int e = 0; e < 6; ++e)
+      {
+        const int m = tets[t][4 + e], a = tets[t][kEdgeEnds[e][0]], b = tets[t][kEdgeEnds[e][1]];
+        edgeEnds_[m] = { std::min(a, b), std::max(a, b) };
+        cornerMids_[a].push_back(m);
+        cornerMids_[b].push_back(m);
+      }
+    }
+    for (auto& list : nodeTets_)
+      list.erase(std::unique(list.begin(), list.end()), list.end()); // pushed in order
+    for (auto& list : cornerMids_)
+    {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    valid_.resize(tets.size());
+    score_.resize(tets.size());
+    for (int t = 0; t < int(tets.size()); ++t)
+      evaluate(t, valid_[t], score_[t]);
+  }
+
+  bool isMidNode(int n) const { return edgeEnds_[n][0] >= 0; }
+  bool valid(int t) const { return valid_[t] != 0; }
+  int invalidCount() const { return int(std::count(valid_.begin(), valid_.end(), char(0))); }
+
+  std::vector<int> invalidTets() const
+  {
+    std::vector<int> list;
+    for (int t = 0; t < int(tets_.size()); ++t)
+      if (!valid_[t])
+        list.push_back(t);
+    return list;
+  }
+
+  void propagateCurvature()
+  {
+    const std::vector<int> bad = invalidTets();
+    if (bad.empty())
+      return;
+    std::vector<int> freeMids;
+    for (int t : ringOf(bad))
+      for (int k = 4; k < 10; ++k)
+        if (!fixed_[tets_[t][k]])
+          freeMids.push_back(tets_[t][k]);
+    std::sort(freeMids.begin(), freeMids.end());
+    freeMids.erase(std::unique(freeMids.begin(), freeMids.end()), freeMids.end());
+
+    // The propagated quantity is the bend per squared edge length (a sagitta grows with the square
+    // of the chord at a given curvature), so short edges near the boundary bend little.
+    std::vector<Vector3d> bend(points_.size(), Vector3d::Zero());
+    auto straightMid = [&](int m)
+    { return Vector3d(0.5 * (points_[edgeEnds_[m][0]] + points_[edgeEnds_[m][1]])); };
+    auto chord = [&](int m)
+    { return Vector3d(points_[edgeEnds_[m][1]] - points_[edgeEnds_[m][0]]); };
+    auto bendOf = [&](int m)
+    {
+      const Vector3d c = chord(m);
+      return Vector3d((points_[m] - straightMid(m)) / std::max(c.squaredNorm(), 1e-300));
+    };
+    std::vector<std::vector<int>> neighbours(freeMids.size());
+    for (size_t i = 0; i < freeMids.size(); ++i)
+    {
+      const int m = freeMids[i];
+      for (int t : nodeTets_[m])
+        for (int k = 4; k < 10; ++k)
+        {
+          const int n = tets_[t][k];
+          if (n == m)
+            continue;
+          neighbours[i].push_back(n);
+          bend[n] = bendOf(n);
+        }
+      std::sort(neighbours[i].begin(), neighbours[i].end());
+      neighbours[i].erase(std::unique(neighbours[i].begin(), neighbours[i].end()),
+                          neighbours[i].end());
+      bend[m] = bendOf(m);
+    }
+    for (int sweep = 0; sweep < 30; ++sweep)
+    {
+      std::vector<Vector3d> next(freeMids.size());
+      for (size_t i = 0; i < freeMids.size(); ++i)
+      {
+        Vector3d sum = Vector3d::Zero();
+        for (int n : neighbours[i])
+          sum += bend[n];
+        next[i] = neighbours[i].empty() ? bend[freeMids[i]] : Vector3d(sum / neighbours[i].size());
+      }
+      for (size_t i = 0; i < freeMids.size(); ++i)
+        bend[freeMids[i]] = next[i];
+    }
+    for (double weight : { 1.0, 0.5, 0.25 })
+    {
+      std::vector<Move> moves;
+      for (int m : freeMids)
+      {
+        // Only the bend across the edge: a component along it just moves the node along the
+        // edge, which for short edges near the boundary inverts them at an end.
+        const Vector3d c = chord(m), along = c.normalized();
+        const Vector3d offset = c.squaredNorm() * bend[m];
+        const Vector3d target = straightMid(m) + offset - offset.dot(along) * along;
+        moves.push_back({ m, points_[m] + weight * (target - points_[m]) });
+      }
+      if (tryMoves(moves))
+        return;
+    }
+  }
+
+  // Pattern search over the free nodes of t, then of its corner ring; stops once t is valid and a
+  // few more sweeps improved nothing.
+  void optimizeAround(int t)
+  {
+    for (int level = 0; level < 2; ++level)
+    {
+      std::vector<int> nodes;
+      for (int s : level == 0 ? std::vector<int>{ t } : ringOf({ t }))
+        for (int k = 0; k < 10; ++k)
+          if (!fixed_[tets_[s][k]])
+            nodes.push_back(tets_[s][k]);
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+      int sweepsValid = 0;
+      for (int sweep = 0; sweep < 12 && sweepsValid < 2; ++sweep)
+      {
+        bool moved = false;
+        for (int n : nodes)
+          moved = optimizeNode(n) || moved;
+        if (valid(t))
+          ++sweepsValid;
+        if (!moved)
+          break;
+      }
+      if (valid(t))
+        return;
+    }
+  }
+
+  // Straightens the fixed curved mid-node of t whose straightening helps t most; false if none
+  // helps without making a valid element invalid.
+  bool straightenOne(int t)
+  {
+    int best = -1;
+    double bestOwn = score_[t];
+    std::vector<double> bestScores;
+    for (int k = 4; k < 10; ++k)
+    {
+      const int m = tets_[t][k];
+      const Vector3d mid = 0.5 * (points_[edgeEnds_[m][0]] + points_[edgeEnds_[m][1]]);
+      if (!fixed_[m] || (points_[m] - mid).norm() == 0.0)
+        continue;
+      const Vector3d old = points_[m];
+      points_[m] = mid;
+      std::vector<double> scores;
+      bool breaksValid = false;
+      double own = 0.0;
+      for (int s : nodeTets_[m])
+      {
+        char ok;
+        double q;
+        evaluate(s, ok, q);
+        breaksValid = breaksValid || (valid_[s] && !ok);
+        scores.push_back(q);
+        own = s == t ? q : own;
+      }
+      points_[m] = old;
+      std::sort(scores.begin(), scores.end());
+      // Only a straightening that helps t itself; among those the best for t, then for the star.
+      if (!breaksValid && (own > bestOwn || (best >= 0 && own == bestOwn && scores > bestScores)))
+      {
+        best = m;
+        bestOwn = own;
+        bestScores = scores;
+      }
+    }
+    if (best < 0)
+      return false;
+    points_[best] = 0.5 * (points_[edgeEnds_[best][0]] + points_[edgeEnds_[best][1]]);
+    for (int s : nodeTets_[best])
+      evaluate(s, valid_[s], score_[s]);
+    return true;
+  }
+
+private:
+  QuadraticTetNodes gather(int t) const
+  {
+    QuadraticTetNodes x;
+    for (int k = 0; k < 10; ++k)
+      x[k] = points_[tets_[t][k]];
+    return x;
+  }
+
+  void evaluate(int t, char& isValid, double& score) const
+  {
+    const QuadraticTetNodes x = gather(t);
+    isValid = isValidEverywhere(x) ? 1 : 0;
+    if (isValid)
+    {
+      // Positive whenever valid; the floor keeps valid elements strictly above invalid ones.
+      score = std::max(scaledJacobian(x, 4), 1e-300);
+      return;
+    }
+    // sqrt(2) min coefficient / rms edge^3: 1 for the regular straight tet, like the scaled
+    // Jacobian; the minimum coefficient bounds det J from below, so it is <= 0 here.
+    double squares = 0.0;
+    for (const auto& e : kEdgeEnds)
+      squares += (x[e[0]] - x[e[1]]).squaredNorm();
+    const double rms = std::sqrt(squares / 6.0);
+    const std::array<double, 20> c = detJBezierCoefficients(x);
+    const double minimum = *std::min_element(c.begin(), c.end());
+    score = rms > 0 ? std::min(0.0, std::sqrt(2.0) * minimum / (rms * rms * rms)) : 0.0;
+  }
+
+  // Tets sharing a corner with any of the given tets (including them), sorted.
+  std::vector<int> ringOf(const std::vector<int>& seeds) const
+  {
+    std::vector<int> ring;
+    for (int t : seeds)
+      for (int k = 0; k < 4; ++k)
+        ring.insert(ring.end(), nodeTets_[tets_[t][k]].begin(), nodeTets_[tets_[t][k]].end());
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    return ring;
+  }
+
+  // Applies the moves if they make no valid tet invalid and improve the tets using a moved node
+  // (fewer invalid, or the sorted scores lexicographically larger); otherwise restores them.
+  bool tryMoves(const std::vector<Move>& moves)
+  {
+    std::vector<int> affected;
+    for (const Move& m : moves)
+      affected.insert(affected.end(), nodeTets_[m.node].begin(), nodeTets_[m.node].end());
+    std::sort(affected.begin(), affected.end());
+    affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+
+    std::vector<Vector3d> old;
+    for (const Move& m : moves)
+    {
+      old.push_back(points_[m.node]);
+      points_[m.node] = m.position;
+    }
+    std::vector<char> newValid(affected.size());
+    std::vector<double> newScore(affected.size()), before, after;
+    int invalidBefore = 0, invalidAfter = 0;
+    bool breaksValid = false;
+    for (size_t i = 0; i < affected.size(); ++i)
+    {
+      const int t = affected[i];
+      evaluate(t, newValid[i], newScore[i]);
+      breaksValid = breaksValid || (valid_[t] && !newValid[i]);
+      invalidBefore += valid_[t] ? 0 : 1;
+      invalidAfter += newValid[i] ? 0 : 1;
+      before.push_back(score_[t]);
+      after.push_back(newScore[i]);
+    }
+    bool accept = !breaksValid && (invalidAfter < invalidBefore || improves(before, after));
+    if (!accept)
+    {
+      for (size_t i = moves.size(); i-- > 0;)
+        points_[moves[i].node] = old[i];
+      return false;
+    }
+    for (size_t i = 0; i < affected.size(); ++i)
+    {
+      valid_[affected[i]] = newValid[i];
+      score_[affected[i]] = newScore[i];
+    }
+    return true;
+  }
+
+  static bool improves(std::vector<double> before, std::vector<double> after)
+  {
+    std::sort(before.begin(), before.end());
+    std::sort(after.begin(), after.end());
+    const double eps = 1e-9;
+    for (size_t i = 0; i < before.size(); ++i)
+    {
+      if (after[i] > before[i] + eps)
+        return true;
+      if (after[i] < before[i] - eps)
+        return false;
+    }
+    return false;
+  }
+
+  // The node (and, for a corner, its free edge mid-nodes by half the displacement) moved by d.
+  std::vector<Move> displaced(int n, const Vector3d& d) const
+  {
+    std::vector<Move> moves{ { n, points_[n] + d } };
+    if (!isMidNode(n))
+      for (int m : cornerMids_[n])
+        if (!fixed_[m])
+          moves.push_back({ m, points_[m] + 0.5 * d });
+    return moves;
+  }
+
+  double worstScoreWith(int n, const Vector3d& d)
+  {
+    const std::vector<Move> moves = displaced(n, d);
+    std::vector<Vector3d> old;
+    for (const Move& m : moves)
+    {
+      old.push_back(points_[m.node]);
+      points_[m.node] = m.position;
+    }
+    double worst = 1e300;
+    for (int t : nodeTets_[n])
+    {
+      char ok;
+      double q;
+      evaluate(t, ok, q);
+      worst = std::min(worst, q);
+    }
+    for (size_t i = moves.size(); i-- > 0;)
+      points_[moves[i].node] = old[i];
+    return worst;
+  }
+
+  bool optimizeNode(int n)
+  {
+    double length = 0.0;
+    int edges = 0;
+    for (int t : nodeTets_[n])
+      for (const auto& e : kEdgeEnds)
+      {
+        length += (points_[tets_[t][e[0]]] - points_[tets_[t][e[1]]]).norm();
+        ++edges;
+      }
+    length /= std::max(edges, 1);
+    if (!(length > 0))
+      return false;
+    bool movedAny = false;
+    double step = 0.1 * length;
+    for (int iteration = 0; iteration < 20 && step > 1e-3 * length; ++iteration)
+    {
+      std::vector<Vector3d> directions;
+      const double h = 1e-5 * length, base = worstScoreWith(n, Vector3d::Zero());
+      Vector3d gradient;
+      for (int i = 0; i < 3; ++i)
+        gradient[i] = (worstScoreWith(n, h * Vector3d::Unit(i)) - base) / h;
+      if (gradient.norm() > 0)
+        directions.push_back(gradient.normalized());
+      for (int i = 0; i < 3; ++i)
+      {
+        directions.push_back(Vector3d::Unit(i));
+        directions.push_back(-Vector3d::Unit(i));
+      }
+      bool moved = false;
+      for (const Vector3d& d : directions)
+        if (tryMoves(displaced(n, step * d)))
+        {
+          moved = true;
+          break;
+        }
+      if (moved)
+        movedAny = true;
+      else
+        step *= 0.5;
+    }
+    return movedAny;
+  }
+
+  std::vector<Vector3d>& points_;
+  const std::vector<std::array<int, 10>>& tets_;
+  const std::vector<bool>& fixed_;
+  std::vector<std::vector<int>> nodeTets_;
+  std::vector<std::array<int, 2>> edgeEnds_; // corner ends of a mid-node's edge, {-1,-1} else
+  std::vector<std::vector<int>> cornerMids_;
+  std::vector<char> valid_;
+  std::vector<double> score_;
+};
+
+} // namespace
+
+CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<std::array<int, 10>>& tets,
+                                    const std::vector<bool>& fixed,
+                                    bool allowStraightening)
+{
+  CurvedRepairReport report;
+  Repairer repairer(points, tets, fixed);
+  report.invalidBefore = repairer.invalidCount();
+  if (report.invalidBefore == 0)
+    return report;
+
+  repairer.propagateCurvature();
+  for (int pass = 0; pass < 3 && repairer.invalidCount() > 0; ++pass)
+    for (int t : repairer.invalidTets())
+      if (!repairer.valid(t))
+        repairer.optimizeAround(t);
+  report.repairedByInteriorMoves = report.invalidBefore - repairer.invalidCount();
+
+  if (allowStraightening)
+    for (int t : repairer.invalidTets())
+      while (!repairer.valid(t) && repairer.straightenOne(t))
+      {
+        ++report.straightenedEdges;
+        repairer.optimizeAround(t);
+      }
+  report.invalidAfter = repairer.invalidCount();
+  return report;
+}
+
+} // namespace afm

@@ -1,0 +1,33 @@
+// Repair of 10-node tetrahedra that are inverted somewhere (det J <= 0 at some point, decided
+// exactly with the Bezier bounds of QuadraticTetJacobian.h) after the curved boundary mid-nodes
+// were put on the CAD geometry: move free nodes, straighten a boundary edge only as the last
+// resort.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <vector>
+
+namespace afm
+{
+
+struct CurvedRepairReport
+{
+  int invalidBefore = 0;
+  int repairedByInteriorMoves = 0; // elements invalid before and valid without any straightening
+  int straightenedEdges = 0;       // boundary mid-nodes moved to their edge's straight midpoint
+  int invalidAfter = 0;
+};
+
+/// points: all mesh nodes (moved in place); tets: 10-node connectivity (VTK order, a mid-node is
+/// shared by every tet around its edge); fixed[i]: node i may not move (corner nodes on the
+/// boundary, boundary mid-nodes on the CAD geometry). allowStraightening: as the last resort a
+/// fixed mid-node may be moved to its edge's straight midpoint (counted). No element that is valid
+/// everywhere on input is invalid on output; the result is deterministic.
+CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<std::array<int, 10>>& tets,
+                                    const std::vector<bool>& fixed,
+                                    bool allowStraightening = true);
+
+} // namespace afm

@@ -1,0 +1,180 @@
+#include "CurvedMeshFixtures.h"
+#include "CurvedMeshRepair.h"
+#include "QuadraticTetJacobian.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+using afm::testing::CurvedMesh;
+using Eigen::Vector3d;
+
+namespace
+{
+
+afm::QuadraticTetNodes nodesOf(const CurvedMesh& mesh, int t)
+{
+  afm::QuadraticTetNodes x;
+  for (int k = 0; k < 10; ++k)
+    x[k] = mesh.points[mesh.tets[t][k]];
+  return x;
+}
+
+std::vector<bool> validity(const CurvedMesh& mesh)
+{
+  std::vector<bool> valid;
+  for (int t = 0; t < int(mesh.tets.size()); ++t)
+    valid.push_back(afm::isValidEverywhere(nodesOf(mesh, t)));
+  return valid;
+}
+
+// Repairs the mesh and checks what must hold whatever the case: the report matches an independent
+// recount, no valid element became invalid, and only straightened boundary mid-nodes moved, onto
+// their straight midpoints.
+afm::CurvedRepairReport repairAndCheck(CurvedMesh& mesh, bool allowStraightening = true)
+{
+  const std::vector<Vector3d> before = mesh.points;
+  const std::vector<bool> validBefore = validity(mesh);
+  const afm::CurvedRepairReport report =
+    afm::repairCurvedTets(mesh.points, mesh.tets, mesh.fixed, allowStraightening);
+  EXPECT_EQ(report.invalidBefore, int(std::count(validBefore.begin(), validBefore.end(), false)));
+  const std::vector<bool> validAfter = validity(mesh);
+  EXPECT_EQ(report.invalidAfter, int(std::count(validAfter.begin(), validAfter.end(), false)));
+  for (size_t t = 0; t < validBefore.size(); ++t)
+  {
+    if (validBefore[t])
+    {
+      EXPECT_TRUE(validAfter[t]) << "tet " << t << " made invalid";
+    }
+  }
+  int movedFixed = 0;
+  for (const auto& tet : mesh.tets)
+    for (int k = 0; k < 10; ++k)
+    {
+      const int n = tet[k];
+      if (!mesh.fixed[n] || mesh.points[n] == before[n])
+        continue;
+      EXPECT_GE(k, 4) << "fixed corner " << n << " moved";
+      if (k < 4)
+        continue;
+      const int ends[6][2] = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 0, 3 }, { 1, 3 }, { 2, 3 } };
+      const Vector3d mid =
+        0.5 * (mesh.points[tet[ends[k - 4][0]]] + mesh.points[tet[ends[k - 4][1]]]);
+      EXPECT_LT((mesh.points[n] - mid).norm(), 1e-15);
+      ++movedFixed;
+    }
+  // Each moved fixed mid-node is counted once per tet around its edge; compare distinct nodes.
+  int distinct = 0;
+  for (size_t n = 0; n < before.size(); ++n)
+    distinct += mesh.fixed[n] && mesh.points[n] != before[n] ? 1 : 0;
+  EXPECT_EQ(distinct, report.straightenedEdges);
+  EXPECT_TRUE(movedFixed >= distinct);
+  return report;
+}
+
+} // namespace
+
+TEST(CurvedMeshRepair, ValidBallIsLeftAlone)
+{
+  CurvedMesh mesh = afm::testing::sphereBall(1);
+  ASSERT_EQ(mesh.tets.size(), 80u);
+  const std::vector<Vector3d> before = mesh.points;
+  const afm::CurvedRepairReport report = repairAndCheck(mesh);
+  EXPECT_EQ(report.invalidBefore, 0); // a convex boundary bulges away from the elements
+  EXPECT_EQ(report.invalidAfter, 0);
+  EXPECT_EQ(mesh.points, before);
+}
+
+TEST(CurvedMeshRepair, ThinLayerOverCavityIsRepairedByInteriorMoves)
+{
+  // The hole's faces bulge into the first layer; thin layers invert it. Measured: subdivisions 1,
+  // thickness 0.1: 160 of 480 invalid; subdivisions 2, thickness 0.02: 640 of 1920.
+  for (const auto& [subdivisions, thickness] : { std::pair{ 1, 0.1 }, std::pair{ 2, 0.02 } })
+  {
+    CurvedMesh mesh = afm::testing::sphereCavity(subdivisions, thickness, 1.5);
+    const afm::CurvedRepairReport report = repairAndCheck(mesh);
+    EXPECT_GT(report.invalidBefore, int(mesh.tets.size()) / 5);
+    EXPECT_EQ(report.invalidAfter, 0);
+    EXPECT_EQ(report.repairedByInteriorMoves, report.invalidBefore);
+    EXPECT_EQ(report.straightenedEdges, 0);
+    double worst = 1e300;
+    for (int t = 0; t < int(mesh.tets.size()); ++t)
+      worst = std::min(worst, afm::scaledJacobian(nodesOf(mesh, t)));
+    EXPECT_GT(worst, 0.0);
+  }
+}
+
+TEST(CurvedMeshRepair, InteriorInversionNeedsFreeMidNodesOnly)
+{
+  // One tet, corners and the mid-nodes of edges (0,1),(0,2),(0,3) fixed; the free ones are
+  // pushed so that det J < 0 only inside (positive at all ten nodes and the centroid).
+  CurvedMesh mesh;
+  mesh.points = { Vector3d(0, 0, 0),           Vector3d(1, 0, 0),
+                  Vector3d(0, 1, 0),           Vector3d(0, 0, 1),
+                  Vector3d(0.54, -0.1, -0.27), Vector3d(0.5, 0.5, 0),
+                  Vector3d(0.37, 0.57, -0.02), Vector3d(0.09, 0.17, 0.5),
+                  Vector3d(0.13, -0.26, 0.33), Vector3d(0.55, 0.16, 0.12) };
+  mesh.tets = { { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 } };
+  mesh.fixed = { true, true, true, true, true, false, true, true, false, false };
+  const afm::CurvedRepairReport report = repairAndCheck(mesh);
+  EXPECT_EQ(report.invalidBefore, 1);
+  EXPECT_EQ(report.repairedByInteriorMoves, 1);
+  EXPECT_EQ(report.straightenedEdges, 0);
+  EXPECT_EQ(report.invalidAfter, 0);
+}
+
+TEST(CurvedMeshRepair, OnlyStraighteningFixesAFixedInversion)
+{
+  // Two tets sharing face (1,2,3). det J at corner 0 of the first depends on nodes 0..3 and the
+  // mid-nodes of (0,1),(0,2),(0,3) only, all fixed; the curved mid-node of (0,1) folds it there.
+  // The benign curved mid-nodes of (0,2) and (0,3) must stay.
+  CurvedMesh mesh;
+  mesh.points = {
+    Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1), Vector3d(1, 1, 1)
+  };
+  mesh.fixed.assign(5, true);
+  auto midNode = [&](int a, int b, const Vector3d& offset, bool fixed)
+  {
+    mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]) + offset);
+    mesh.fixed.push_back(fixed);
+    return int(mesh.points.size()) - 1;
+  };
+  const int m01 = midNode(0, 1, Vector3d(0.35, 0, 0), true); // past 3/4 of the edge
+  const int m12 = midNode(1, 2, Vector3d::Zero(), false),
+            m20 = midNode(2, 0, Vector3d(-0.05, 0, 0), true);
+  const int m03 = midNode(0, 3, Vector3d(-0.05, -0.02, 0), true),
+            m13 = midNode(1, 3, Vector3d::Zero(), false);
+  const int m23 = midNode(2, 3, Vector3d::Zero(), false);
+  const int m14 = midNode(1, 4, Vector3d::Zero(), false),
+            m24 = midNode(2, 4, Vector3d::Zero(), false);
+  const int m34 = midNode(3, 4, Vector3d::Zero(), false);
+  mesh.tets = { { 0, 1, 2, 3, m01, m12, m20, m03, m13, m23 },
+                { 1, 2, 3, 4, m12, m23, m13, m14, m24, m34 } };
+  ASSERT_FALSE(afm::isValidEverywhere(nodesOf(mesh, 0)));
+  ASSERT_TRUE(afm::isValidEverywhere(nodesOf(mesh, 1)));
+
+  CurvedMesh kept = mesh;
+  const afm::CurvedRepairReport refused = repairAndCheck(kept, false);
+  EXPECT_EQ(refused.invalidBefore, 1);
+  EXPECT_EQ(refused.straightenedEdges, 0);
+  EXPECT_EQ(refused.invalidAfter, 1);
+
+  const afm::CurvedRepairReport report = repairAndCheck(mesh);
+  EXPECT_EQ(report.invalidBefore, 1);
+  EXPECT_EQ(report.repairedByInteriorMoves, 0);
+  EXPECT_EQ(report.straightenedEdges, 1);
+  EXPECT_EQ(report.invalidAfter, 0);
+  EXPECT_LT((mesh.points[m01] - Vector3d(0.5, 0, 0)).norm(), 1e-15);
+  EXPECT_NE(mesh.points[m20], Vector3d(0, 0.5, 0));
+  EXPECT_NE(mesh.points[m03], Vector3d(0, 0, 0.5));
+}
+
+TEST(CurvedMeshRepair, IsDeterministic)
+{
+  CurvedMesh a = afm::testing::sphereCavity(1, 0.1, 1.5), b = a;
+  afm::repairCurvedTets(a.points, a.tets, a.fixed);
+  afm::repairCurvedTets(b.points, b.tets, b.fixed);
+  EXPECT_EQ(a.points, b.points);
+}
