@@ -194,8 +194,11 @@ def main(argv):
         out = os.path.abspath(args.output)
         base, ext = os.path.splitext(out)
         partial = base + ".partial" + ext
+        # VTK XML files get inline base64 data: VTK 9.2 cannot read raw appended data back with
+        # the expat of an up-to-date bookworm (2.5.0-1+deb12u5).
+        options = {"DataMode": "Binary"} if ext in (".vtu", ".vtm") else {}
         try:
-            simple.SaveData(partial, proxy=simple.OutputPort(tets, 0))
+            simple.SaveData(partial, proxy=simple.OutputPort(tets, 0), **options)
         except Exception as error:  # noqa: BLE001 (report whatever the writer raised)
             if os.path.exists(partial):
                 os.remove(partial)

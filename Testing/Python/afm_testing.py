@@ -37,6 +37,25 @@ def field(data, name):
     return a.GetValue(0)
 
 
+def save(path, proxy):
+    """SaveData with inline base64 for VTK XML files: VTK 9.2's reader cannot parse raw appended
+    data with the expat of an up-to-date bookworm (2.5.0-1+deb12u5, reparse deferral)."""
+    from paraview import simple
+    if os.path.splitext(path)[1] in (".vtu", ".vtp", ".vtm", ".vti", ".vts", ".vtr"):
+        simple.SaveData(path, proxy=proxy, DataMode="Binary")
+    else:
+        simple.SaveData(path, proxy=proxy)
+
+
+def write_xml(writer, path, data):
+    """Writes `data` with a VTK XML writer in inline binary mode (see save())."""
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    writer.SetDataModeToBinary()
+    if not writer.Write():
+        raise RuntimeError("could not write " + path)
+
+
 MESHCHECK = os.path.join(SOURCE_DIR, "..", "shared", "tools", "meshcheck.py")
 
 
