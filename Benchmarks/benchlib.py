@@ -115,13 +115,15 @@ def machine():
 
 
 def _build_source():
-    """Which source the plugin was built from: the commit, and whether files were modified."""
+    """Which source was measured: when the plugin was built, and the work tree's commit now."""
     git = ["git", "-C", REPO]
     head = subprocess.run(git + ["rev-parse", "--short", "HEAD"], capture_output=True, text=True)
     dirty = subprocess.run(git + ["status", "--porcelain", "--untracked-files=no"],
                            capture_output=True, text=True)
-    return "source: commit %s%s" % (head.stdout.strip() or "?",
-                                    " with uncommitted changes" if dirty.stdout.strip() else "")
+    built = (datetime.datetime.fromtimestamp(os.path.getmtime(PLUGIN)).strftime("%Y-%m-%d %H:%M")
+             if os.path.exists(PLUGIN) else "?")
+    return "plugin built %s from the work tree; its HEAD now %s%s" % (
+        built, head.stdout.strip() or "?", " (with uncommitted changes)" if dirty.stdout.strip() else "")
 
 
 def _debian():

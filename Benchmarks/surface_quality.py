@@ -13,7 +13,8 @@ triangles is computed here by the same code (benchlib.triangle_quality, corner n
 fraction with minimum angle >= 30 deg, minimum angle, number below 15 deg, mean 2r/R.
 Seconds: ours is the surface filter's update (edges and faces, reader excluded); gmsh's is its
 own reported wall time of the 1D plus 2D steps (file loading excluded).
-Writes Benchmarks/results/surface_quality.md.
+Last, a speed table: ours and gmsh Frontal-Delaunay on --speed-model at a size giving about
+100k triangles. Writes Benchmarks/results/surface_quality.md.
 """
 import argparse
 import os
@@ -27,21 +28,20 @@ import benchlib as bl  # noqa: E402
 GMSH_ALGORITHMS = ((1, "gmsh MeshAdapt"), (6, "gmsh Frontal-Delaunay"))
 CURVATURE_ELEMENTS = 12
 MIN_SIZE_RATIO = 0.01
+SPEED_TRIANGLES = 100_000
 
 
-def our_surface(simple, model, divisions):
-    """Meshes the model with IGESBRepReader -> BRepSurfaceMesh at h = diagonal / divisions, or
-    at the filter's defaults when divisions is None; returns (stats or failure text, h used)."""
+def our_surface(simple, model, h, order=2):
+    """Meshes the model with IGESBRepReader -> BRepSurfaceMesh at size h, or at the filter's
+    defaults when h is None; returns (stats or failure text, the size it used)."""
     from paraview.vtk.util.numpy_support import vtk_to_numpy
     reader = simple.IGESBRepReader(FileName=os.path.join(bl.DATA, model + ".igs"))
     reader.UpdatePipeline()
-    if divisions is None:
-        surface = simple.BRepSurfaceMesh(Input=reader)
+    if h is None:
+        surface = simple.BRepSurfaceMesh(Input=reader, Order=order)
     else:
-        bounds = simple.servermanager.Fetch(reader).GetFieldData().GetArray("Bounds")
-        b = [bounds.GetComponent(0, k) for k in range(6)]
-        h = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5 / divisions
-        surface = simple.BRepSurfaceMesh(Input=reader, ElementSize=h, MinElementSize=MIN_SIZE_RATIO * h,
+        surface = simple.BRepSurfaceMesh(Input=reader, Order=order, ElementSize=h,
+                                         MinElementSize=MIN_SIZE_RATIO * h,
                                          CurvatureElements=CURVATURE_ELEMENTS)
     start = time.time()
     surface.UpdatePipeline()
@@ -85,6 +85,22 @@ def gmsh_surface(model, h, algorithm, workdir):
     return stats
 
 
+def speed_rows(simple, model, target, workdir):
+    """Ours (Order 2 = default, with mid-nodes on the exact geometry, and Order 1) and gmsh
+    Frontal-Delaunay at a size giving about `target` triangles (estimated from the area)."""
+    h = (bl.model_info(model)["original"]["area"] / (0.433 * target)) ** 0.5
+    rows = []
+    for tool, stats in (("ours, Order 2", our_surface(simple, model, h, 2)[0]),
+                        ("ours, Order 1", our_surface(simple, model, h, 1)[0]),
+                        ("gmsh Frontal-Delaunay", gmsh_surface(model, h, 6, workdir))):
+        if isinstance(stats, str):
+            rows.append([model, bl.fmt(h), tool, stats, None, None])
+        else:
+            rows.append([model, bl.fmt(h), tool, stats["triangles"], "%.2f" % stats["seconds"],
+                         "%.0f" % (stats["triangles"] / stats["seconds"])])
+    return rows
+
+
 def row(model, h, tool, stats):
     """One table row: the measured columns, or the failure text across them."""
     if isinstance(stats, str):
@@ -98,6 +114,8 @@ def row(model, h, tool, stats):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--models", default=",".join(bl.DATA_MODELS))
+    parser.add_argument("--speed-model", default="box_with_hole",
+                        help="model meshed at about 100k triangles for the speed table ('' = none)")
     parser.add_argument("--divisions", default="40",
                         help="explicit sizes as bounding-box diagonal / D, after the default pass")
     args = parser.parse_args()
@@ -110,7 +128,8 @@ def main():
         for divisions in [None] + [int(d) for d in args.divisions.split(",") if d]:
             rows = []
             for model in args.models.split(","):
-                ours, h = our_surface(simple, model, divisions)
+                ours, h = our_surface(simple, model,
+                                      divisions and bl.diagonal(model) / divisions)
                 rows.append(row(model, h, "ours (BRepSurfaceMesh)", ours))
                 for algorithm, name in GMSH_ALGORITHMS:
                     rows.append(row(model, h, name, gmsh_surface(model, h, algorithm, workdir)
@@ -120,6 +139,12 @@ def main():
                        "bounding box of the shape, poles included; h = the size it used)"
                        if divisions is None else "h = bounding-box diagonal / %d" % divisions)
             tables.append((caption, bl.markdown_table(headers, rows)))
+        if args.speed_model:
+            rows = speed_rows(simple, args.speed_model, SPEED_TRIANGLES, workdir)
+            tables.append(("Speed at about %dk triangles (issue 3: ≥ 100k triangles/s)"
+                           % (SPEED_TRIANGLES // 1000),
+                           bl.markdown_table(["model", "h", "mesher", "triangles", "seconds",
+                                              "triangles/s"], rows)))
     bl.write_results(
         "surface_quality", "Surface mesh quality: ours vs gmsh 2D",
         ["Same IGES file (`Data/NAME.igs`, B-Rep form) and the same nominal size for every "
