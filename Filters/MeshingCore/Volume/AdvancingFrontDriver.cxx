@@ -16,7 +16,7 @@ constexpr int candidatesTried = 8;
 } // namespace
 
 AdvancingFrontDriver::AdvancingFrontDriver(MeshState& state,
-                                           const SizeField& sizes,
+                                           const VolumeSizeField& sizes,
                                            const TetrahedralizeOptions& options,
                                            double enclosedVolume)
   : State(state)

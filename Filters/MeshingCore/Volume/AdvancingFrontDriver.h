@@ -5,7 +5,7 @@
 #pragma once
 
 #include "MeshState.h"
-#include "SizeField.h"
+#include "VolumeSizeField.h"
 #include "Tetrahedralizer.h"
 
 #include <queue>
@@ -18,7 +18,7 @@ class AdvancingFrontDriver
 {
 public:
   AdvancingFrontDriver(MeshState& state,
-                       const SizeField& sizes,
+                       const VolumeSizeField& sizes,
                        const TetrahedralizeOptions& options,
                        double enclosedVolume);
 
@@ -44,7 +44,7 @@ private:
   void reportProgress();
 
   MeshState& State;
-  const SizeField& Sizes;
+  const VolumeSizeField& Sizes;
   const TetrahedralizeOptions& Options;
   double EnclosedVolume;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> Queue;

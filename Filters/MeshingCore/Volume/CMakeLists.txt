@@ -3,7 +3,7 @@
 add_library(afm_volume
   Tetrahedralizer.cxx
   SurfaceValidation.cxx
-  SizeField.cxx
+  VolumeVolumeSizeField.cxx
   Front.cxx
   MeshState.cxx
   Move.cxx

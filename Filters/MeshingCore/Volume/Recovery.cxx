@@ -80,7 +80,7 @@ std::vector<int> smallestComponent(const Front& front)
 }
 } // namespace
 
-Recovery::Recovery(MeshState& state, const SizeField& sizes)
+Recovery::Recovery(MeshState& state, const VolumeSizeField& sizes)
   : State(state)
   , Sizes(sizes)
 {

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "MeshState.h"
-#include "SizeField.h"
+#include "VolumeSizeField.h"
 
 namespace afm
 {
@@ -17,7 +17,7 @@ namespace afm
 class Recovery
 {
 public:
-  Recovery(MeshState& state, const SizeField& sizes);
+  Recovery(MeshState& state, const VolumeSizeField& sizes);
 
   /// Runs the steps above until one changes the mesh; false when none could.
   bool recover();
@@ -31,7 +31,7 @@ public:
 
 private:
   MeshState& State;
-  const SizeField& Sizes;
+  const VolumeSizeField& Sizes;
   double RemovalRadius = 1.5; // in local sizes; grows with every removal
 };
 

@@ -2,7 +2,7 @@
 
 #include "AdvancingFrontDriver.h"
 #include "MeshState.h"
-#include "SizeField.h"
+#include "VolumeSizeField.h"
 #include "SurfaceValidation.h"
 
 namespace afm
@@ -84,7 +84,7 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
     return result;
   }
   const ValidatedSurface& valid = *validation.surface;
-  const SizeField sizes(surface.points, valid.triangles, options.elementSize, options.growthRate);
+  const VolumeSizeField sizes(surface.points, valid.triangles, options.elementSize, options.growthRate);
   MeshState state(surface.points);
   for (const auto& t : valid.triangles)
     state.front.addFace(t);

@@ -35,7 +35,7 @@ TEST(Recovery, SteinerPointClosesASmallComponent)
 {
   const SurfaceTriangulation prism = twistedPrism(10, 1.0, Eigen::Vector3d::Zero(), 4);
   auto state = stateWithFront(prism);
-  const SizeField sizes(prism.points, prism.triangles, 0, 1.2);
+  const VolumeSizeField sizes(prism.points, prism.triangles, 0, 1.2);
   Recovery recovery(*state, sizes);
   ASSERT_TRUE(recovery.closeSmallComponents());
   EXPECT_EQ(state->front.faceCount(), 0);
@@ -50,7 +50,7 @@ TEST(Recovery, RebuildsAHoleCutIntoAFinishedMesh)
 {
   const SurfaceTriangulation cube = subdividedCube(3);
   auto state = stateWithFront(cube);
-  const SizeField sizes(cube.points, cube.triangles, 0, 1.2);
+  const VolumeSizeField sizes(cube.points, cube.triangles, 0, 1.2);
   TetrahedralizeOptions options;
   AdvancingFrontDriver driver(*state, sizes, options, 1.0);
   ASSERT_EQ(driver.run(), TetrahedralizeResult::Status::Success);
@@ -79,7 +79,7 @@ TEST(Recovery, RemovingElementsReopensTheFront)
 {
   const SurfaceTriangulation cube = subdividedCube(3);
   auto state = stateWithFront(cube);
-  const SizeField sizes(cube.points, cube.triangles, 0, 1.2);
+  const VolumeSizeField sizes(cube.points, cube.triangles, 0, 1.2);
   TetrahedralizeOptions options;
   AdvancingFrontDriver driver(*state, sizes, options, 1.0);
   ASSERT_EQ(driver.run(), TetrahedralizeResult::Status::Success);

@@ -12,10 +12,10 @@
 namespace afm
 {
 
-class SizeField
+class VolumeSizeField
 {
 public:
-  SizeField(const std::vector<Eigen::Vector3d>& points,
+  VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
             const std::vector<std::array<int, 3>>& triangles,
             double elementSize,
             double growthRate);

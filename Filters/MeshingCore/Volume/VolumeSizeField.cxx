@@ -1,4 +1,4 @@
-#include "SizeField.h"
+#include "VolumeSizeField.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 namespace afm
 {
 
-SizeField::SizeField(const std::vector<Eigen::Vector3d>& points,
+VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
                      const std::vector<std::array<int, 3>>& triangles,
                      double elementSize,
                      double growthRate)
@@ -106,7 +106,7 @@ SizeField::SizeField(const std::vector<Eigen::Vector3d>& points,
   Minimum = *std::min_element(Values.begin(), Values.end());
 }
 
-double SizeField::sizeAt(const Eigen::Vector3d& x) const
+double VolumeSizeField::sizeAt(const Eigen::Vector3d& x) const
 {
   if (Values.size() == 1)
     return Values[0];
