@@ -49,26 +49,56 @@ public:
            const std::vector<std::array<int, 10>>& tets,
            const std::vector<bool>& fixed)
     : points_(points)
+    , input_(points)
     , tets_(tets)
     , fixed_(fixed)
     , nodeTets_(points.size())
     , edgeEnds_(points.size(), { -1, -1 })
     , cornerMids_(points.size())
   {
+    // A mid-node on two different edges, or used as a corner too, is broken input: never moved.
+    std::vector<bool> ambiguous(points.size(), false), corner(points.size(), false);
+    for (const auto& tet : tets)
+      for (int k = 0; k < 4; ++k)
+        corner[tet[k]] = true;
     for (int t = 0; t < int(tets.size()); ++t)
     {
       for (int k = 0; k < 10; ++k)
         nodeTets_[tets[t][k]].push_back(t);
+      for (int k = 4; k < 10; ++k)
+        ambiguous[tets[t][k]] = ambiguous[tets[t][k]] || corner[tets[t][k]];
       for (int e = 0; e < 6; ++e)
       {
         const int m = tets[t][4 + e], a = tets[t][kEdgeEnds[e][0]], b = tets[t][kEdgeEnds[e][1]];
-        edgeEnds_[m] = { std::min(a, b), std::max(a, b) };
+        const std::array<int, 2> ends{ std::min(a, b), std::max(a, b) };
+        if (edgeEnds_[m][0] >= 0 && edgeEnds_[m] != ends)
+          ambiguous[m] = true;
+        edgeEnds_[m] = ends;
         cornerMids_[a].push_back(m);
         cornerMids_[b].push_back(m);
       }
     }
     for (auto& list : nodeTets_)
       list.erase(std::unique(list.begin(), list.end()), list.end()); // pushed in order
+    movable_.resize(points.size());
+    straightenable_.resize(points.size());
+    reach_.assign(points.size(), 0.0);
+    for (size_t n = 0; n < points.size(); ++n)
+    {
+      movable_[n] = !fixed[n] && !ambiguous[n];
+      straightenable_[n] = fixed[n] && !ambiguous[n] && edgeEnds_[n][0] >= 0;
+      // Moves stay within half the mean edge length around the node: untangling must not
+      // wreck the straight-sided mesh (the optimization would trade any shape for the worst).
+      double length = 0.0;
+      int count = 0;
+      for (int t : nodeTets_[n])
+        for (const auto& e : kEdgeEnds)
+        {
+          length += (points[tets[t][e[0]]] - points[tets[t][e[1]]]).norm();
+          ++count;
+        }
+      reach_[n] = count > 0 ? 0.5 * length / count : 0.0;
+    }
     for (auto& list : cornerMids_)
     {
       std::sort(list.begin(), list.end());
@@ -77,7 +107,11 @@ public:
     valid_.resize(tets.size());
     score_.resize(tets.size());
     for (int t = 0; t < int(tets.size()); ++t)
+    {
       evaluate(t, valid_[t], score_[t]);
+      if (!valid_[t] && isValidEverywhere(gather(t)))
+        valid_[t] = 1, score_[t] = std::max(scaledJacobian(gather(t), 4), 1e-300);
+    }
   }
 
   bool isMidNode(int n) const { return edgeEnds_[n][0] >= 0; }
@@ -101,7 +135,7 @@ public:
     std::vector<int> freeMids;
     for (int t : ringOf(bad))
       for (int k = 4; k < 10; ++k)
-        if (!fixed_[tets_[t][k]])
+        if (movable_[tets_[t][k]])
           freeMids.push_back(tets_[t][k]);
     std::sort(freeMids.begin(), freeMids.end());
     freeMids.erase(std::unique(freeMids.begin(), freeMids.end()), freeMids.end());
@@ -175,18 +209,23 @@ public:
       std::vector<int> nodes;
       for (int s : level == 0 ? std::vector<int>{ t } : ringOf({ t }))
         for (int k = 0; k < 10; ++k)
-          if (!fixed_[tets_[s][k]])
+          if (movable_[tets_[s][k]])
             nodes.push_back(tets_[s][k]);
       std::sort(nodes.begin(), nodes.end());
       nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+      // Bounded: a few sweeps once t is valid (quality), and none more once a sweep of an
+      // invalid t gains nothing (nothing these nodes can do, e.g. a wrong fixed mid-node).
       int sweepsValid = 0;
-      for (int sweep = 0; sweep < 12 && sweepsValid < 2; ++sweep)
+      for (int sweep = 0; sweep < (level == 0 ? 8 : 4) && sweepsValid < 2; ++sweep)
       {
+        const double before = score_[t];
         bool moved = false;
         for (int n : nodes)
           moved = optimizeNode(n) || moved;
         if (valid(t))
           ++sweepsValid;
+        else if (score_[t] < before + 1e-3 * std::abs(before))
+          break;
         if (!moved)
           break;
       }
@@ -195,52 +234,86 @@ public:
     }
   }
 
-  // Straightens the fixed curved mid-node of t whose straightening helps t most; false if none
-  // helps without making a valid element invalid.
+  // Straightens one fixed curved mid-node of t, tentatively: the elements around it that are then
+  // invalid (neighbours the optimization had fitted to the curved edge, too) are re-optimized, and
+  // the whole change is kept only if the number of invalid elements drops, or t improves and no
+  // valid element broke. Candidates are tried in
+  // the order of how much the straightening alone helps t. False when none is kept.
   bool straightenOne(int t)
   {
-    int best = -1;
-    double bestOwn = score_[t];
-    std::vector<double> bestScores;
+    std::vector<std::pair<double, int>> candidates;
     for (int k = 4; k < 10; ++k)
     {
       const int m = tets_[t][k];
-      const Vector3d mid = 0.5 * (points_[edgeEnds_[m][0]] + points_[edgeEnds_[m][1]]);
-      if (!fixed_[m] || (points_[m] - mid).norm() == 0.0)
+      const Vector3d mid = straightMidpoint(m);
+      if (!straightenable_[m] || (points_[m] - mid).norm() == 0.0)
         continue;
       const Vector3d old = points_[m];
       points_[m] = mid;
-      std::vector<double> scores;
-      bool breaksValid = false;
-      double own = 0.0;
-      for (int s : nodeTets_[m])
-      {
-        char ok;
-        double q;
-        evaluate(s, ok, q);
-        breaksValid = breaksValid || (valid_[s] && !ok);
-        scores.push_back(q);
-        own = s == t ? q : own;
-      }
+      char ok;
+      double own;
+      evaluate(t, ok, own);
       points_[m] = old;
-      std::sort(scores.begin(), scores.end());
-      // Only a straightening that helps t itself; among those the best for t, then for the star.
-      if (!breaksValid && (own > bestOwn || (best >= 0 && own == bestOwn && scores > bestScores)))
-      {
-        best = m;
-        bestOwn = own;
-        bestScores = scores;
-      }
+      candidates.push_back({ -own, m });
     }
-    if (best < 0)
-      return false;
-    points_[best] = 0.5 * (points_[edgeEnds_[best][0]] + points_[edgeEnds_[best][1]]);
-    for (int s : nodeTets_[best])
-      evaluate(s, valid_[s], score_[s]);
-    return true;
+    std::sort(candidates.begin(), candidates.end());
+    for (const auto& candidate : candidates)
+    {
+      const int m = candidate.second, before = invalidCount();
+      const std::vector<Vector3d> savedPoints = points_;
+      const std::vector<char> savedValid = valid_;
+      const std::vector<double> savedScore = score_;
+      // Undo what the optimization fitted to the curved edge: the free nodes of its elements go
+      // back to where they were on input.
+      std::vector<int> reset{ m };
+      for (int s : nodeTets_[m])
+        for (int k = 0; k < 10; ++k)
+          if (movable_[tets_[s][k]])
+            reset.push_back(tets_[s][k]);
+      points_[m] = straightMidpoint(m);
+      std::vector<int> touched;
+      for (int n : reset)
+      {
+        if (n != m)
+          points_[n] = input_[n];
+        touched.insert(touched.end(), nodeTets_[n].begin(), nodeTets_[n].end());
+      }
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      for (int s : touched)
+        evaluate(s, valid_[s], score_[s]);
+      for (int s : touched)
+        if (!valid(s))
+          optimizeAround(s);
+      // Also kept when it only helps t, if nothing valid broke: t may need two edges straightened.
+      bool keptValid = true;
+      for (size_t s = 0; s < valid_.size(); ++s)
+        keptValid = keptValid && (valid_[s] || !savedValid[s]);
+      if (invalidCount() < before ||
+          (keptValid && score_[t] > savedScore[t] + 1e-6 * std::abs(savedScore[t])))
+        return true;
+      points_ = savedPoints;
+      valid_ = savedValid;
+      score_ = savedScore;
+    }
+    return false;
+  }
+
+  // Fresh verdicts with the full subdivision budget (the search uses a smaller one).
+  int finalInvalidCount() const
+  {
+    int n = 0;
+    for (int t = 0; t < int(tets_.size()); ++t)
+      n += isValidEverywhere(gather(t)) ? 0 : 1;
+    return n;
   }
 
 private:
+  Vector3d straightMidpoint(int m) const
+  {
+    return 0.5 * (points_[edgeEnds_[m][0]] + points_[edgeEnds_[m][1]]);
+  }
+
   QuadraticTetNodes gather(int t) const
   {
     QuadraticTetNodes x;
@@ -252,7 +325,10 @@ private:
   void evaluate(int t, char& isValid, double& score) const
   {
     const QuadraticTetNodes x = gather(t);
-    isValid = isValidEverywhere(x) ? 1 : 0;
+    // A smaller subdivision budget than isValidEverywhere's: an element it cannot certify counts
+    // as invalid, which only ever rejects a move.
+    const DetJBounds bounds = detJBounds(x, 6, 512);
+    isValid = bounds.certified && bounds.lower > bounds.tolerance ? 1 : 0;
     if (isValid)
     {
       // Positive whenever valid; the floor keeps valid elements strictly above invalid ones.
@@ -292,6 +368,9 @@ private:
     std::sort(affected.begin(), affected.end());
     affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
 
+    for (const Move& m : moves)
+      if ((m.position - input_[m.node]).norm() > reach_[m.node])
+        return false;
     std::vector<Vector3d> old;
     for (const Move& m : moves)
     {
@@ -348,7 +427,7 @@ private:
     std::vector<Move> moves{ { n, points_[n] + d } };
     if (!isMidNode(n))
       for (int m : cornerMids_[n])
-        if (!fixed_[m])
+        if (movable_[m])
           moves.push_back({ m, points_[m] + 0.5 * d });
     return moves;
   }
@@ -390,7 +469,7 @@ private:
       return false;
     bool movedAny = false;
     double step = 0.1 * length;
-    for (int iteration = 0; iteration < 20 && step > 1e-3 * length; ++iteration)
+    for (int iteration = 0; iteration < 12 && step > 1e-2 * length; ++iteration)
     {
       std::vector<Vector3d> directions;
       const double h = 1e-5 * length, base = worstScoreWith(n, Vector3d::Zero());
@@ -420,11 +499,14 @@ private:
   }
 
   std::vector<Vector3d>& points_;
+  const std::vector<Vector3d> input_;
   const std::vector<std::array<int, 10>>& tets_;
   const std::vector<bool>& fixed_;
   std::vector<std::vector<int>> nodeTets_;
   std::vector<std::array<int, 2>> edgeEnds_; // corner ends of a mid-node's edge, {-1,-1} else
   std::vector<std::vector<int>> cornerMids_;
+  std::vector<bool> movable_, straightenable_;
+  std::vector<double> reach_; // how far a node may get from its input position
   std::vector<char> valid_;
   std::vector<double> score_;
 };
@@ -443,20 +525,20 @@ CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
     return report;
 
   repairer.propagateCurvature();
-  for (int pass = 0; pass < 3 && repairer.invalidCount() > 0; ++pass)
+  for (int pass = 0, before = -1; pass < 3 && repairer.invalidCount() != before; ++pass)
+  {
+    before = repairer.invalidCount();
     for (int t : repairer.invalidTets())
       if (!repairer.valid(t))
         repairer.optimizeAround(t);
+  }
   report.repairedByInteriorMoves = report.invalidBefore - repairer.invalidCount();
 
   if (allowStraightening)
     for (int t : repairer.invalidTets())
       while (!repairer.valid(t) && repairer.straightenOne(t))
-      {
         ++report.straightenedEdges;
-        repairer.optimizeAround(t);
-      }
-  report.invalidAfter = repairer.invalidCount();
+  report.invalidAfter = repairer.finalInvalidCount();
   return report;
 }
 

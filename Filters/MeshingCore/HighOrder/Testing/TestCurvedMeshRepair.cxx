@@ -178,3 +178,28 @@ TEST(CurvedMeshRepair, IsDeterministic)
   afm::repairCurvedTets(b.points, b.tets, b.fixed);
   EXPECT_EQ(a.points, b.points);
 }
+
+TEST(CurvedMeshRepair, MidNodeSharedByTwoEdgesIsNeverMoved)
+{
+  // Broken input seen on a real sphere (a pole's mid-node index reused for the opposite pole's
+  // edge): such a node fits neither edge, so it is left where it is, free or fixed.
+  CurvedMesh mesh;
+  mesh.points = {
+    Vector3d(0, 0, 0),           Vector3d(1, 0, 0),           Vector3d(0, 1, 0),
+    Vector3d(0, 0, 1),           Vector3d(0.54, -0.1, -0.27), Vector3d(0.5, 0.5, 0),
+    Vector3d(0.37, 0.57, -0.02), Vector3d(0.09, 0.17, 0.5),   Vector3d(0.13, -0.26, 0.33),
+    Vector3d(0.55, 0.16, 0.12),  Vector3d(2, 0, 0),           Vector3d(1, 1, 1),
+    Vector3d(1.5, 0, 0),         Vector3d(1, 0.5, 0.5),       Vector3d(1.5, 0.5, 0.5)
+  };
+  // All free but the corners; node 9 is the mid-node of (2,3) in the first tet and of (1,10) in
+  // the second.
+  mesh.tets = { { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 }, { 1, 10, 11, 3, 9, 14, 13, 8, 12, 12 } };
+  mesh.fixed.assign(mesh.points.size(), false);
+  for (int c : { 0, 1, 2, 3, 10, 11 })
+    mesh.fixed[c] = true;
+  const Vector3d shared = mesh.points[9];
+  const afm::CurvedRepairReport report = afm::repairCurvedTets(mesh.points, mesh.tets, mesh.fixed);
+  EXPECT_GE(report.invalidBefore, 1);
+  EXPECT_EQ(mesh.points[9], shared);
+  EXPECT_EQ(report.straightenedEdges, 0);
+}
