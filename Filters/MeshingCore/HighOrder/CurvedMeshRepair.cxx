@@ -81,11 +81,13 @@ public:
     for (auto& list : nodeTets_)
       list.erase(std::unique(list.begin(), list.end()), list.end()); // pushed in order
     movable_.resize(points.size());
+    broken_.resize(points.size());
     straightenable_.resize(points.size());
     reach_.assign(points.size(), 0.0);
     for (size_t n = 0; n < points.size(); ++n)
     {
       movable_[n] = !fixed[n] && !ambiguous[n];
+      broken_[n] = ambiguous[n];
       straightenable_[n] = fixed[n] && !ambiguous[n] && edgeEnds_[n][0] >= 0;
       // Moves stay within half the mean edge length around the node: untangling must not
       // wreck the straight-sided mesh (the optimization would trade any shape for the worst).
@@ -115,6 +117,15 @@ public:
   }
 
   bool isMidNode(int n) const { return edgeEnds_[n][0] >= 0; }
+  // Uses a mid-node shared by two edges: broken input that moving its neighbours cannot fix, only
+  // distort around it, so the search leaves such elements alone.
+  bool hasBrokenNode(int t) const
+  {
+    for (int k = 4; k < 10; ++k)
+      if (broken_[tets_[t][k]])
+        return true;
+    return false;
+  }
   bool valid(int t) const { return valid_[t] != 0; }
   int invalidCount() const { return int(std::count(valid_.begin(), valid_.end(), char(0))); }
 
@@ -505,7 +516,7 @@ private:
   std::vector<std::vector<int>> nodeTets_;
   std::vector<std::array<int, 2>> edgeEnds_; // corner ends of a mid-node's edge, {-1,-1} else
   std::vector<std::vector<int>> cornerMids_;
-  std::vector<bool> movable_, straightenable_;
+  std::vector<bool> movable_, straightenable_, broken_;
   std::vector<double> reach_; // how far a node may get from its input position
   std::vector<char> valid_;
   std::vector<double> score_;
@@ -529,14 +540,14 @@ CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
   {
     before = repairer.invalidCount();
     for (int t : repairer.invalidTets())
-      if (!repairer.valid(t))
+      if (!repairer.valid(t) && !repairer.hasBrokenNode(t))
         repairer.optimizeAround(t);
   }
   report.repairedByInteriorMoves = report.invalidBefore - repairer.invalidCount();
 
   if (allowStraightening)
     for (int t : repairer.invalidTets())
-      while (!repairer.valid(t) && repairer.straightenOne(t))
+      while (!repairer.valid(t) && !repairer.hasBrokenNode(t) && repairer.straightenOne(t))
         ++report.straightenedEdges;
   report.invalidAfter = repairer.finalInvalidCount();
   return report;
