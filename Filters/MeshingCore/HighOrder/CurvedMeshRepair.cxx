@@ -10,9 +10,11 @@
 // invalid, so the number of invalid elements never grows):
 //  1. Curvature propagation. Inversions next to a curved boundary come from interior edges left
 //     straight while the boundary edges beside them bend: the boundary bulge is pushed into the
-//     element. The displacement of every mid-node from its straight edge midpoint is extended into
-//     the free mid-nodes around the invalid elements as a discrete harmonic field (Jacobi sweeps of
-//     the mean of the mid-nodes sharing an element), applied as one block (full, half, quarter).
+//     element. The bend of every mid-node (its offset from the straight midpoint over the squared
+//     edge length, as a sagitta scales at a given curvature) is extended into the free mid-nodes
+//     around the invalid elements as a discrete harmonic field (Jacobi sweeps of the mean over the
+//     mid-nodes sharing an element), applied across each edge only, as one block (full, half,
+//     quarter).
 //  2. Local optimization. For each still-invalid element, pattern search (gradient step from finite
 //     differences, then the six axis steps, halving on failure) over its free nodes, then over the
 //     free nodes of the elements sharing a corner with it. A move is accepted only when no valid
@@ -21,10 +23,14 @@
 //     number of invalid ones drops. Score: the scaled Jacobian for valid elements (> 0), the
 //     normalized minimum Bezier coefficient for invalid ones (<= 0), so raising it drives the
 //     certified bound positive. A moved free corner carries its free edge mid-nodes by half its
-//     displacement, so the moved edges keep their curvature.
+//     displacement, so the moved edges keep their curvature. No node gets farther than half the
+//     mean edge length around it from its input position.
 //  3. Straightening (last resort, optional). A fixed mid-node of a still-invalid element is moved
-//  to
-//     its straight midpoint (the one that helps the element most), then step 2 runs again.
+//     to its straight midpoint, the free nodes around it are reset to their input and step 2 is
+//     re-run there; kept only if fewer elements are invalid (or the element improved and nothing
+//     valid broke). This also removes boundary mid-nodes that are simply wrong.
+// Mid-nodes shared by two different edges (or used as a corner) are broken input: never moved, and
+// their elements are left invalid rather than distorting the mesh around them.
 // Deterministic: every loop runs in index order, all work is bounded.
 
 namespace afm

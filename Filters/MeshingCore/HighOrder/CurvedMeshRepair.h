@@ -15,7 +15,7 @@ namespace afm
 struct CurvedRepairReport
 {
   int invalidBefore = 0;
-  int repairedByInteriorMoves = 0; // elements invalid before and valid without any straightening
+  int repairedByInteriorMoves = 0; // invalid before, valid before any straightening happened
   int straightenedEdges = 0;       // boundary mid-nodes moved to their edge's straight midpoint
   int invalidAfter = 0;
 };
