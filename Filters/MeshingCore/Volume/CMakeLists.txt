@@ -3,7 +3,7 @@
 add_library(afm_volume
   Tetrahedralizer.cxx
   SurfaceValidation.cxx
-  VolumeVolumeSizeField.cxx
+  VolumeSizeField.cxx
   Front.cxx
   MeshState.cxx
   Move.cxx
