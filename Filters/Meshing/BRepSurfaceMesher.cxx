@@ -198,15 +198,13 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
   const TopoDS_Face face = TopoDS::Face(Faces(faceIndex).Oriented(TopAbs_FORWARD));
   const BRepFaceSurface surface(face);
 
-  // Boundary loops in uv; boundaryMid maps a boundary segment (positions in the concatenated
-  // loops, as the face mesher numbers its boundary nodes) to the mid-node of its edge segment.
+  // Boundary loops in uv; boundaryMid maps a boundary segment (by its two global node ids; a
+  // seam's two sides are the same segment) to the mid-node of its edge segment on the 3D curve.
   std::vector<BoundaryLoop> loops;
   std::map<std::pair<int, int>, int> boundaryMid;
-  int position = 0;
   for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next())
   {
     BoundaryLoop loop;
-    std::vector<int> segmentMid;
     for (BRepTools_WireExplorer it(TopoDS::Wire(wires.Current()), face); it.More(); it.Next())
     {
       const TopoDS_Edge& edge = it.Current();
@@ -227,22 +225,23 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
         const size_t k = forward ? j : n - 1 - j;
         const gp_Pnt2d uv = pcurve->Value(mesh.parameters[k]);
         loop.push_back({ Eigen::Vector2d(uv.X(), uv.Y()), mesh.nodes[k] });
-        const size_t segment = forward ? j : n - 2 - j;
-        segmentMid.push_back(Options.order == 2 ? mesh.mids[segment] : -1);
+      }
+      if (Options.order == 2)
+      {
+        for (size_t j = 0; j + 1 < n; ++j)
+        {
+          const int a = mesh.nodes[j], b = mesh.nodes[j + 1];
+          if (a != b) // a degenerate edge (pole) has no segment in 3D
+          {
+            boundaryMid[{ std::min(a, b), std::max(a, b) }] = mesh.mids[j];
+          }
+        }
       }
     }
-    if (loop.empty())
+    if (!loop.empty())
     {
-      continue;
+      loops.push_back(std::move(loop));
     }
-    const int size = static_cast<int>(loop.size());
-    for (int j = 0; j < size; ++j)
-    {
-      const int a = position + j, b = position + (j + 1) % size;
-      boundaryMid[{ std::min(a, b), std::max(a, b) }] = segmentMid[j];
-    }
-    position += size;
-    loops.push_back(std::move(loop));
   }
   if (loops.empty())
   {
@@ -262,6 +261,8 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
     const FaceMeshNode& node = mesh.nodes[i];
     global[i] = node.boundaryId >= 0 ? node.boundaryId : addNode(Result.points, node.point);
   }
+  // Interior edges get the surface point closest to their chord midpoint, shared by the two
+  // triangles of the edge (keyed by global ids, so the uv copies of a pole or seam node agree).
   std::map<std::pair<int, int>, int> interiorMid;
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
   {
@@ -272,24 +273,19 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
       for (int k = 0; k < 3; ++k)
       {
         const int a = tri[k], b = tri[(k + 1) % 3];
-        const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-        int mid = -1;
-        if (mesh.onBoundary[t][k])
+        const auto key =
+          std::make_pair(std::min(global[a], global[b]), std::max(global[a], global[b]));
+        auto found = boundaryMid.find(key);
+        if (!mesh.onBoundary[t][k] || found == boundaryMid.end())
         {
-          auto found = boundaryMid.find(key);
-          mid = found != boundaryMid.end() ? found->second : -1;
-        }
-        if (mid < 0)
-        {
-          auto found = interiorMid.find(key);
+          found = interiorMid.find(key);
           if (found == interiorMid.end())
           {
-            const MidsideNode m = surfaceMidsideNode(surface, mesh.nodes[a].uv, mesh.nodes[b].uv);
+            const MidsideNode m = projectedMidsideNode(surface, mesh.nodes[a].uv, mesh.nodes[b].uv);
             found = interiorMid.emplace(key, addNode(Result.points, m.point)).first;
           }
-          mid = found->second;
         }
-        cell[3 + k] = mid;
+        cell[3 + k] = found->second;
       }
     }
     out.triangles.push_back(cell);

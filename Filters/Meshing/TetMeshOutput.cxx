@@ -1,5 +1,6 @@
 #include "TetMeshOutput.h"
 
+#include "CurvedMeshRepair.h"
 #include "Quality.h"
 
 #include "vtkCellArray.h"
@@ -142,8 +143,36 @@ void TetMeshOutput::addSolid(const SolidSurface& solid, const TetrahedralizeResu
   }
 }
 
+// Curved boundary mid-nodes can invert thin boundary elements; move the free nodes (interior
+// corners and interior mid-nodes) until every 10-node tet is valid everywhere, straightening a
+// boundary edge only as the last resort. Surface nodes never move.
+void TetMeshOutput::repairCurvedElements()
+{
+  std::vector<bool> fixed(this->Points.size());
+  for (size_t i = 0; i < this->Points.size(); ++i)
+  {
+    fixed[i] = this->InputPointIds[i] >= 0;
+  }
+  std::vector<std::array<int, 10>> tets(this->Tets.size());
+  for (size_t t = 0; t < this->Tets.size(); ++t)
+  {
+    for (int k = 0; k < 10; ++k)
+    {
+      tets[t][k] = static_cast<int>(this->Tets[t][k]);
+    }
+  }
+  const CurvedRepairReport report = repairCurvedTets(this->Points, tets, fixed, true);
+  this->InvalidCurvedBefore = report.invalidBefore;
+  this->StraightenedEdges = report.straightenedEdges;
+  this->InvalidCurvedAfter = report.invalidAfter;
+}
+
 void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, double seconds)
 {
+  if (this->Quadratic)
+  {
+    this->repairCurvedElements();
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(this->Points.size()));
@@ -255,6 +284,12 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
   addValue(fd, "FractionNormalizedRadiusRatioAtLeast0.8", nTets ? double(good) / nTets : 0.0);
   addValue(fd, "SmallestDihedralAngle", smallestDihedral);
   addValue(fd, "SecondsVolumeMeshing", seconds);
+  if (this->Quadratic)
+  {
+    addValue(fd, "InvalidCurvedElementsBeforeRepair", this->InvalidCurvedBefore);
+    addValue(fd, "StraightenedBoundaryEdges", this->StraightenedEdges);
+    addValue(fd, "InvalidCurvedElements", this->InvalidCurvedAfter);
+  }
 
   auto lower = doubleArray("BinStart", 10);
   auto upper = doubleArray("BinEnd", 10);

@@ -30,7 +30,14 @@ public:
   // OperatorNames and the quality summary. `seconds` is the time of the volume step.
   void finish(vtkUnstructuredGrid* output, vtkTable* histogram, double seconds);
 
+  // 10-node tets inverted somewhere before the repair, boundary edges straightened by it, and
+  // those still inverted after it (valid after finish()).
+  int InvalidCurvedBefore = 0;
+  int StraightenedEdges = 0;
+  int InvalidCurvedAfter = 0;
+
 private:
+  void repairCurvedElements();
   vtkIdType outputPoint(vtkIdType inputId);
   vtkIdType midNode(vtkIdType a, vtkIdType b, const std::vector<vtkIdType>& inputOf);
 

@@ -104,6 +104,19 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   mesh.finish(output, histogram, seconds);
   this->UpdateProgress(1.0);
+  if (mesh.StraightenedEdges > 0)
+  {
+    vtkWarningMacro(
+      << mesh.StraightenedEdges
+      << " curved boundary edge(s) had to be straightened to keep 10-node elements valid");
+  }
+  if (mesh.InvalidCurvedAfter > 0)
+  {
+    vtkErrorMacro(<< mesh.InvalidCurvedAfter
+                  << " 10-node element(s) remain inverted after the curved-element repair "
+                     "(cell array ScaledJacobian <= 0)");
+    return 0;
+  }
   if (!failures.empty())
   {
     vtkErrorMacro(<< "Advancing front could not mesh every solid (the remaining front is in the "

@@ -42,3 +42,5 @@ endif()
 if(AFM_WITH_SURFACE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Surface/CMakeLists.txt)
   add_subdirectory(Surface)
 endif()
+# HighOrder/: exact validity and repair of curved 10-node tetrahedra.
+add_subdirectory(HighOrder)

@@ -83,7 +83,11 @@ tets = AdvancingFrontTetrahedralize(Input=surface)  # noqa: F821
 tet_messages = T.Messages(tets)
 tets.UpdatePipeline()
 c.check(not tet_messages.errors, "%s: tetrahedralization errors %s" % (name, tet_messages.errors))
-c.check(all("no solid" in w for w in tet_messages.warnings), "%s: warnings %s" % (name, tet_messages.warnings))
+# Allowed warnings: faces of no solid are ignored; a curved edge straightened as the last resort.
+c.check(all("no solid" in w or "straightened" in w for w in tet_messages.warnings),
+        "%s: warnings %s" % (name, tet_messages.warnings))
+for w in tet_messages.warnings:
+    print("warning: " + w.strip().splitlines()[-1])
 mesh_file = os.path.join(tmp, "mesh.vtu")
 T.save(mesh_file, simple.OutputPort(tets, 0))
 mesh = simple.servermanager.Fetch(tets)

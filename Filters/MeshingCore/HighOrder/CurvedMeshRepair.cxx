@@ -117,7 +117,7 @@ public:
     for (int t = 0; t < int(tets.size()); ++t)
     {
       evaluate(t, valid_[t], score_[t]);
-      if (!valid_[t] && isValidEverywhere(gather(t)))
+      if (!valid_[t] && isValidElement(gather(t)))
         valid_[t] = 1, score_[t] = std::max(scaledJacobian(gather(t), 4), 1e-300);
     }
   }
@@ -321,11 +321,26 @@ public:
   {
     int n = 0;
     for (int t = 0; t < int(tets_.size()); ++t)
-      n += isValidEverywhere(gather(t)) ? 0 : 1;
+      n += isValidElement(gather(t)) ? 0 : 1;
     return n;
   }
 
 private:
+  // The straight tetrahedron of the corners must stay positively oriented too: a curved element
+  // can have det J > 0 everywhere while its corner tet is inverted, and meshes are judged (and
+  // measured, S = 3r/R) on the corner tets as well.
+  static bool cornersPositive(const QuadraticTetNodes& x)
+  {
+    const Vector3d a = x[1] - x[0], b = x[2] - x[0], c = x[3] - x[0];
+    const double scale = std::max({ a.squaredNorm(), b.squaredNorm(), c.squaredNorm() });
+    return a.dot(b.cross(c)) > 1e-12 * scale * std::sqrt(scale);
+  }
+
+  static bool isValidElement(const QuadraticTetNodes& x)
+  {
+    return cornersPositive(x) && isValidEverywhere(x);
+  }
+
   Vector3d straightMidpoint(int m) const
   {
     return 0.5 * (points_[edgeEnds_[m][0]] + points_[edgeEnds_[m][1]]);
@@ -345,7 +360,7 @@ private:
     // A smaller subdivision budget than isValidEverywhere's: an element it cannot certify counts
     // as invalid, which only ever rejects a move.
     const DetJBounds bounds = detJBounds(x, 6, 512);
-    isValid = bounds.certified && bounds.lower > bounds.tolerance ? 1 : 0;
+    isValid = bounds.certified && bounds.lower > bounds.tolerance && cornersPositive(x) ? 1 : 0;
     if (isValid)
     {
       // Positive whenever valid; the floor keeps valid elements strictly above invalid ones.
@@ -402,7 +417,8 @@ private:
     {
       const int t = affected[i];
       evaluate(t, newValid[i], newScore[i]);
-      breaksValid = breaksValid || (valid_[t] && !newValid[i]);
+      // Never invert a corner tet, not even of an element that is still invalid.
+      breaksValid = breaksValid || (valid_[t] && !newValid[i]) || !cornersPositive(gather(t));
       invalidBefore += valid_[t] ? 0 : 1;
       invalidAfter += newValid[i] ? 0 : 1;
       before.push_back(score_[t]);
