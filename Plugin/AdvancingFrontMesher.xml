@@ -145,8 +145,10 @@
         tetrahedral mesh (4-node, or 10-node with the input's curved boundary mid-nodes) with the
         cell arrays NormalizedRadiusRatio (S = 3r/R: 1 for the regular tetrahedron, 0 when
         degenerate), MinDihedralAngle, MaxDihedralAngle (degrees), Volume, Operator (which
-        operator made the element; names in the field array OperatorNames), SolidId and, for
-        10-node cells, ScaledJacobian; field data summarises the quality. Output port 1 is the
+        operator made the element; names in the field array OperatorNames), SolidId and
+        ScaledJacobian (of the curved element for 10-node cells: those are checked exactly and
+        repaired by moving interior nodes, straightening a boundary edge only as the last
+        resort); field data summarises the quality. Output port 1 is the
         histogram of NormalizedRadiusRatio in ten bins of 0.1. If a solid cannot be finished the
         remaining front is output as triangles (Operator -1) and an error says where.
       </Documentation>

@@ -230,15 +230,19 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
     minDihedral->SetValue(c, d.minDegrees);
     maxDihedral->SetValue(c, d.maxDegrees);
     volume->SetValue(c, tetVolume(p0, p1, p2, p3));
-    if (this->Quadratic)
+    // Reported for 4-node tets too (straight mid-nodes), so every order and every MPI rank
+    // has the same arrays.
+    std::array<Eigen::Vector3d, 10> nodes10;
+    for (int k = 0; k < 4; ++k)
     {
-      std::array<Eigen::Vector3d, 10> nodes10;
-      for (int k = 0; k < 10; ++k)
-      {
-        nodes10[k] = this->Points[cell[k]];
-      }
-      jacobian->SetValue(c, quadraticTetScaledJacobian(nodes10));
+      nodes10[k] = this->Points[cell[k]];
     }
+    for (int e = 0; e < 6; ++e)
+    {
+      nodes10[4 + e] = this->Quadratic ? this->Points[cell[4 + e]]
+                                       : 0.5 * (nodes10[TetEdges[e][0]] + nodes10[TetEdges[e][1]]);
+    }
+    jacobian->SetValue(c, quadraticTetScaledJacobian(nodes10));
     op->SetValue(c, this->TetOperator[c]);
     solid->SetValue(c, this->TetSolid[c]);
     sumS += q;
@@ -265,10 +269,7 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
   cd->AddArray(volume);
   cd->AddArray(op);
   cd->AddArray(solid);
-  if (this->Quadratic)
-  {
-    cd->AddArray(jacobian);
-  }
+  cd->AddArray(jacobian);
 
   vtkFieldData* fd = output->GetFieldData();
   vtkNew<vtkStringArray> names;

@@ -26,8 +26,8 @@ public:
   void addSolid(const SolidSurface& solid, const TetrahedralizeResult& result);
 
   // Cell arrays NormalizedRadiusRatio, MinDihedralAngle, MaxDihedralAngle, Volume, Operator,
-  // SolidId (and ScaledJacobian for 10-node cells); point array InputPointId; field data
-  // OperatorNames and the quality summary. `seconds` is the time of the volume step.
+  // SolidId, ScaledJacobian (of the curved element for 10-node cells); point array InputPointId;
+  // field data OperatorNames and the quality summary. `seconds` is the time of the volume step.
   void finish(vtkUnstructuredGrid* output, vtkTable* histogram, double seconds);
 
   // 10-node tets inverted somewhere before the repair, boundary edges straightened by it, and

@@ -11,9 +11,9 @@
  * mid-nodes are the input's (Order). Every input triangle is a face of exactly one tet; input
  * points keep their coordinates (point array InputPointId). Cell arrays NormalizedRadiusRatio
  * (S = 3r/R), MinDihedralAngle, MaxDihedralAngle (degrees), Volume, Operator (names in the field
- * array OperatorNames), SolidId, and ScaledJacobian for 10-node cells. Field data summarises
- * the quality. When meshing cannot finish, the remaining front is output as triangles
- * (Operator -1) beside the tetrahedra made so far, and an error says where.
+ * array OperatorNames), SolidId and ScaledJacobian (of the curved element for 10-node cells). Field
+ * data summarises the quality. When meshing cannot finish, the remaining front is output as
+ * triangles (Operator -1) beside the tetrahedra made so far, and an error says where.
  *
  * Output port 1: vtkTable histogram of NormalizedRadiusRatio in ten bins of 0.1.
  */

@@ -31,8 +31,7 @@ def mesh_and_check(name, surface_proxy, expect_order):
     for array in ("NormalizedRadiusRatio", "MinDihedralAngle", "MaxDihedralAngle", "Volume",
                   "Operator", "SolidId"):
         c.check(data.GetCellData().GetArray(array) is not None, "%s: no %s array" % (name, array))
-    c.check((data.GetCellData().GetArray("ScaledJacobian") is not None) == (expect_order == 2),
-            "%s: ScaledJacobian presence" % name)
+    c.check(data.GetCellData().GetArray("ScaledJacobian") is not None, "%s: no ScaledJacobian" % name)
     c.check(data.GetCellType(0) == (24 if expect_order == 2 else 10), "%s: cell type %d" % (name, data.GetCellType(0)))
     c.check(T.field(data, "NumberOfElements") == n, "%s: summary count" % name)
     report = T.meshcheck(mesh_file, surf_file)
