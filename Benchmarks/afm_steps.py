@@ -132,7 +132,6 @@ def pipeline(simple, args):
     start = time.time()
     tets.UpdatePipeline()
     t_volume = time.time() - start
-    data = simple.servermanager.Fetch(tets)
     result = {"triangles": surf_data.GetNumberOfCells(), "surface_seconds": t_surface,
               "volume_seconds": t_volume,
               "element_size": surf_data.GetFieldData().GetArray("ElementSizeUsed").GetValue(0)}

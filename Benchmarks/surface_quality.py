@@ -152,8 +152,9 @@ def main():
          "from the triangles' corner nodes, computed by `benchlib.triangle_quality` for every "
          "tool. Our target (issue 3): ≥ 99%% of triangles with minimum angle ≥ 30°, none "
          "below 15° except forced by a sharp boundary corner, mean 2r/R ≥ 0.9. Seconds: our "
-         "filter's update (edges and faces); gmsh's own wall time for 1D + 2D. Timings are "
-         "wall-clock on a shared machine (see the load average)." % CURVATURE_ELEMENTS],
+         "filter's update (edges, faces, 6-node mid-nodes on the exact geometry); gmsh's own "
+         "wall time for 1D + 2D. Timings are wall-clock on a shared machine (see the load "
+         "average)." % CURVATURE_ELEMENTS],
         tables)
 
 

@@ -19,9 +19,10 @@ def main():
         path = os.path.join(bl.RESULTS, name + ".md")
         if os.path.exists(path):
             text = open(path).read().strip()
-            # one heading level down, and image links relative to the README
-            text = re.sub(r"^(#+) ", r"#\1# ", text, flags=re.M).replace("](s_histograms.png)",
-                                                                        "](results/s_histograms.png)")
+            # titles under "## Latest results" (###), table captions below them (####), and
+            # image links relative to the README
+            text = re.sub(r"^(#+) ", lambda m: "### " if len(m.group(1)) == 1 else "#### ",
+                          text, flags=re.M).replace("](s_histograms.png)", "](results/s_histograms.png)")
             parts.append(text)
     readme = os.path.join(bl.BENCH_DIR, "README.md")
     content = open(readme).read()
