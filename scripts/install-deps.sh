@@ -1,5 +1,6 @@
 #!/bin/sh
-# Installs every Debian package the build, the tests and the main job need.
+# Installs every Debian package the build, the tests and the main job need, and any extra
+# package names given as arguments (the benchmarks pass their peers this way).
 # Idempotent: when everything is already installed it only checks and exits.
 set -eu
 
@@ -14,7 +15,7 @@ libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
 libfreetype-dev libgdal-dev libgl2ps-dev libglew-dev libjpeg-dev liblz4-dev liblzma-dev
 libxml2-dev libnetcdf-dev libgl-dev libpng-dev libtheora-dev libogg-dev libtiff-dev
 libx11-dev zlib1g-dev libdouble-conversion-dev
-xvfb xauth"
+xvfb xauth $*"
 
 missing=""
 for p in $PACKAGES; do

@@ -63,6 +63,10 @@ class MessageCollector:
         algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
         algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
 
+    def clear(self):
+        del self.errors[:]
+        del self.warnings[:]
+
 
 class Progress:
     """A one-line progress display on a terminal (nothing when output is redirected)."""

@@ -77,29 +77,10 @@ def meshcheck(mesh, surface=None, array="NormalizedRadiusRatio"):
         return {"ok": False, "error": p.stdout[-2000:] + p.stderr[-2000:]}
 
 
-class Messages:
-    """Errors and warnings an algorithm reports (builtin session)."""
-
-    def __init__(self, proxy):
-        from paraview.vtk.vtkCommonCore import vtkCommand, VTK_STRING
-        from paraview.vtk.util.misc import calldata_type
-        self.errors, self.warnings = [], []
-
-        @calldata_type(VTK_STRING)
-        def on_error(obj, event, text):
-            self.errors.append(text)
-
-        @calldata_type(VTK_STRING)
-        def on_warning(obj, event, text):
-            self.warnings.append(text)
-
-        algorithm = proxy.GetClientSideObject()
-        algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
-        algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
-
-    def clear(self):
-        del self.errors[:]
-        del self.warnings[:]
+# The command-line entry point's collector of an algorithm's errors and warnings (builtin
+# session), shared so the tests see messages exactly as users of afm-mesh do.
+sys.path.insert(0, os.path.join(SOURCE_DIR, "Plugin", "python"))
+from afm_mesh import MessageCollector as Messages  # noqa: E402
 
 
 class Checker:

@@ -1,21 +1,21 @@
 # afm_surface: the parameter-plane surface mesher (curve discretization, size field, face mesher).
 add_library(afm_surface
-  BoundaryLoops.cpp
-  ConstrainedDelaunay2D.cpp
-  CurveDiscretizer.cpp
-  EdgeSwap2D.cpp
-  FaceMesher.cpp
-  FaceMidsideNodes.cpp
-  FaceTriangulation.cpp
-  FrontalMesher2D.cpp
-  MeshSmoother2D.cpp
-  MidsideNode.cpp
-  ParametricSurface.cpp
-  Predicates2D.cpp
-  SizeFunction.cpp
-  SurfaceMetric.cpp
-  Triangulation2D.cpp
-  TriangleQuality.cpp)
+  BoundaryLoops.cxx
+  ConstrainedDelaunay2D.cxx
+  CurveDiscretizer.cxx
+  EdgeSwap2D.cxx
+  FaceMesher.cxx
+  FaceMidsideNodes.cxx
+  FaceTriangulation.cxx
+  FrontalMesher2D.cxx
+  MeshSmoother2D.cxx
+  MidsideNode.cxx
+  ParametricSurface.cxx
+  Predicates2D.cxx
+  SizeFunction.cxx
+  SurfaceMetric.cxx
+  Triangulation2D.cxx
+  TriangleQuality.cxx)
 target_include_directories(afm_surface PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(afm_surface PUBLIC Eigen3::Eigen)
 target_compile_options(afm_surface PRIVATE ${AFM_WARNING_FLAGS})

@@ -1,8 +1,8 @@
 afm_add_gtest(afm_surface_tests
   SOURCES
-    FaceTestSupport.cpp
-    TestCurveAndSize.cpp
-    TestFaceMesher.cpp
-    TestFaceMesherRandom.cpp
-    TestPredicates2D.cpp
+    FaceTestSupport.cxx
+    TestCurveAndSize.cxx
+    TestFaceMesher.cxx
+    TestFaceMesherRandom.cxx
+    TestPredicates2D.cxx
   LIBS afm_surface)
