@@ -97,8 +97,9 @@ private:
 
 void SurfaceMesher::buildSizeField()
 {
+  // The tight box of the geometry: BRepBndLib::Add would include NURBS control points.
   Bnd_Box box;
-  BRepBndLib::Add(Shape, box, Standard_False);
+  BRepBndLib::AddOptimal(Shape, box, Standard_False, Standard_False);
   const double diagonal = box.IsVoid() ? 1.0 : std::sqrt(box.SquareExtent());
   SizeParameters p;
   p.elementSize = Options.elementSize > 0 ? Options.elementSize : diagonal / 20.0;
@@ -115,6 +116,36 @@ void SurfaceMesher::buildSizeField()
       const BRepFaceSurface surface(TopoDS::Face(Faces(f)));
       Size->addSurfaceCurvature(
         surface, surface.uMin(), surface.uMax(), surface.vMin(), surface.vMax());
+    }
+  }
+  // A narrow face (a chamfer, a thin strip) gets elements no longer than its width 2A/P along
+  // its edges; otherwise its triangles can only be slivers spanning the strip.
+  for (int f = 1; f <= Faces.Extent(); ++f)
+  {
+    GProp_GProps areaProps, lengthProps;
+    BRepGProp::SurfaceProperties(Faces(f), areaProps);
+    BRepGProp::LinearProperties(Faces(f), lengthProps);
+    const double width =
+      lengthProps.Mass() > 0 ? 2.0 * areaProps.Mass() / lengthProps.Mass() : p.elementSize;
+    if (width >= p.elementSize)
+    {
+      continue;
+    }
+    for (TopExp_Explorer ex(Faces(f), TopAbs_EDGE); ex.More(); ex.Next())
+    {
+      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+      if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+      {
+        continue;
+      }
+      BRepAdaptor_Curve curve(edge);
+      const int samples = 16;
+      for (int k = 0; k <= samples; ++k)
+      {
+        const double t =
+          curve.FirstParameter() + (curve.LastParameter() - curve.FirstParameter()) * k / samples;
+        Size->addSizeSource(toEigen(curve.Value(t)), width);
+      }
     }
   }
   for (int e = 1; e <= Edges.Extent(); ++e)
