@@ -136,7 +136,7 @@ def main():
                                     if h else "failed: no size to match"))
                 print("\n".join(" ".join(str(c) for c in r) for r in rows[-3:]), flush=True)
             caption = ("our default settings (ElementSize 0: 1/20 of the diagonal of OCCT's "
-                       "bounding box of the shape, poles included; h = the size it used)"
+                       "tight bounding box of the shape; h = the size it used)"
                        if divisions is None else "h = bounding-box diagonal / %d" % divisions)
             tables.append((caption, bl.markdown_table(headers, rows)))
         if args.speed_model:
