@@ -1,0 +1,208 @@
+#include "EdgeFaceSwaps.h"
+
+#include "Predicates.h"
+#include "Quality.h"
+#include "TetAdjacency.h"
+
+#include <algorithm>
+
+namespace afm
+{
+namespace
+{
+
+using Tet = std::array<int, 4>;
+
+struct Swapper
+{
+  const std::vector<Eigen::Vector3d>& points;
+  const std::vector<Tet>& tets;
+  NodeTets adj;
+  std::vector<char> touched;
+  std::vector<Tet> created;
+
+  const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
+  const Tet& tet(int t) const { return tets[static_cast<std::size_t>(t)]; }
+  double quality(const Tet& t) const
+  {
+    return normalizedRadiusRatio(p(t[0]), p(t[1]), p(t[2]), p(t[3]));
+  }
+  bool positive(const Tet& t) const { return orient3d(p(t[0]), p(t[1]), p(t[2]), p(t[3])) > 0; }
+  static bool has(const Tet& t, int v) { return std::find(t.begin(), t.end(), v) != t.end(); }
+
+  // Tets containing both a and b: the intersection of two ascending lists.
+  std::vector<int> edgeTets(int a, int b) const
+  {
+    std::vector<int> out;
+    const int* ia = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a)];
+    const int* ea = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a) + 1];
+    const int* ib = adj.ids.data() + adj.offsets[static_cast<std::size_t>(b)];
+    const int* eb = adj.ids.data() + adj.offsets[static_cast<std::size_t>(b) + 1];
+    std::set_intersection(ia, ea, ib, eb, std::back_inserter(out));
+    return out;
+  }
+
+  // 3-2 on edge (a,b) of tet t; t must be the lowest-numbered tet of the ring so each edge is
+  // tried once.
+  bool tryThreeTwo(int t, int a, int b)
+  {
+    std::vector<int> ring = edgeTets(a, b);
+    if (ring.size() != 3 || ring[0] != t)
+      return false;
+    for (int r : ring)
+      if (touched[static_cast<std::size_t>(r)])
+        return false;
+    // The other two nodes of each ring tet; a closed ring (interior edge) uses three nodes,
+    // each twice. A boundary edge with three tets would give four nodes.
+    std::array<int, 6> others{};
+    std::size_t n = 0;
+    for (int r : ring)
+      for (int v : tet(r))
+        if (v != a && v != b)
+          others[n++] = v;
+    if (n != 6)
+      return false;
+    std::array<int, 3> rv{ others[0], others[1], -1 };
+    for (int v : others)
+      if (v != rv[0] && v != rv[1])
+      {
+        rv[2] = v;
+        break;
+      }
+    for (int v : rv)
+      if (v < 0 || std::count(others.begin(), others.end(), v) != 2)
+        return false;
+
+    // Valid only when a and b lie strictly on opposite sides of the new face.
+    int oa = orient3d(p(rv[0]), p(rv[1]), p(rv[2]), p(a));
+    int ob = orient3d(p(rv[0]), p(rv[1]), p(rv[2]), p(b));
+    if (oa == 0 || ob == 0 || oa == ob)
+      return false;
+    Tet x{ rv[0], rv[1], rv[2], a };
+    Tet y{ rv[0], rv[1], rv[2], b };
+    std::swap(oa < 0 ? x[0] : y[0], oa < 0 ? x[1] : y[1]);
+
+    double oldMin =
+      std::min({ quality(tet(ring[0])), quality(tet(ring[1])), quality(tet(ring[2])) });
+    if (!(std::min(quality(x), quality(y)) > oldMin))
+      return false;
+    for (int r : ring)
+      touched[static_cast<std::size_t>(r)] = 1;
+    created.push_back(x);
+    created.push_back(y);
+    return true;
+  }
+
+  // 2-3 on the face of tet t opposite its local node k; t must be the lower-numbered of the two
+  // tets sharing the face.
+  bool tryTwoThree(int t, int k)
+  {
+    const Tet& t1 = tet(t);
+    int d = t1[static_cast<std::size_t>(k)];
+    std::array<int, 3> f{};
+    for (int i = 0, n = 0; i < 4; ++i)
+      if (i != k)
+        f[static_cast<std::size_t>(n++)] = t1[static_cast<std::size_t>(i)];
+    // Removing an even-indexed node leaves an odd permutation: swap to make (a,b,c,d) positive.
+    if (k % 2 == 0)
+      std::swap(f[0], f[1]);
+    const int a = f[0], b = f[1], c = f[2];
+
+    int neighbor = -1;
+    for (int r : edgeTets(a, b))
+      if (r != t && has(tet(r), c))
+      {
+        if (neighbor >= 0)
+          return false; // non-manifold face
+        neighbor = r;
+      }
+    if (neighbor < t || touched[static_cast<std::size_t>(neighbor)])
+      return false; // boundary face, already tried, or busy this sweep
+    int e = -1;
+    for (int v : tet(neighbor))
+      if (v != a && v != b && v != c)
+        e = v;
+
+    // Valid exactly when segment d-e crosses the interior of triangle abc.
+    std::array<Tet, 3> fresh{ Tet{ a, b, e, d }, Tet{ b, c, e, d }, Tet{ c, a, e, d } };
+    for (const Tet& n : fresh)
+      if (!positive(n))
+        return false;
+    double oldMin = std::min(quality(t1), quality(tet(neighbor)));
+    double newMin = std::min({ quality(fresh[0]), quality(fresh[1]), quality(fresh[2]) });
+    if (!(newMin > oldMin))
+      return false;
+    touched[static_cast<std::size_t>(t)] = 1;
+    touched[static_cast<std::size_t>(neighbor)] = 1;
+    created.insert(created.end(), fresh.begin(), fresh.end());
+    return true;
+  }
+};
+
+constexpr int kEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
+} // namespace
+
+SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
+                            std::vector<std::array<int, 4>>& tets,
+                            std::vector<int>& origin,
+                            bool allowTwoThree,
+                            bool allowThreeTwo)
+{
+  Swapper s{ points,
+             tets,
+             buildNodeTets(static_cast<int>(points.size()), tets),
+             std::vector<char>(tets.size(), 0),
+             {} };
+  SwapCounts counts;
+  for (int t = 0; t < static_cast<int>(tets.size()); ++t)
+  {
+    bool done = false;
+    for (int e = 0; allowThreeTwo && e < 6 && !done; ++e)
+    {
+      if (s.touched[static_cast<std::size_t>(t)])
+        break;
+      const Tet& tt = tets[static_cast<std::size_t>(t)];
+      if (s.tryThreeTwo(t,
+                        tt[static_cast<std::size_t>(kEdges[e][0])],
+                        tt[static_cast<std::size_t>(kEdges[e][1])]))
+      {
+        ++counts.threeTwo;
+        done = true;
+      }
+    }
+    for (int k = 0; allowTwoThree && k < 4 && !done; ++k)
+    {
+      if (s.touched[static_cast<std::size_t>(t)])
+        break;
+      if (s.tryTwoThree(t, k))
+      {
+        ++counts.twoThree;
+        done = true;
+      }
+    }
+  }
+  if (s.created.empty())
+    return counts;
+
+  std::vector<Tet> outTets;
+  std::vector<int> outOrigin;
+  outTets.reserve(tets.size() + s.created.size());
+  outOrigin.reserve(tets.size() + s.created.size());
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (!s.touched[t])
+    {
+      outTets.push_back(tets[t]);
+      outOrigin.push_back(origin[t]);
+    }
+  for (const Tet& n : s.created)
+  {
+    outTets.push_back(n);
+    outOrigin.push_back(-1);
+  }
+  tets.swap(outTets);
+  origin.swap(outOrigin);
+  return counts;
+}
+
+} // namespace afm

@@ -1,0 +1,29 @@
+// Topological improvement: 2-3 swaps (interior face -> three tets around a new edge) and 3-2 swaps
+// (interior edge with three tets -> two tets), accepted only when they raise the local worst S.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <vector>
+
+namespace afm
+{
+
+struct SwapCounts
+{
+  int twoThree = 0;
+  int threeTwo = 0;
+};
+
+/// One sweep over the tets in index order; each tet takes part in at most one swap per sweep, so
+/// the result does not depend on anything but the input. Removed tets are dropped, new ones are
+/// appended with origin -1. Boundary faces are never touched: only faces shared by two tets and
+/// edges closed by a ring of three tets are swapped.
+SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
+                            std::vector<std::array<int, 4>>& tets,
+                            std::vector<int>& origin,
+                            bool allowTwoThree = true,
+                            bool allowThreeTwo = true);
+
+} // namespace afm

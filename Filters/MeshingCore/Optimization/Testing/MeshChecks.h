@@ -1,0 +1,98 @@
+// Shared checks for the optimization tests: orientation, boundary faces, volume, quality stats.
+#pragma once
+
+#include "Predicates.h"
+#include "Quality.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace afm
+{
+namespace testing
+{
+
+using Points = std::vector<Eigen::Vector3d>;
+using Tets = std::vector<std::array<int, 4>>;
+
+inline bool allPositive(const Points& p, const Tets& tets)
+{
+  for (const auto& t : tets)
+    if (orient3d(p[static_cast<std::size_t>(t[0])],
+                 p[static_cast<std::size_t>(t[1])],
+                 p[static_cast<std::size_t>(t[2])],
+                 p[static_cast<std::size_t>(t[3])]) <= 0)
+      return false;
+  return true;
+}
+
+/// Faces used by exactly one tet, as sorted node triples.
+inline std::set<std::array<int, 3>> boundaryFaces(const Tets& tets)
+{
+  std::map<std::array<int, 3>, int> count;
+  for (const auto& t : tets)
+    for (int k = 0; k < 4; ++k)
+    {
+      std::array<int, 3> f{};
+      for (int i = 0, n = 0; i < 4; ++i)
+        if (i != k)
+          f[static_cast<std::size_t>(n++)] = t[static_cast<std::size_t>(i)];
+      std::sort(f.begin(), f.end());
+      ++count[f];
+    }
+  std::set<std::array<int, 3>> out;
+  for (const auto& [f, n] : count)
+    if (n == 1)
+      out.insert(f);
+  return out;
+}
+
+inline double totalVolume(const Points& p, const Tets& tets)
+{
+  double v = 0;
+  for (const auto& t : tets)
+    v += tetVolume(p[static_cast<std::size_t>(t[0])],
+                   p[static_cast<std::size_t>(t[1])],
+                   p[static_cast<std::size_t>(t[2])],
+                   p[static_cast<std::size_t>(t[3])]);
+  return v;
+}
+
+struct Stats
+{
+  double minS = std::numeric_limits<double>::infinity();
+  double meanS = 0;
+  double fractionAbove08 = 0;
+  double minDihedral = 180;
+};
+
+inline Stats stats(const Points& p, const Tets& tets)
+{
+  Stats s;
+  int above = 0;
+  for (const auto& t : tets)
+  {
+    const auto& a = p[static_cast<std::size_t>(t[0])];
+    const auto& b = p[static_cast<std::size_t>(t[1])];
+    const auto& c = p[static_cast<std::size_t>(t[2])];
+    const auto& d = p[static_cast<std::size_t>(t[3])];
+    double q = normalizedRadiusRatio(a, b, c, d);
+    s.minS = std::min(s.minS, q);
+    s.meanS += q;
+    above += q >= 0.8 ? 1 : 0;
+    s.minDihedral = std::min(s.minDihedral, dihedralAngles(a, b, c, d).minDegrees);
+  }
+  s.meanS /= static_cast<double>(tets.size());
+  s.fractionAbove08 = static_cast<double>(above) / static_cast<double>(tets.size());
+  return s;
+}
+
+} // namespace testing
+} // namespace afm

@@ -1,0 +1,240 @@
+#include "MeshChecks.h"
+#include "TetMeshOptimizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+using namespace afm;
+using namespace afm::testing;
+
+namespace
+{
+
+struct Mesh
+{
+  Points points;
+  Tets tets;
+  std::vector<int> origin;
+  std::vector<bool> fixed;
+};
+
+// Own generator: std:: distributions are not identical across standard libraries.
+struct Lcg
+{
+  std::uint64_t state;
+  double next() // uniform in [-1, 1)
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 4503599627370496.0 - 1.0;
+  }
+};
+
+// The unit cube as an n^3 grid, each cell split into the 6 Kuhn tets around its main diagonal
+// (the same split in every cell, so the mesh is conforming). Interior nodes are jittered by up
+// to `jitter` cell sizes per coordinate; surface nodes are fixed.
+Mesh jitteredGrid(int n, double jitter, std::uint64_t seed)
+{
+  Mesh m;
+  const double h = 1.0 / n;
+  Lcg rng{ seed };
+  auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+      {
+        bool surface = i == 0 || j == 0 || k == 0 || i == n || j == n || k == n;
+        Eigen::Vector3d p(i * h, j * h, k * h);
+        if (!surface)
+          for (int d = 0; d < 3; ++d)
+            p[d] += jitter * h * rng.next();
+        m.points.push_back(p);
+        m.fixed.push_back(surface);
+      }
+  const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 },
+                            { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& perm : perms)
+        {
+          std::array<int, 3> c{ i, j, k };
+          std::array<int, 4> t{};
+          t[0] = id(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s)
+          {
+            ++c[static_cast<std::size_t>(perm[s])];
+            t[static_cast<std::size_t>(s) + 1] = id(c[0], c[1], c[2]);
+          }
+          const auto& p = m.points;
+          if (orient3d(p[static_cast<std::size_t>(t[0])],
+                       p[static_cast<std::size_t>(t[1])],
+                       p[static_cast<std::size_t>(t[2])],
+                       p[static_cast<std::size_t>(t[3])]) < 0)
+            std::swap(t[0], t[1]);
+          m.tets.push_back(t);
+        }
+  for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
+    m.origin.push_back(t);
+  return m;
+}
+
+double worstIncident(const Mesh& m, int v, const Eigen::Vector3d& q)
+{
+  double w = 1;
+  for (const auto& t : m.tets)
+    if (std::find(t.begin(), t.end(), v) != t.end())
+    {
+      std::array<Eigen::Vector3d, 4> c;
+      for (int i = 0; i < 4; ++i)
+        c[static_cast<std::size_t>(i)] =
+          t[static_cast<std::size_t>(i)] == v
+            ? q
+            : m.points[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
+      if (orient3d(c[0], c[1], c[2], c[3]) <= 0)
+        return 0;
+      w = std::min(w, normalizedRadiusRatio(c[0], c[1], c[2], c[3]));
+    }
+  return w;
+}
+
+// Drags interior node v towards the plane of the face opposite it in its first tet, as far as
+// every incident tet stays valid: the node ends next to a degenerate configuration.
+void flattenAt(Mesh& m, int v)
+{
+  const auto* first = &m.tets[0];
+  for (const auto& t : m.tets)
+    if (std::find(t.begin(), t.end(), v) != t.end())
+    {
+      first = &t;
+      break;
+    }
+  std::array<Eigen::Vector3d, 3> f;
+  for (int i = 0, n = 0; i < 4; ++i)
+    if ((*first)[static_cast<std::size_t>(i)] != v)
+      f[static_cast<std::size_t>(n++)] =
+        m.points[static_cast<std::size_t>((*first)[static_cast<std::size_t>(i)])];
+  Eigen::Vector3d normal = (f[1] - f[0]).cross(f[2] - f[0]).normalized();
+  const Eigen::Vector3d p = m.points[static_cast<std::size_t>(v)];
+  const Eigen::Vector3d target = p - normal * normal.dot(p - f[0]);
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 60; ++it)
+  {
+    double mid = 0.5 * (lo + hi);
+    (worstIncident(m, v, p + mid * (target - p)) > 0 ? lo : hi) = mid;
+  }
+  m.points[static_cast<std::size_t>(v)] = p + lo * (target - p);
+}
+
+void print(const char* name, const Stats& s)
+{
+  std::printf("%-22s minS %.3g  meanS %.4f  S>=0.8 %.1f%%  min dihedral %.2f deg\n",
+              name,
+              s.minS,
+              s.meanS,
+              100 * s.fractionAbove08,
+              s.minDihedral);
+}
+
+// Every invariant the optimizer promises, checked against the input mesh.
+void expectInvariants(const Mesh& before, const Mesh& after, const TetOptimizationReport& r)
+{
+  EXPECT_TRUE(allPositive(after.points, after.tets));
+  EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(after.tets));
+  ASSERT_EQ(before.points.size(), after.points.size());
+  for (std::size_t i = 0; i < before.points.size(); ++i)
+  {
+    if (before.fixed[i])
+    {
+      EXPECT_TRUE(before.points[i] == after.points[i]) << "fixed node " << i << " moved";
+    }
+  }
+  double v0 = totalVolume(before.points, before.tets);
+  EXPECT_NEAR(totalVolume(after.points, after.tets), v0, 1e-12 * v0);
+  ASSERT_EQ(after.origin.size(), after.tets.size());
+  int created = 0;
+  for (std::size_t t = 0; t < after.tets.size(); ++t)
+  {
+    int o = after.origin[t];
+    if (o < 0)
+    {
+      ++created;
+      continue;
+    }
+    auto a = after.tets[t], b = before.tets[static_cast<std::size_t>(o)];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << "tet " << t << " does not match its origin " << o;
+  }
+  EXPECT_EQ(created > 0, r.swaps > 0);
+  Stats s0 = stats(before.points, before.tets), s1 = stats(after.points, after.tets);
+  EXPECT_DOUBLE_EQ(r.minSBefore, s0.minS);
+  EXPECT_DOUBLE_EQ(r.minSAfter, s1.minS);
+  EXPECT_NEAR(r.meanSBefore, s0.meanS, 1e-12);
+  EXPECT_NEAR(r.meanSAfter, s1.meanS, 1e-12);
+  EXPECT_GE(s1.minS, s0.minS);
+  EXPECT_GT(s1.meanS, s0.meanS);
+}
+
+} // namespace
+
+TEST(TetMeshOptimizer, JitteredGridImproves)
+{
+  const Mesh before = jitteredGrid(8, 0.2, 7);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
+  Mesh m = before;
+  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  print("jittered grid before", stats(before.points, before.tets));
+  print("jittered grid after", stats(m.points, m.tets));
+  std::printf("nodes moved %d, swaps %d\n", r.nodesMoved, r.swaps);
+  expectInvariants(before, m, r);
+  EXPECT_GT(r.nodesMoved, 0);
+}
+
+TEST(TetMeshOptimizer, SmoothingAloneImproves)
+{
+  const Mesh before = jitteredGrid(6, 0.2, 11);
+  Mesh m = before;
+  TetOptimizationOptions o;
+  o.swaps = false;
+  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
+  print("smoothing only after", stats(m.points, m.tets));
+  expectInvariants(before, m, r);
+  EXPECT_EQ(r.swaps, 0);
+  EXPECT_EQ(m.tets, before.tets);
+  EXPECT_GT(r.nodesMoved, 0);
+}
+
+TEST(TetMeshOptimizer, FlattenedSliverIsRemoved)
+{
+  Mesh before = jitteredGrid(6, 0.1, 3);
+  const int center = (3 * 7 + 3) * 7 + 3;
+  ASSERT_FALSE(before.fixed[static_cast<std::size_t>(center)]);
+  flattenAt(before, center);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
+  Stats s0 = stats(before.points, before.tets);
+  ASSERT_LT(s0.minS, 1e-3);
+  Mesh m = before;
+  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  print("flattened before", s0);
+  print("flattened after", stats(m.points, m.tets));
+  expectInvariants(before, m, r);
+  EXPECT_GT(r.minSAfter, 0.3);
+}
+
+TEST(TetMeshOptimizer, Deterministic)
+{
+  const Mesh before = jitteredGrid(6, 0.2, 9);
+  Mesh a = before, b = before;
+  optimizeTetMesh(a.points, a.tets, a.origin, a.fixed);
+  optimizeTetMesh(b.points, b.tets, b.origin, b.fixed);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(std::memcmp(&a.points[i][d], &b.points[i][d], sizeof(double)), 0);
+  EXPECT_EQ(a.tets, b.tets);
+  EXPECT_EQ(a.origin, b.origin);
+}

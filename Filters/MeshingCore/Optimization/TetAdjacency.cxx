@@ -1,0 +1,24 @@
+#include "TetAdjacency.h"
+
+namespace afm
+{
+
+NodeTets buildNodeTets(int numNodes, const std::vector<std::array<int, 4>>& tets)
+{
+  NodeTets a;
+  a.offsets.assign(static_cast<std::size_t>(numNodes) + 1, 0);
+  for (const auto& t : tets)
+    for (int v : t)
+      ++a.offsets[static_cast<std::size_t>(v) + 1];
+  for (std::size_t i = 1; i < a.offsets.size(); ++i)
+    a.offsets[i] += a.offsets[i - 1];
+  a.ids.resize(static_cast<std::size_t>(a.offsets.back()));
+  std::vector<int> fill(a.offsets.begin(), a.offsets.end() - 1);
+  // Tets visited in index order, so each node's list comes out ascending.
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int v : tets[t])
+      a.ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(t);
+  return a;
+}
+
+} // namespace afm
