@@ -82,6 +82,93 @@ Mesh jitteredGrid(int n, double jitter, std::uint64_t seed)
   return m;
 }
 
+// Body-centred cubic mesh of the unit cube: n^3 cells with a node at each centre; two adjacent
+// centres and the four edges of their shared square give four tets, and on the cube's surface
+// the pyramid from a centre to its square is split in two. Closer to an advancing-front mesh than
+// the Kuhn grid (interior tets S 0.95); jitter as in jitteredGrid.
+Mesh jitteredBcc(int n, double jitter, std::uint64_t seed)
+{
+  Mesh m;
+  const double h = 1.0 / n;
+  Lcg rng{ seed };
+  auto corner = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  const int nc = (n + 1) * (n + 1) * (n + 1);
+  auto center = [n, nc](int i, int j, int k) { return nc + (k * n + j) * n + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+      {
+        bool surface = i == 0 || j == 0 || k == 0 || i == n || j == n || k == n;
+        Eigen::Vector3d p(i * h, j * h, k * h);
+        if (!surface)
+          for (int d = 0; d < 3; ++d)
+            p[d] += jitter * h * rng.next();
+        m.points.push_back(p);
+        m.fixed.push_back(surface);
+      }
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        Eigen::Vector3d p((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h);
+        for (int d = 0; d < 3; ++d)
+          p[d] += jitter * h * rng.next();
+        m.points.push_back(p);
+        m.fixed.push_back(false);
+      }
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (int axis = 0; axis < 3; ++axis)
+          for (int side = 0; side < 2; ++side)
+          {
+            // The square of cell (i,j,k) on its `side` face normal to `axis`.
+            std::array<int, 3> c{ i, j, k };
+            std::array<int, 3> base = c;
+            base[static_cast<std::size_t>(axis)] += side;
+            const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+            std::array<int, 4> q{};
+            const int du[4] = { 0, 1, 1, 0 }, dw[4] = { 0, 0, 1, 1 };
+            for (int s = 0; s < 4; ++s)
+            {
+              std::array<int, 3> x = base;
+              x[static_cast<std::size_t>(u)] += du[s];
+              x[static_cast<std::size_t>(w)] += dw[s];
+              q[static_cast<std::size_t>(s)] = corner(x[0], x[1], x[2]);
+            }
+            std::array<int, 3> other = c;
+            other[static_cast<std::size_t>(axis)] += side == 0 ? -1 : 1;
+            int o = other[static_cast<std::size_t>(axis)];
+            const int c1 = center(i, j, k);
+            if (o < 0 || o >= n)
+            {
+              m.tets.push_back({ c1, q[0], q[1], q[2] });
+              m.tets.push_back({ c1, q[0], q[2], q[3] });
+            }
+            else if (side == 1) // each interior square once
+            {
+              const int c2 = center(other[0], other[1], other[2]);
+              for (int s = 0; s < 4; ++s)
+                m.tets.push_back({ c1,
+                                   c2,
+                                   q[static_cast<std::size_t>(s)],
+                                   q[static_cast<std::size_t>((s + 1) % 4)] });
+            }
+          }
+  for (auto& t : m.tets)
+  {
+    const auto& p = m.points;
+    if (orient3d(p[static_cast<std::size_t>(t[0])],
+                 p[static_cast<std::size_t>(t[1])],
+                 p[static_cast<std::size_t>(t[2])],
+                 p[static_cast<std::size_t>(t[3])]) < 0)
+      std::swap(t[0], t[1]);
+  }
+  for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
+    m.origin.push_back(t);
+  return m;
+}
+
 double worstIncident(const Mesh& m, int v, const Eigen::Vector3d& q)
 {
   double w = 1;
@@ -223,6 +310,60 @@ TEST(TetMeshOptimizer, FlattenedSliverIsRemoved)
   print("flattened after", stats(m.points, m.tets));
   expectInvariants(before, m, r);
   EXPECT_GT(r.minSAfter, 0.3);
+}
+
+TEST(TetMeshOptimizer, JitteredBccImproves)
+{
+  const Mesh before = jitteredBcc(8, 0.25, 21);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
+  Mesh m = before;
+  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  print("jittered BCC before", stats(before.points, before.tets));
+  print("jittered BCC after", stats(m.points, m.tets));
+  std::printf("nodes moved %d, swaps %d, tets %zu -> %zu\n",
+              r.nodesMoved,
+              r.swaps,
+              before.tets.size(),
+              m.tets.size());
+  expectInvariants(before, m, r);
+  // The targets, met on this mesh.
+  Stats s = stats(m.points, m.tets);
+  EXPECT_GE(s.meanS, 0.87);
+  EXPECT_GE(s.fractionAbove08, 0.85);
+  EXPECT_GE(s.minDihedral, 10.0);
+}
+
+TEST(TetMeshOptimizer, FlattenedSliverInBccIsRemoved)
+{
+  Mesh before = jitteredBcc(6, 0.1, 13);
+  const int center = (3 * 7 + 3) * 7 + 3; // an interior cube corner
+  ASSERT_FALSE(before.fixed[static_cast<std::size_t>(center)]);
+  flattenAt(before, center);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
+  Stats s0 = stats(before.points, before.tets);
+  ASSERT_LT(s0.minS, 1e-3);
+  ASSERT_LT(s0.minDihedral, 1.0);
+  Mesh m = before;
+  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  print("flattened BCC before", s0);
+  print("flattened BCC after", stats(m.points, m.tets));
+  expectInvariants(before, m, r);
+  Stats s = stats(m.points, m.tets);
+  EXPECT_GE(s.minDihedral, 10.0);
+  EXPECT_GE(s.meanS, 0.87);
+}
+
+TEST(TetMeshOptimizer, FixedNodesOnlyAllowSwaps)
+{
+  Mesh before = jitteredBcc(5, 0.3, 5);
+  std::fill(before.fixed.begin(), before.fixed.end(), true);
+  Mesh m = before;
+  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  std::printf("fixed BCC: swaps %d\n", r.swaps);
+  EXPECT_GT(r.swaps, 0);
+  EXPECT_EQ(r.nodesMoved, 0);
+  EXPECT_EQ(m.points, before.points);
+  expectInvariants(before, m, r);
 }
 
 TEST(TetMeshOptimizer, Deterministic)
