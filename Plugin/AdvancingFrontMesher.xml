@@ -186,6 +186,21 @@
         <Documentation>Largest ratio between the sizes of neighbouring elements going from the
           surface into the interior.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Optimize" command="SetOptimize" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Improve the mesh after the advancing front: quality-driven smoothing of
+          interior nodes (a node moves only if the worst S around it improves) and 2-3 / 3-2
+          swaps. Surface nodes and faces never change, so the mesh keeps conforming to the input.
+          The cell array Optimized marks the elements it changed; elements made by a swap have
+          the Operator named "Swap".</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OptimizationPasses" command="SetOptimizationPasses"
+        number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Number of optimization passes (a smoothing sweep, then swap
+          sweeps).</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Quality Histogram" index="1"/>
       <Hints>

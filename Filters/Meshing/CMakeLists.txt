@@ -4,5 +4,5 @@ vtk_module_add_module(AFM::FiltersMeshing
   SOURCES TriangleSurfaceInput.cxx TetMeshOutput.cxx BRepSurfaceMesher.cxx BRepFaceSurface.cxx
   PRIVATE_HEADERS TriangleSurfaceInput.h TetMeshOutput.h BRepSurfaceMesher.h BRepFaceSurface.h)
 vtk_module_link(AFM::FiltersMeshing PRIVATE
-  afm_volume afm_geometry afm_surface afm_highorder afm_occt_brep)
+  afm_volume afm_optimization afm_geometry afm_surface afm_highorder afm_occt_brep)
 vtk_module_compile_options(AFM::FiltersMeshing PRIVATE ${AFM_VTK_WARNING_FLAGS})

@@ -100,7 +100,23 @@ vtkIdType TetMeshOutput::midNode(vtkIdType a, vtkIdType b, const std::vector<vtk
   return mid;
 }
 
+// The Operator value of tets made by an optimization swap: one past the core's operators.
+constexpr int SwapOperator = operatorCount;
+
 void TetMeshOutput::addSolid(const SolidSurface& solid, const TetrahedralizeResult& result)
+{
+  std::vector<int> origin(result.tets.size());
+  for (size_t t = 0; t < origin.size(); ++t)
+  {
+    origin[t] = static_cast<int>(t);
+  }
+  this->addSolid(solid, result, origin, result.points);
+}
+
+void TetMeshOutput::addSolid(const SolidSurface& solid,
+                             const TetrahedralizeResult& result,
+                             const std::vector<int>& origin,
+                             const std::vector<Eigen::Vector3d>& pointsBefore)
 {
   // Core point i -> output point: surface points are the input's, new nodes are appended.
   std::vector<vtkIdType> out(result.points.size());
@@ -133,7 +149,16 @@ void TetMeshOutput::addSolid(const SolidSurface& solid, const TetrahedralizeResu
       }
     }
     this->Tets.push_back(cell);
-    this->TetOperator.push_back(static_cast<int>(result.tetOperator[t]));
+    const int from = origin[t];
+    this->TetOperator.push_back(from >= 0 ? static_cast<int>(result.tetOperator[from])
+                                          : SwapOperator);
+    bool moved = from < 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int n = result.tets[t][k];
+      moved = moved || result.points[n] != pointsBefore[n];
+    }
+    this->TetOptimized.push_back(moved ? 1 : 0);
     this->TetSolid.push_back(solid.solidId);
   }
   for (const auto& f : result.remainingFront)
@@ -215,6 +240,9 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
   vtkNew<vtkIntArray> solid;
   solid->SetName("SolidId");
   solid->SetNumberOfTuples(nCells);
+  vtkNew<vtkIntArray> optimized;
+  optimized->SetName("Optimized");
+  optimized->SetNumberOfTuples(nCells);
 
   std::array<vtkIdType, 10> bins{};
   double sumS = 0, minS = nTets ? 1.0 : 0.0, smallestDihedral = nTets ? 180.0 : 0.0;
@@ -244,6 +272,7 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
     }
     jacobian->SetValue(c, quadraticTetScaledJacobian(nodes10));
     op->SetValue(c, this->TetOperator[c]);
+    optimized->SetValue(c, this->TetOptimized[c]);
     solid->SetValue(c, this->TetSolid[c]);
     sumS += q;
     minS = std::min(minS, q);
@@ -260,6 +289,7 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
     volume->SetValue(c, 0);
     jacobian->SetValue(c, 0);
     op->SetValue(c, -1); // not an element: the front left where meshing stopped
+    optimized->SetValue(c, 0);
     solid->SetValue(c, this->FrontSolid[f]);
   }
   vtkCellData* cd = output->GetCellData();
@@ -268,6 +298,7 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
   cd->AddArray(maxDihedral);
   cd->AddArray(volume);
   cd->AddArray(op);
+  cd->AddArray(optimized);
   cd->AddArray(solid);
   cd->AddArray(jacobian);
 
@@ -278,6 +309,7 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
   {
     names->InsertNextValue(operatorName(static_cast<Operator>(i)));
   }
+  names->InsertNextValue("Swap"); // SwapOperator
   fd->AddArray(names);
   addValue(fd, "NumberOfElements", nTets);
   addValue(fd, "MinNormalizedRadiusRatio", minS);

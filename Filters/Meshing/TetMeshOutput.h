@@ -25,6 +25,13 @@ public:
   // Adds the tetrahedra of one solid (and, when it failed, its remaining front as triangles).
   void addSolid(const SolidSurface& solid, const TetrahedralizeResult& result);
 
+  // The same after optimization: origin[t] is the advancing-front tet that tet t comes from (-1
+  // for tets made by a swap), pointsBefore the node positions before smoothing.
+  void addSolid(const SolidSurface& solid,
+                const TetrahedralizeResult& result,
+                const std::vector<int>& origin,
+                const std::vector<Eigen::Vector3d>& pointsBefore);
+
   // Cell arrays NormalizedRadiusRatio, MinDihedralAngle, MaxDihedralAngle, Volume, Operator,
   // SolidId, ScaledJacobian (of the curved element for 10-node cells); point array InputPointId;
   // field data OperatorNames and the quality summary. `seconds` is the time of the volume step.
@@ -49,7 +56,7 @@ private:
   std::map<vtkIdType, vtkIdType> FromInput;
   std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> EdgeMid;
   std::vector<std::array<vtkIdType, 10>> Tets; // corners, then mid-nodes when quadratic
-  std::vector<int> TetOperator, TetSolid;
+  std::vector<int> TetOperator, TetSolid, TetOptimized;
   std::vector<std::array<vtkIdType, 3>> FrontTriangles;
   std::vector<int> FrontSolid;
 };

@@ -1,5 +1,6 @@
 #include "vtkAdvancingFrontTetrahedralize.h"
 
+#include "TetMeshOptimizer.h"
 #include "TetMeshOutput.h"
 #include "TriangleSurfaceInput.h"
 
@@ -11,7 +12,9 @@
 #include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
+#include <numeric>
 
 vtkStandardNewMacro(vtkAdvancingFrontTetrahedralize);
 
@@ -87,7 +90,7 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
     options.progress = [this, i, solidCount](double f)
     { this->UpdateProgress((static_cast<double>(i) + f) / solidCount); };
     options.abortRequested = [this]() { return this->CheckAbort(); };
-    const afm::TetrahedralizeResult result = afm::tetrahedralize(solid.surface, options);
+    afm::TetrahedralizeResult result = afm::tetrahedralize(solid.surface, options);
     using Status = afm::TetrahedralizeResult::Status;
     if (result.status == Status::Aborted)
     {
@@ -98,7 +101,23 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
     {
       failures += "solid " + std::to_string(solid.solidId) + ": " + result.message + "\n";
     }
-    mesh.addSolid(solid, result);
+    if (this->Optimize && result.status == Status::Success)
+    {
+      // Surface nodes stay where they are: the mesh keeps conforming to the input surface.
+      const std::vector<Eigen::Vector3d> before = result.points;
+      std::vector<bool> fixed(result.points.size(), false);
+      std::fill(fixed.begin(), fixed.begin() + solid.surface.points.size(), true);
+      std::vector<int> origin(result.tets.size());
+      std::iota(origin.begin(), origin.end(), 0);
+      afm::TetOptimizationOptions optimization;
+      optimization.passes = this->OptimizationPasses;
+      afm::optimizeTetMesh(result.points, result.tets, origin, fixed, optimization);
+      mesh.addSolid(solid, result, origin, before);
+    }
+    else
+    {
+      mesh.addSolid(solid, result);
+    }
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -133,4 +152,6 @@ void vtkAdvancingFrontTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Order: " << this->Order << "\n";
   os << indent << "ElementSize: " << this->ElementSize << "\n";
   os << indent << "GrowthRate: " << this->GrowthRate << "\n";
+  os << indent << "Optimize: " << this->Optimize << "\n";
+  os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
 }

@@ -11,9 +11,11 @@
  * mid-nodes are the input's (Order). Every input triangle is a face of exactly one tet; input
  * points keep their coordinates (point array InputPointId). Cell arrays NormalizedRadiusRatio
  * (S = 3r/R), MinDihedralAngle, MaxDihedralAngle (degrees), Volume, Operator (names in the field
- * array OperatorNames), SolidId and ScaledJacobian (of the curved element for 10-node cells). Field
- * data summarises the quality. When meshing cannot finish, the remaining front is output as
- * triangles (Operator -1) beside the tetrahedra made so far, and an error says where.
+ * array OperatorNames; tets made by an optimization swap have the last name, "Swap"), Optimized
+ * (1 where optimization moved a node of the tet or made it), SolidId and ScaledJacobian (of the
+ * curved element for 10-node cells). Field data summarises the quality. When meshing cannot finish,
+ * the remaining front is output as triangles (Operator -1) beside the tetrahedra made so far, and
+ * an error says where.
  *
  * Output port 1: vtkTable histogram of NormalizedRadiusRatio in ten bins of 0.1.
  */
@@ -50,6 +52,16 @@ public:
   vtkSetClampMacro(GrowthRate, double, 1.0, 10.0);
   vtkGetMacro(GrowthRate, double);
 
+  /// Improve the mesh after the advancing front: quality smoothing of interior nodes and 2-3 /
+  /// 3-2 swaps (surface nodes and faces never change). On by default.
+  vtkSetMacro(Optimize, bool);
+  vtkGetMacro(Optimize, bool);
+  vtkBooleanMacro(Optimize, bool);
+
+  /// Number of optimization passes (smoothing sweep, then swap sweeps).
+  vtkSetClampMacro(OptimizationPasses, int, 1, 100);
+  vtkGetMacro(OptimizationPasses, int);
+
   int ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:
@@ -67,6 +79,8 @@ private:
   int Order = ORDER_FROM_INPUT;
   double ElementSize = 0.0;
   double GrowthRate = 1.2;
+  bool Optimize = true;
+  int OptimizationPasses = 3;
 };
 
 #endif

@@ -44,3 +44,5 @@ if(AFM_WITH_SURFACE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Surface/CMakeLists.tx
 endif()
 # HighOrder/: exact validity and repair of curved 10-node tetrahedra.
 add_subdirectory(HighOrder)
+# Optimization/: quality smoothing and 2-3 / 3-2 swaps of tetrahedral meshes.
+add_subdirectory(Optimization)

@@ -32,6 +32,8 @@ def parse_args(argv):
                    help="largest ratio of neighbouring element sizes")
     p.add_argument("--order", type=int, choices=(1, 2), default=2,
                    help="1: 4-node tetrahedra, 2: 10-node tetrahedra with curved boundary mid-nodes")
+    p.add_argument("--no-optimize", action="store_true",
+                   help="skip the optimization (smoothing and swaps) after the advancing front")
     p.add_argument("--sewing-tolerance", type=float, default=1e-3,
                    help="largest sewing gap, relative to the bounding-box diagonal")
     p.add_argument("--unit", default="",
@@ -184,7 +186,8 @@ def main(argv):
     t_surface = run_stage(surface, "surface mesh", surface_messages)
     if surface_messages.errors:
         return fail(surface_messages, "surface meshing failed")
-    tets = AdvancingFrontTetrahedralize(Input=surface, GrowthRate=args.growth_rate)  # noqa: F821
+    tets = AdvancingFrontTetrahedralize(Input=surface, GrowthRate=args.growth_rate,  # noqa: F821
+                                        Optimize=0 if args.no_optimize else 1)
     tet_messages = MessageCollector(tets)
     t_volume = run_stage(tets, "advancing front", tet_messages)
     if tet_messages.errors:

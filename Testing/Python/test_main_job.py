@@ -27,7 +27,7 @@ if report is not None:
     c.check(report["ok"], "written mesh fails meshcheck: %s" % json.dumps(report)[:1500])
 
 p = subprocess.run([exe, "--help"], stdout=subprocess.PIPE, text=True, timeout=300)
-for option in ("--output", "--element-size", "--order", "--sewing-tolerance", "--unit",
+for option in ("--output", "--element-size", "--order", "--sewing-tolerance", "--unit", "--no-optimize",
                "--curvature-elements", "--growth-rate"):
     c.check(option in p.stdout, "--help does not document %s" % option)
 

@@ -29,7 +29,7 @@ def mesh_and_check(name, surface_proxy, expect_order):
     n = data.GetNumberOfCells()
     c.check(n > 0, "%s: no tetrahedra" % name)
     for array in ("NormalizedRadiusRatio", "MinDihedralAngle", "MaxDihedralAngle", "Volume",
-                  "Operator", "SolidId"):
+                  "Operator", "Optimized", "SolidId"):
         c.check(data.GetCellData().GetArray(array) is not None, "%s: no %s array" % (name, array))
     c.check(data.GetCellData().GetArray("ScaledJacobian") is not None, "%s: no ScaledJacobian" % name)
     c.check(data.GetCellType(0) == (24 if expect_order == 2 else 10), "%s: cell type %d" % (name, data.GetCellType(0)))
@@ -98,6 +98,21 @@ quad = simple.XMLUnstructuredGridReader(FileName=[quad_file])
 tets, data = mesh_and_check("quadratic_sphere", quad, 2)
 sj = data.GetCellData().GetArray("ScaledJacobian").GetRange()
 c.check(sj[0] > 0, "inverted 10-node elements: min scaled Jacobian %g" % sj[0])
+
+# Optimization (default on) raises the worst and the mean S of the sphere without touching
+# its surface, against the same run with Optimize off.
+plain = AdvancingFrontTetrahedralize(Input=sphere, Optimize=0)  # noqa: F821
+plain.UpdatePipeline()
+optimized = AdvancingFrontTetrahedralize(Input=sphere)  # noqa: F821
+optimized.UpdatePipeline()
+p_data, o_data = simple.servermanager.Fetch(plain), simple.servermanager.Fetch(optimized)
+c.check(T.field(o_data, "MinNormalizedRadiusRatio") >= T.field(p_data, "MinNormalizedRadiusRatio"),
+        "optimization lowered the worst S")
+c.check(T.field(o_data, "MeanNormalizedRadiusRatio") > T.field(p_data, "MeanNormalizedRadiusRatio"),
+        "optimization did not raise the mean S")
+flags = o_data.GetCellData().GetArray("Optimized").GetRange()
+c.check(flags == (0.0, 1.0), "Optimized flags %s" % (flags,))
+c.check(p_data.GetCellData().GetArray("Optimized").GetRange()[1] == 0, "flags set without optimization")
 
 # Order = Linear on quadratic input gives 4-node tets.
 lin_tets = AdvancingFrontTetrahedralize(Input=quad, Order="Linear (4-node)")  # noqa: F821

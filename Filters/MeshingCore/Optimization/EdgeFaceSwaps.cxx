@@ -93,6 +93,92 @@ struct Swapper
     return true;
   }
 
+  // Edge removal for an interior edge (a,b) with a closed ring of 4..kMaxRing tets: the ring
+  // polygon is triangulated as a fan from one of its nodes and every triangle joined to a and b
+  // (the 4-4 swap when the ring has four nodes). The fan with the best worst S is kept. As in
+  // 3-2, t must be the lowest-numbered tet around the edge.
+  static constexpr std::size_t kMaxRing = 6;
+  bool tryEdgeRemoval(int t, int a, int b)
+  {
+    std::vector<int> around = edgeTets(a, b);
+    const std::size_t n = around.size();
+    if (n < 4 || n > kMaxRing || around[0] != t)
+      return false;
+    double oldMin = 1;
+    for (int r : around)
+    {
+      if (touched[static_cast<std::size_t>(r)])
+        return false;
+      oldMin = std::min(oldMin, quality(tet(r)));
+    }
+    // Each tet gives the ordered pair (x,y) with (a,b,x,y) positive; chained, the pairs give the
+    // ring in one direction. A boundary edge does not close its chain.
+    std::vector<std::array<int, 2>> pairs;
+    for (int r : around)
+    {
+      std::array<int, 2> xy{};
+      std::size_t m = 0;
+      for (int v : tet(r))
+        if (v != a && v != b)
+          xy[m++] = v;
+      if (orient3d(p(a), p(b), p(xy[0]), p(xy[1])) < 0)
+        std::swap(xy[0], xy[1]);
+      pairs.push_back(xy);
+    }
+    std::vector<int> ring{ pairs[0][0], pairs[0][1] };
+    std::vector<char> used(n, 0);
+    used[0] = 1;
+    while (ring.size() < n + 1)
+    {
+      std::size_t next = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!used[i] && pairs[i][0] == ring.back())
+          next = i;
+      if (next == n)
+        return false;
+      used[next] = 1;
+      ring.push_back(pairs[next][1]);
+    }
+    if (ring.back() != ring.front())
+      return false;
+    ring.pop_back();
+
+    // With this ring direction a lies below every ring-ordered triangle and b above: the new
+    // tets (y,x,z,a) and (x,y,z,b) must all be positive (exact), which makes them a valid
+    // triangulation of the same cavity.
+    double bestMin = oldMin;
+    std::vector<Tet> best, fan;
+    for (std::size_t apex = 0; apex < n; ++apex)
+    {
+      fan.clear();
+      double fanMin = 1;
+      for (std::size_t i = 1; i + 1 < n && fanMin > bestMin; ++i)
+      {
+        int x = ring[apex], y = ring[(apex + i) % n], z = ring[(apex + i + 1) % n];
+        Tet ta{ y, x, z, a }, tb{ x, y, z, b };
+        if (!positive(ta) || !positive(tb))
+        {
+          fanMin = 0;
+          break;
+        }
+        fanMin = std::min({ fanMin, quality(ta), quality(tb) });
+        fan.push_back(ta);
+        fan.push_back(tb);
+      }
+      if (fanMin > bestMin)
+      {
+        bestMin = fanMin;
+        best = fan;
+      }
+    }
+    if (best.empty())
+      return false;
+    for (int r : around)
+      touched[static_cast<std::size_t>(r)] = 1;
+    created.insert(created.end(), best.begin(), best.end());
+    return true;
+  }
+
   // 2-3 on the face of tet t opposite its local node k; t must be the lower-numbered of the two
   // tets sharing the face.
   bool tryTwoThree(int t, int k)
@@ -147,7 +233,8 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             std::vector<std::array<int, 4>>& tets,
                             std::vector<int>& origin,
                             bool allowTwoThree,
-                            bool allowThreeTwo)
+                            bool allowThreeTwo,
+                            bool allowEdgeRemoval)
 {
   Swapper s{ points,
              tets,
@@ -168,6 +255,19 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                         tt[static_cast<std::size_t>(kEdges[e][1])]))
       {
         ++counts.threeTwo;
+        done = true;
+      }
+    }
+    for (int e = 0; allowEdgeRemoval && e < 6 && !done; ++e)
+    {
+      if (s.touched[static_cast<std::size_t>(t)])
+        break;
+      const Tet& tt = tets[static_cast<std::size_t>(t)];
+      if (s.tryEdgeRemoval(t,
+                           tt[static_cast<std::size_t>(kEdges[e][0])],
+                           tt[static_cast<std::size_t>(kEdges[e][1])]))
+      {
+        ++counts.edgeRemoval;
         done = true;
       }
     }

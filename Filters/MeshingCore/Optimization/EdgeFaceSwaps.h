@@ -1,5 +1,6 @@
-// Topological improvement: 2-3 swaps (interior face -> three tets around a new edge) and 3-2 swaps
-// (interior edge with three tets -> two tets), accepted only when they raise the local worst S.
+// Topological improvement: 2-3 swaps (interior face -> three tets around a new edge), 3-2 swaps
+// (interior edge with three tets -> two tets) and edge removal (interior edge with 4..6 tets ->
+// 2(n-2) tets on a fan of its ring), accepted only when they raise the local worst S.
 #pragma once
 
 #include <Eigen/Dense>
@@ -14,6 +15,7 @@ struct SwapCounts
 {
   int twoThree = 0;
   int threeTwo = 0;
+  int edgeRemoval = 0; ///< interior edges with 4..6 tets removed (4-4 and its generalizations)
 };
 
 /// One sweep over the tets in index order; each tet takes part in at most one swap per sweep, so
@@ -24,6 +26,7 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             std::vector<std::array<int, 4>>& tets,
                             std::vector<int>& origin,
                             bool allowTwoThree = true,
-                            bool allowThreeTwo = true);
+                            bool allowThreeTwo = true,
+                            bool allowEdgeRemoval = true);
 
 } // namespace afm

@@ -50,7 +50,7 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     for (int sweep = 0; options.swaps && sweep < kMaxSwapSweeps; ++sweep)
     {
       SwapCounts c = swapTetMeshSweep(points, tets, origin);
-      int n = c.twoThree + c.threeTwo;
+      int n = c.twoThree + c.threeTwo + c.edgeRemoval;
       report.swaps += n;
       changes += n;
       if (n == 0)

@@ -135,3 +135,71 @@ TEST(EdgeFaceSwaps, ThreeTwoNotOnOpenRing)
   EXPECT_EQ(c.threeTwo, 0);
   EXPECT_EQ(tets, before);
 }
+
+TEST(EdgeFaceSwaps, FourFourOnNeedleOctahedron)
+{
+  // Four needles around the long axis 4-5 of an octahedron with a unit square ring: the edge is
+  // removed and the ring split along a diagonal (a 4-4 swap), four tets again.
+  const Points p{ { 1, 0, 0 }, { 0, 1, 0 }, { -1, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1.6 }, { 0, 0, -1.6 } };
+  Tets tets{ { 0, 1, 4, 5 }, { 1, 2, 4, 5 }, { 2, 3, 4, 5 }, { 3, 0, 4, 5 } };
+  orientAll(p, tets);
+  const Tets before = tets;
+  std::vector<int> origin{ 0, 1, 2, 3 };
+  SwapCounts c = swapTetMeshSweep(p, tets, origin);
+  EXPECT_EQ(c.edgeRemoval, 1);
+  EXPECT_EQ(c.threeTwo + c.twoThree, 0);
+  ASSERT_EQ(tets.size(), 4u);
+  EXPECT_EQ(origin, (std::vector<int>{ -1, -1, -1, -1 }));
+  EXPECT_TRUE(allPositive(p, tets));
+  EXPECT_EQ(boundaryFaces(before), boundaryFaces(tets));
+  EXPECT_NEAR(totalVolume(p, tets), totalVolume(p, before), 1e-14);
+  EXPECT_GT(minS(p, tets), minS(p, before));
+  for (const auto& t : tets) // edge 4-5 is gone
+    EXPECT_FALSE(std::count(t.begin(), t.end(), 4) == 1 && std::count(t.begin(), t.end(), 5) == 1);
+}
+
+TEST(EdgeFaceSwaps, EdgeRemovalOnPentagonRing)
+{
+  // Five needles around a long edge with a regular pentagon ring -> six tets on a fan.
+  Points p;
+  for (int i = 0; i < 5; ++i)
+    p.emplace_back(std::cos(2 * M_PI * i / 5), std::sin(2 * M_PI * i / 5), 0);
+  p.emplace_back(0, 0, 1.5);
+  p.emplace_back(0, 0, -1.5);
+  Tets tets;
+  for (int i = 0; i < 5; ++i)
+    tets.push_back({ i, (i + 1) % 5, 5, 6 });
+  orientAll(p, tets);
+  const Tets before = tets;
+  std::vector<int> origin{ 0, 1, 2, 3, 4 };
+  SwapCounts c = swapTetMeshSweep(p, tets, origin);
+  EXPECT_EQ(c.edgeRemoval, 1);
+  ASSERT_EQ(tets.size(), 6u);
+  EXPECT_TRUE(allPositive(p, tets));
+  EXPECT_EQ(boundaryFaces(before), boundaryFaces(tets));
+  EXPECT_NEAR(totalVolume(p, tets), totalVolume(p, before), 1e-14);
+  EXPECT_GT(minS(p, tets), minS(p, before));
+}
+
+TEST(EdgeFaceSwaps, EdgeRemovalAvoidsDegenerateDiagonal)
+{
+  // A kite ring whose diagonal 1-3 passes exactly through the axis 4-5: the fan on that diagonal
+  // has zero-volume tets (caught only by the exact predicate), so the swap must use diagonal 0-2.
+  const Points p{ { 1, 0, 0 }, { 0, 1, 0 }, { -0.3, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1.6 }, { 0, 0, -1.6 } };
+  Tets tets{ { 0, 1, 4, 5 }, { 1, 2, 4, 5 }, { 2, 3, 4, 5 }, { 3, 0, 4, 5 } };
+  orientAll(p, tets);
+  ASSERT_TRUE(allPositive(p, tets));
+  const Tets before = tets;
+  std::vector<int> origin{ 0, 1, 2, 3 };
+  SwapCounts c = swapTetMeshSweep(p, tets, origin, false, false, true);
+  EXPECT_EQ(c.edgeRemoval, 1);
+  ASSERT_EQ(tets.size(), 4u);
+  EXPECT_TRUE(allPositive(p, tets));
+  EXPECT_EQ(boundaryFaces(before), boundaryFaces(tets));
+  EXPECT_NEAR(totalVolume(p, tets), totalVolume(p, before), 1e-14);
+  for (const auto& t : tets)
+  {
+    EXPECT_EQ(std::count(t.begin(), t.end(), 0) + std::count(t.begin(), t.end(), 2), 2);
+    EXPECT_FALSE(std::count(t.begin(), t.end(), 1) == 1 && std::count(t.begin(), t.end(), 3) == 1);
+  }
+}
