@@ -140,7 +140,8 @@ TEST(EdgeFaceSwaps, FourFourOnNeedleOctahedron)
 {
   // Four needles around the long axis 4-5 of an octahedron with a unit square ring: the edge is
   // removed and the ring split along a diagonal (a 4-4 swap), four tets again.
-  const Points p{ { 1, 0, 0 }, { 0, 1, 0 }, { -1, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1.6 }, { 0, 0, -1.6 } };
+  const Points p{ { 1, 0, 0 },  { 0, 1, 0 },   { -1, 0, 0 },
+                  { 0, -1, 0 }, { 0, 0, 1.6 }, { 0, 0, -1.6 } };
   Tets tets{ { 0, 1, 4, 5 }, { 1, 2, 4, 5 }, { 2, 3, 4, 5 }, { 3, 0, 4, 5 } };
   orientAll(p, tets);
   const Tets before = tets;
@@ -181,15 +182,22 @@ TEST(EdgeFaceSwaps, EdgeRemovalOnPentagonRing)
   EXPECT_GT(minS(p, tets), minS(p, before));
 }
 
-TEST(EdgeFaceSwaps, EdgeRemovalAvoidsDegenerateDiagonal)
+TEST(EdgeFaceSwaps, EdgeRemovalPicksTheBetterDiagonal)
 {
-  // A kite ring whose diagonal 1-3 passes exactly through the axis 4-5: the fan on that diagonal
-  // has zero-volume tets (caught only by the exact predicate), so the swap must use diagonal 0-2.
-  const Points p{ { 1, 0, 0 }, { 0, 1, 0 }, { -0.3, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1.6 }, { 0, 0, -1.6 } };
+  // A kite ring around a long axis 4-5: both diagonals give valid tets; the swap must take the
+  // one whose worst S is higher.
+  const Points p{ { 1, 0, 0 },  { 0, 1, 0 },   { -0.3, 0, 0 },
+                  { 0, -1, 0 }, { 0, 0, 1.6 }, { 0, 0, -1.6 } };
   Tets tets{ { 0, 1, 4, 5 }, { 1, 2, 4, 5 }, { 2, 3, 4, 5 }, { 3, 0, 4, 5 } };
   orientAll(p, tets);
   ASSERT_TRUE(allPositive(p, tets));
   const Tets before = tets;
+  Tets diag02{ { 0, 1, 2, 4 }, { 0, 1, 2, 5 }, { 0, 2, 3, 4 }, { 0, 2, 3, 5 } };
+  Tets diag13{ { 1, 2, 3, 4 }, { 1, 2, 3, 5 }, { 1, 3, 0, 4 }, { 1, 3, 0, 5 } };
+  orientAll(p, diag02);
+  orientAll(p, diag13);
+  ASSERT_NE(minS(p, diag02), minS(p, diag13));
+  const bool expect02 = minS(p, diag02) > minS(p, diag13);
   std::vector<int> origin{ 0, 1, 2, 3 };
   SwapCounts c = swapTetMeshSweep(p, tets, origin, false, false, true);
   EXPECT_EQ(c.edgeRemoval, 1);
@@ -197,9 +205,8 @@ TEST(EdgeFaceSwaps, EdgeRemovalAvoidsDegenerateDiagonal)
   EXPECT_TRUE(allPositive(p, tets));
   EXPECT_EQ(boundaryFaces(before), boundaryFaces(tets));
   EXPECT_NEAR(totalVolume(p, tets), totalVolume(p, before), 1e-14);
-  for (const auto& t : tets)
-  {
-    EXPECT_EQ(std::count(t.begin(), t.end(), 0) + std::count(t.begin(), t.end(), 2), 2);
-    EXPECT_FALSE(std::count(t.begin(), t.end(), 1) == 1 && std::count(t.begin(), t.end(), 3) == 1);
-  }
+  EXPECT_DOUBLE_EQ(minS(p, tets), std::max(minS(p, diag02), minS(p, diag13)));
+  const int u = expect02 ? 0 : 1, w = expect02 ? 2 : 3;
+  for (const auto& t : tets) // every new tet holds the chosen diagonal
+    EXPECT_TRUE(std::count(t.begin(), t.end(), u) == 1 && std::count(t.begin(), t.end(), w) == 1);
 }
