@@ -19,7 +19,9 @@ struct Swapper
   const std::vector<Tet>& tets;
   NodeTets adj;
   std::vector<char> touched;
+  std::vector<double> tetS; // S of every input tet, asked for once per edge and face
   std::vector<Tet> created;
+  mutable std::vector<int> edgeBuffer; // reused: the sweep asks for every edge of every tet
 
   const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
   const Tet& tet(int t) const { return tets[static_cast<std::size_t>(t)]; }
@@ -27,13 +29,15 @@ struct Swapper
   {
     return normalizedRadiusRatio(p(t[0]), p(t[1]), p(t[2]), p(t[3]));
   }
+  double oldS(int t) const { return tetS[static_cast<std::size_t>(t)]; }
   bool positive(const Tet& t) const { return orient3d(p(t[0]), p(t[1]), p(t[2]), p(t[3])) > 0; }
   static bool has(const Tet& t, int v) { return std::find(t.begin(), t.end(), v) != t.end(); }
 
   // Tets containing both a and b: the intersection of two ascending lists.
-  std::vector<int> edgeTets(int a, int b) const
+  const std::vector<int>& edgeTets(int a, int b) const
   {
-    std::vector<int> out;
+    std::vector<int>& out = edgeBuffer;
+    out.clear();
     const int* ia = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a)];
     const int* ea = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a) + 1];
     const int* ib = adj.ids.data() + adj.offsets[static_cast<std::size_t>(b)];
@@ -46,7 +50,7 @@ struct Swapper
   // tried once.
   bool tryThreeTwo(int t, int a, int b)
   {
-    std::vector<int> ring = edgeTets(a, b);
+    const std::vector<int> ring = edgeTets(a, b);
     if (ring.size() != 3 || ring[0] != t)
       return false;
     for (int r : ring)
@@ -82,8 +86,7 @@ struct Swapper
     Tet y{ rv[0], rv[1], rv[2], b };
     std::swap(oa < 0 ? x[0] : y[0], oa < 0 ? x[1] : y[1]);
 
-    double oldMin =
-      std::min({ quality(tet(ring[0])), quality(tet(ring[1])), quality(tet(ring[2])) });
+    double oldMin = std::min({ oldS(ring[0]), oldS(ring[1]), oldS(ring[2]) });
     if (!(std::min(quality(x), quality(y)) > oldMin))
       return false;
     for (int r : ring)
@@ -100,7 +103,7 @@ struct Swapper
   static constexpr std::size_t kMaxRing = 6;
   bool tryEdgeRemoval(int t, int a, int b)
   {
-    std::vector<int> around = edgeTets(a, b);
+    const std::vector<int> around = edgeTets(a, b);
     const std::size_t n = around.size();
     if (n < 4 || n > kMaxRing || around[0] != t)
       return false;
@@ -109,7 +112,7 @@ struct Swapper
     {
       if (touched[static_cast<std::size_t>(r)])
         return false;
-      oldMin = std::min(oldMin, quality(tet(r)));
+      oldMin = std::min(oldMin, oldS(r));
     }
     // Each tet gives the ordered pair (x,y) with (a,b,x,y) positive; chained, the pairs give the
     // ring in one direction. A boundary edge does not close its chain.
@@ -214,7 +217,7 @@ struct Swapper
     for (const Tet& n : fresh)
       if (!positive(n))
         return false;
-    double oldMin = std::min(quality(t1), quality(tet(neighbor)));
+    double oldMin = std::min(oldS(t), oldS(neighbor));
     double newMin = std::min({ quality(fresh[0]), quality(fresh[1]), quality(fresh[2]) });
     if (!(newMin > oldMin))
       return false;
@@ -234,16 +237,30 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             std::vector<int>& origin,
                             bool allowTwoThree,
                             bool allowThreeTwo,
-                            bool allowEdgeRemoval)
+                            bool allowEdgeRemoval,
+                            std::vector<char>* activeNodes)
 {
   Swapper s{ points,
              tets,
              buildNodeTets(static_cast<int>(points.size()), tets),
              std::vector<char>(tets.size(), 0),
+             {},
+             {},
              {} };
+  s.tetS.reserve(tets.size());
+  for (const Tet& t : tets)
+    s.tetS.push_back(s.quality(t));
   SwapCounts counts;
   for (int t = 0; t < static_cast<int>(tets.size()); ++t)
   {
+    if (activeNodes)
+    {
+      const Tet& tt = tets[static_cast<std::size_t>(t)];
+      if (!std::any_of(tt.begin(),
+                       tt.end(),
+                       [&](int v) { return (*activeNodes)[static_cast<std::size_t>(v)] != 0; }))
+        continue;
+    }
     bool done = false;
     for (int e = 0; allowThreeTwo && e < 6 && !done; ++e)
     {
@@ -281,6 +298,15 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
         done = true;
       }
     }
+  }
+  if (activeNodes)
+  {
+    // Points do not move between sweeps, so only candidates whose tets changed can have become
+    // possible: those all hold a node of a created tet.
+    std::fill(activeNodes->begin(), activeNodes->end(), 0);
+    for (const Tet& n : s.created)
+      for (int v : n)
+        (*activeNodes)[static_cast<std::size_t>(v)] = 1;
   }
   if (s.created.empty())
     return counts;

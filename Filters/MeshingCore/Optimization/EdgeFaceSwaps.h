@@ -21,12 +21,15 @@ struct SwapCounts
 /// One sweep over the tets in index order; each tet takes part in at most one swap per sweep, so
 /// the result does not depend on anything but the input. Removed tets are dropped, new ones are
 /// appended with origin -1. Boundary faces are never touched: only faces shared by two tets and
-/// edges closed by a ring of three tets are swapped.
+/// edges closed by a ring of 3..6 tets are swapped. With `activeNodes` (one flag per point), only
+/// tets with an active node are tried, and on return the flags mark the nodes of the new tets:
+/// with the points unchanged, those are the only places where the next sweep can find a swap.
 SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             std::vector<std::array<int, 4>>& tets,
                             std::vector<int>& origin,
                             bool allowTwoThree = true,
                             bool allowThreeTwo = true,
-                            bool allowEdgeRemoval = true);
+                            bool allowEdgeRemoval = true,
+                            std::vector<char>* activeNodes = nullptr);
 
 } // namespace afm

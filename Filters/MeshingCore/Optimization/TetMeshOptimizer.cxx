@@ -42,14 +42,18 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
   TetOptimizationReport report;
   qualityStats(points, tets, report.minSBefore, report.meanSBefore);
   std::vector<bool> moved(points.size(), false);
-  // A bound on swap sweeps per pass; each sweep is O(n) and later sweeps find little.
+  // A bound on swap sweeps per pass; after the first, a sweep only visits where the last one
+  // changed something.
   constexpr int kMaxSwapSweeps = 8;
+  std::vector<char> active;
   for (int pass = 0; pass < options.passes; ++pass)
   {
     int changes = smoothTetMeshSweep(points, tets, fixed, moved);
+    // Smoothing moved nodes: the first sweep of a pass visits everything.
+    active.assign(points.size(), 1);
     for (int sweep = 0; options.swaps && sweep < kMaxSwapSweeps; ++sweep)
     {
-      SwapCounts c = swapTetMeshSweep(points, tets, origin);
+      SwapCounts c = swapTetMeshSweep(points, tets, origin, true, true, true, &active);
       int n = c.twoThree + c.threeTwo + c.edgeRemoval;
       report.swaps += n;
       changes += n;
