@@ -1,6 +1,6 @@
 // Quality optimization of a tetrahedral mesh: smoothing of free nodes, 2-3 / 3-2 swaps and
-// removal of interior edges with 4..6 tets, all
-// driven by the worst S = 3r/R of the elements they touch.
+// removal of interior edges with 4..6 tets, all driven by the worst S = 3r/R of the elements
+// they touch.
 #pragma once
 
 #include <Eigen/Dense>

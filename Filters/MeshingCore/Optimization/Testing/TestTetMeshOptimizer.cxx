@@ -1,3 +1,4 @@
+#include "EdgeFaceSwaps.h"
 #include "MeshChecks.h"
 #include "TetMeshOptimizer.h"
 
@@ -378,4 +379,33 @@ TEST(TetMeshOptimizer, Deterministic)
       EXPECT_EQ(std::memcmp(&a.points[i][d], &b.points[i][d], sizeof(double)), 0);
   EXPECT_EQ(a.tets, b.tets);
   EXPECT_EQ(a.origin, b.origin);
+}
+
+TEST(TetMeshOptimizer, ActiveNodeSweepsMatchFullSweeps)
+{
+  // Later swap sweeps visit only the nodes of the tets created before; with the points fixed
+  // they must find exactly the swaps that full sweeps find.
+  const Mesh before = jitteredBcc(6, 0.3, 17);
+  Mesh full = before, partial = before;
+  std::vector<char> active(before.points.size(), 1);
+  int total = 0, sweepsWithSwaps = 0;
+  for (int sweep = 0; sweep < 20; ++sweep)
+  {
+    SwapCounts a = swapTetMeshSweep(full.points, full.tets, full.origin);
+    SwapCounts b =
+      swapTetMeshSweep(partial.points, partial.tets, partial.origin, true, true, true, &active);
+    EXPECT_EQ(a.twoThree, b.twoThree);
+    EXPECT_EQ(a.threeTwo, b.threeTwo);
+    EXPECT_EQ(a.edgeRemoval, b.edgeRemoval);
+    ASSERT_EQ(full.tets, partial.tets) << "sweep " << sweep;
+    total += a.twoThree + a.threeTwo + a.edgeRemoval;
+    if (a.twoThree + a.threeTwo + a.edgeRemoval == 0)
+      break;
+    ++sweepsWithSwaps;
+  }
+  EXPECT_GT(total, 0);
+  EXPECT_GE(sweepsWithSwaps, 2); // the partial sweeps were exercised
+  EXPECT_EQ(full.origin, partial.origin);
+  EXPECT_TRUE(allPositive(partial.points, partial.tets));
+  EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(partial.tets));
 }
