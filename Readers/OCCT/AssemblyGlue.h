@@ -15,7 +15,8 @@ namespace afm
 // solids is one face used by both. Returns the solids unchanged if they do not touch, or if
 // gluing would change their number (overlapping solids: a warning says so).
 std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& solids,
-  double tolerance, std::vector<std::string>& warnings);
+                                             double tolerance,
+                                             std::vector<std::string>& warnings);
 
 // Whether two of the faces lie on top of each other (same area, centre and extent within
 // `tolerance`): the mark of an assembly written as loose faces.
@@ -23,8 +24,7 @@ bool hasCoincidentFaces(const std::vector<TopoDS_Shape>& faces, double tolerance
 
 // Builds every solid bounded by the faces (OCCT's Maker Volume), merging coincident faces
 // into one face shared by the solids on both sides. Returns an empty list if it fails.
-std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces,
-  double tolerance);
+std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces, double tolerance);
 }
 
 #endif

@@ -115,8 +115,9 @@ int countFreeEdges(const TopoDS_Shape& shape)
 // edges: cutting joins an edge to part of a longer one, which is needed when CAD faces are split
 // differently on the two sides of an edge, but it also fuses separate bodies that merely touch
 // along a line (a box standing on a larger box) into one non-manifold shell.
-TopoDS_Shape sewFaces(const std::vector<TopoDS_Shape>& faces, double maxTolerance,
-  double& toleranceUsed)
+TopoDS_Shape sewFaces(const std::vector<TopoDS_Shape>& faces,
+                      double maxTolerance,
+                      double& toleranceUsed)
 {
   TopoDS_Shape best;
   int bestFree = -1;

@@ -2,9 +2,9 @@
 // exact volumes, sewing of trimmed surfaces, unit handling, BRep text round trip, bad files.
 #include "OCCT/BRepModel.h"
 
+#include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
-#include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
 #include <STEPControl_Writer.hxx>
@@ -26,8 +26,10 @@ std::string tempPath(const std::string& name)
 }
 
 // Writes `shape` as IGES: mode 1 = Manifold Solid B-Rep (186), mode 0 = trimmed surfaces (144).
-std::string writeIGES(const TopoDS_Shape& shape, const std::string& name, const char* unit,
-  int mode)
+std::string writeIGES(const TopoDS_Shape& shape,
+                      const std::string& name,
+                      const char* unit,
+                      int mode)
 {
   IGESControl_Controller::Init();
   IGESControl_Writer writer(unit, mode);
@@ -62,8 +64,7 @@ TEST(BRepModel, SolidBRepCubeCountsAndVolume)
 
 TEST(BRepModel, TrimmedSurfacesAreSewnIntoASolid)
 {
-  const auto path =
-    writeIGES(BRepPrimAPI_MakeCylinder(5, 10).Shape(), "cyl144.igs", "MM", 0);
+  const auto path = writeIGES(BRepPrimAPI_MakeCylinder(5, 10).Shape(), "cyl144.igs", "MM", 0);
   const auto r = load(path);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.summary.solids, 1);
@@ -76,8 +77,7 @@ TEST(BRepModel, TrimmedSurfacesAreSewnIntoASolid)
 TEST(BRepModel, FileUnitIsKeptAndConverted)
 {
   // A 1 x 2 x 3 inch box written in inches.
-  const auto path =
-    writeIGES(BRepPrimAPI_MakeBox(25.4, 50.8, 76.2).Shape(), "box_in.igs", "IN", 1);
+  const auto path = writeIGES(BRepPrimAPI_MakeBox(25.4, 50.8, 76.2).Shape(), "box_in.igs", "IN", 1);
   const auto inFile = load(path);
   ASSERT_TRUE(inFile.ok) << inFile.error;
   EXPECT_EQ(inFile.summary.fileUnit, "IN");

@@ -5,8 +5,8 @@
 #pragma once
 
 #include "MeshState.h"
-#include "VolumeSizeField.h"
 #include "Tetrahedralizer.h"
+#include "VolumeSizeField.h"
 
 #include <queue>
 #include <string>

@@ -2,8 +2,8 @@
 
 #include "AdvancingFrontDriver.h"
 #include "MeshState.h"
-#include "VolumeSizeField.h"
 #include "SurfaceValidation.h"
+#include "VolumeSizeField.h"
 
 namespace afm
 {
@@ -84,7 +84,8 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
     return result;
   }
   const ValidatedSurface& valid = *validation.surface;
-  const VolumeSizeField sizes(surface.points, valid.triangles, options.elementSize, options.growthRate);
+  const VolumeSizeField sizes(
+    surface.points, valid.triangles, options.elementSize, options.growthRate);
   MeshState state(surface.points);
   for (const auto& t : valid.triangles)
     state.front.addFace(t);

@@ -10,9 +10,9 @@ namespace afm
 {
 
 VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
-                     const std::vector<std::array<int, 3>>& triangles,
-                     double elementSize,
-                     double growthRate)
+                                 const std::vector<std::array<int, 3>>& triangles,
+                                 double elementSize,
+                                 double growthRate)
 {
   Slope = std::max(0.0, growthRate - 1.0);
   // Surface size per node: mean length of its edges.

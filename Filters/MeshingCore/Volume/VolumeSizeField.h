@@ -16,9 +16,9 @@ class VolumeSizeField
 {
 public:
   VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
-            const std::vector<std::array<int, 3>>& triangles,
-            double elementSize,
-            double growthRate);
+                  const std::vector<std::array<int, 3>>& triangles,
+                  double elementSize,
+                  double growthRate);
 
   double sizeAt(const Eigen::Vector3d& x) const;
   double minimumSize() const { return Minimum; }
