@@ -27,11 +27,20 @@ afm_add_python_test(main.job LABEL reader
   COMMAND ${AFM_PVPYTHON} ${here}/test_main_job.py)
 
 # Every Data model through reader -> surface mesh -> tetrahedralize, checked by meshcheck.py.
-foreach(model cube cylinder sphere torus box_with_hole two_boxes cylinder_with_holes
-    connecting_rod object_with_holes forging_die)
+# The linear surface must enclose the B-Rep volume within 1% (issue 3), except where the default
+# size is too coarse for it, measured and stated: the sphere's chords lose 1.1% (ElementSize =
+# diagonal/20 on radius 5), the torus's 4.2% (12 elements per turn on its minor radius 3).
+foreach(model cube cylinder box_with_hole two_boxes cylinder_with_holes connecting_rod
+    object_with_holes forging_die)
   afm_add_python_test(pipeline.${model} LABEL pipeline
     COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${PROJECT_SOURCE_DIR}/Data/${model}.igs)
 endforeach()
+afm_add_python_test(pipeline.sphere LABEL pipeline
+  COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${PROJECT_SOURCE_DIR}/Data/sphere.igs
+    --max-volume-error 0.015)
+afm_add_python_test(pipeline.torus LABEL pipeline
+  COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${PROJECT_SOURCE_DIR}/Data/torus.igs
+    --max-volume-error 0.05)
 afm_add_python_test(pipeline.box_with_hole_trimmed.linear LABEL pipeline
   COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${PROJECT_SOURCE_DIR}/Data/box_with_hole_trimmed.igs --order 1)
 
@@ -60,7 +69,7 @@ if(corpus_files)
     string(REGEX REPLACE "^\\| `([^`]+)`.*" "\\1" n "${row}")
     afm_add_python_test(corpus.pipeline.${n} LABEL corpus TIMEOUT 900
       COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${n}
-        --min-good-angle-fraction 0 --min-mean-radius-ratio 0)
+        --min-good-angle-fraction 0 --min-mean-radius-ratio 0 --max-volume-error 0.05)
   endforeach()
 else()
   afm_add_python_test(corpus.reader LABEL corpus COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py none)

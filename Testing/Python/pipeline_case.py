@@ -8,6 +8,8 @@ FILE is a path, or a name in ../shared/corpus (skipped when the corpus is absent
 import argparse
 import json
 import os
+
+import numpy as np
 import sys
 import tempfile
 from collections import Counter
@@ -26,6 +28,9 @@ parser.add_argument("--min-good-angle-fraction", type=float, default=0.97,
                     help="fraction of surface triangles whose smallest angle is >= 30 degrees")
 parser.add_argument("--min-mean-radius-ratio", type=float, default=0.9,
                     help="least mean 2r/R of the surface triangles")
+parser.add_argument("--max-volume-error", type=float, default=0.01,
+                    help="largest relative difference between the volume the linear surface "
+                         "encloses and the exact B-Rep volume")
 args = parser.parse_args()
 path = args.file
 if not os.path.isabs(path):
@@ -65,6 +70,19 @@ for sid in sorted(set(solid_ids.tolist()) - {-1}):
                 directed[(t[k], t[(k + 1) % 3])] += 1
     bad = [e for e, n in directed.items() if n != 1 or directed.get((e[1], e[0]), 0) != 1]
     c.check(not bad, "%s: solid %d surface not closed/oriented at %d edges" % (name, sid, len(bad)))
+
+# The linear surface of the solids encloses the exact B-Rep volume (divergence theorem).
+points = vtk_to_numpy(surf.GetPoints().GetData())
+enclosed = 0.0
+for t, s_ in zip(triangles, solid_ids):
+    if s_ >= 0:
+        a, b, cc = points[t[0]], points[t[1]], points[t[2]]
+        enclosed += a.dot(np.cross(b, cc)) / 6.0
+exact = T.field(surf, "Volume")
+print("%s: linear surface volume %.6g, B-Rep volume %.6g (%+.2f%%)"
+      % (name, enclosed, exact or 0, 100 * (enclosed / exact - 1) if exact else 0))
+c.check(exact and abs(enclosed - exact) <= args.max_volume_error * abs(exact),
+        "%s: the surface encloses %.6g, the B-Rep volume is %s" % (name, enclosed, exact))
 
 # The boundary the tetrahedra must have: solid triangles, minus faces shared by two solids.
 solid_tris = [tuple(t) for t, s in zip(triangles, solid_ids) if s >= 0]

@@ -51,12 +51,26 @@ fine = mesh("cube.igs", Order="Linear (3-node)", ElementSize=1.0)
 c.check(coarse.GetCellType(0) == 5, "Order 1: cell type %d" % coarse.GetCellType(0))
 ratio = fine.GetNumberOfCells() / max(1, coarse.GetNumberOfCells())
 c.check(3.0 < ratio < 5.5, "halving ElementSize multiplied triangles by %.2f (expected ~4)" % ratio)
+# On planar faces the median edge length is within 20% of ElementSize.
 edge = []
-for i in range(0, coarse.GetNumberOfCells(), 7):
+for i in range(coarse.GetNumberOfCells()):
     cell = coarse.GetCell(i)
-    a, b = np.array(coarse.GetPoint(cell.GetPointId(0))), np.array(coarse.GetPoint(cell.GetPointId(1)))
-    edge.append(np.linalg.norm(a - b))
-c.check(1.2 < np.mean(edge) < 2.6, "ElementSize 2: mean edge %.2f" % np.mean(edge))
+    p3 = [np.array(coarse.GetPoint(cell.GetPointId(k))) for k in range(3)]
+    edge += [np.linalg.norm(p3[k] - p3[(k + 1) % 3]) for k in range(3)]
+c.check(abs(np.median(edge) - 2.0) <= 0.4, "ElementSize 2: median edge %.3f" % np.median(edge))
+
+# Order 1 and Order 2 of the same model have the same corner nodes.
+def corners(data):
+    found = set()
+    for i in range(data.GetNumberOfCells()):
+        cell = data.GetCell(i)
+        found.update(tuple(np.round(data.GetPoint(cell.GetPointId(k)), 9)) for k in range(3))
+    return found
+
+
+quadratic = mesh("cube.igs", ElementSize=2.0)
+c.check(corners(quadratic) == corners(coarse), "Order 1 and Order 2 corner nodes differ")
+c.check(quadratic.GetNumberOfCells() == coarse.GetNumberOfCells(), "Order changes the triangle count")
 
 # Curvature refinement: the hole of box_with_hole (radius 4) gets about CurvatureElements segments.
 def hole_segments(curvature):
