@@ -72,7 +72,7 @@ vtkIdType TetMeshOutput::outputPoint(vtkIdType inputId)
 
 // The mid-node of edge (a, b) of output points: the input's curved mid-node where the edge is
 // a quadratic surface edge, else a straight midpoint shared by every tet on the edge.
-vtkIdType TetMeshOutput::midNode(vtkIdType a, vtkIdType b, const std::vector<vtkIdType>& inputOf)
+vtkIdType TetMeshOutput::midNode(vtkIdType a, vtkIdType b)
 {
   const auto key = std::make_pair(std::min(a, b), std::max(a, b));
   auto it = this->EdgeMid.find(key);
@@ -81,7 +81,7 @@ vtkIdType TetMeshOutput::midNode(vtkIdType a, vtkIdType b, const std::vector<vtk
     return it->second;
   }
   vtkIdType mid = -1;
-  const vtkIdType ia = inputOf[a], ib = inputOf[b];
+  const vtkIdType ia = this->InputPointIds[a], ib = this->InputPointIds[b];
   if (ia >= 0 && ib >= 0)
   {
     auto m = this->Surface.edgeMidNodes.find({ std::min(ia, ib), std::max(ia, ib) });
@@ -133,7 +133,6 @@ void TetMeshOutput::addSolid(const SolidSurface& solid,
       this->InputPointIds.push_back(-1);
     }
   }
-  std::vector<vtkIdType>& inputOf = this->InputPointIds;
   for (size_t t = 0; t < result.tets.size(); ++t)
   {
     std::array<vtkIdType, 10> cell{};
@@ -145,7 +144,7 @@ void TetMeshOutput::addSolid(const SolidSurface& solid,
     {
       for (int e = 0; e < 6; ++e)
       {
-        cell[4 + e] = this->midNode(cell[TetEdges[e][0]], cell[TetEdges[e][1]], inputOf);
+        cell[4 + e] = this->midNode(cell[TetEdges[e][0]], cell[TetEdges[e][1]]);
       }
     }
     this->Tets.push_back(cell);

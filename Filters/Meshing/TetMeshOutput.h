@@ -46,7 +46,7 @@ public:
 private:
   void repairCurvedElements();
   vtkIdType outputPoint(vtkIdType inputId);
-  vtkIdType midNode(vtkIdType a, vtkIdType b, const std::vector<vtkIdType>& inputOf);
+  vtkIdType midNode(vtkIdType a, vtkIdType b);
 
   vtkDataSet* Input;
   const TriangleSurfaceInput& Surface;

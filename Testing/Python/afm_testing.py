@@ -28,15 +28,6 @@ def data_models():
         return json.load(f)["models"]
 
 
-def field(data, name):
-    a = data.GetFieldData().GetAbstractArray(name)
-    if a is None or a.GetNumberOfTuples() == 0:
-        return None
-    if a.GetNumberOfComponents() > 1:
-        return [a.GetComponent(0, k) for k in range(a.GetNumberOfComponents())]
-    return a.GetValue(0)
-
-
 def save(path, proxy):
     """SaveData with inline base64 for VTK XML files: VTK 9.2's reader cannot parse raw appended
     data with the expat of an up-to-date bookworm (2.5.0-1+deb12u5, reparse deferral)."""
@@ -78,9 +69,9 @@ def meshcheck(mesh, surface=None, array="NormalizedRadiusRatio"):
 
 
 # The command-line entry point's collector of an algorithm's errors and warnings (builtin
-# session), shared so the tests see messages exactly as users of afm-mesh do.
+# session) and its field-data accessor, shared so the tests see what users of afm-mesh see.
 sys.path.insert(0, os.path.join(SOURCE_DIR, "Plugin", "python"))
-from afm_mesh import MessageCollector as Messages  # noqa: E402
+from afm_mesh import MessageCollector as Messages, field  # noqa: E402,F401
 
 
 class Checker:
