@@ -1,0 +1,87 @@
+// Benchmark of the optimization (not a test): advancing-front meshes of the synthetic surfaces,
+// surface nodes fixed, quality before and after and the time of both steps.
+// Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]
+#include "MeshChecks.h"
+#include "SyntheticSurfaces.h"
+#include "TetMeshOptimizer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <string>
+
+using namespace afm;
+using namespace afm::testing;
+
+namespace
+{
+
+double seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void printRow(const char* label, std::size_t tets, const Stats& s, double time)
+{
+  std::printf("  %-7s tets %7zu  minS %.4f  meanS %.4f  S>=0.8 %5.1f%%  minDihedral %5.2f  %.3f s\n",
+              label,
+              tets,
+              s.minS,
+              s.meanS,
+              100 * s.fractionAbove08,
+              s.minDihedral,
+              time);
+}
+
+void run(const std::string& name,
+         const SurfaceTriangulation& surface,
+         const TetOptimizationOptions& options)
+{
+  auto start = std::chrono::steady_clock::now();
+  TetrahedralizeResult mesh = tetrahedralize(surface, {});
+  const double afTime = seconds(start);
+  if (mesh.status != TetrahedralizeResult::Status::Success)
+  {
+    std::printf("%s: meshing failed: %s\n", name.c_str(), mesh.message.c_str());
+    return;
+  }
+  std::vector<bool> fixed(mesh.points.size(), false);
+  std::fill(fixed.begin(), fixed.begin() + static_cast<long>(surface.points.size()), true);
+  std::vector<int> origin(mesh.tets.size());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::printf("%s\n", name.c_str());
+  printRow("before", mesh.tets.size(), stats(mesh.points, mesh.tets), afTime);
+  start = std::chrono::steady_clock::now();
+  TetOptimizationReport r = optimizeTetMesh(mesh.points, mesh.tets, origin, fixed, options);
+  const double optTime = seconds(start);
+  printRow("after", mesh.tets.size(), stats(mesh.points, mesh.tets), optTime);
+  std::printf("  nodes moved %d, swaps %d, valid %d\n",
+              r.nodesMoved,
+              r.swaps,
+              allPositive(mesh.points, mesh.tets) ? 1 : 0);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  TetOptimizationOptions options;
+  if (argc > 1)
+    options.passes = std::atoi(argv[1]);
+  const std::string filter = argc > 3 ? argv[3] : "";
+  auto want = [&](const char* name) { return filter.empty() || filter == name; };
+  if (want("icosphere"))
+    run("icosphere(4)", icosphere(4), options);
+  if (want("torus"))
+    run("torus(2, 0.7, 48, 24)", torus(2.0, 0.7, 48, 24), options);
+  if (want("boxWithHoles"))
+    run("boxWithHoles(3)", boxWithHoles(3), options);
+  if (want("subdividedCube"))
+    run("subdividedCube(12)", subdividedCube(12), options);
+  if (want("thinPlate"))
+    run("thinPlate", thinPlate(), options);
+  if (want("cubeWithPoorTriangles"))
+    run("cubeWithPoorTriangles", cubeWithPoorTriangles(), options);
+  return 0;
+}
