@@ -201,6 +201,12 @@
         <Documentation>Number of optimization passes (a smoothing sweep, then swap
           sweeps).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads that mesh solids in parallel, each solid on one thread from start
+          to end, so the mesh is the same whatever the number. 0: one per core.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Quality Histogram" index="1"/>
       <Hints>

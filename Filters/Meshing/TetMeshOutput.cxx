@@ -15,7 +15,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkStringArray.h"
-#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -37,14 +36,6 @@ vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, vtkIdType n)
   return a;
 }
 
-template<typename T>
-void addValue(vtkFieldData* fd, const char* name, T value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(static_cast<double>(value));
-  fd->AddArray(a);
-}
 }
 
 TetMeshOutput::TetMeshOutput(vtkDataSet* input, const TriangleSurfaceInput& surface, bool quadratic)
@@ -191,7 +182,7 @@ void TetMeshOutput::repairCurvedElements()
   this->InvalidCurvedAfter = report.invalidAfter;
 }
 
-void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, double seconds)
+MeshQualitySummary TetMeshOutput::finish(vtkUnstructuredGrid* output)
 {
   if (this->Quadratic)
   {
@@ -243,9 +234,7 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
   optimized->SetName("Optimized");
   optimized->SetNumberOfTuples(nCells);
 
-  std::array<vtkIdType, 10> bins{};
-  double sumS = 0, minS = nTets ? 1.0 : 0.0, smallestDihedral = nTets ? 180.0 : 0.0;
-  vtkIdType good = 0;
+  MeshQualitySummary summary;
   for (vtkIdType c = 0; c < nTets; ++c)
   {
     const auto& cell = this->Tets[c];
@@ -273,11 +262,7 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
     op->SetValue(c, this->TetOperator[c]);
     optimized->SetValue(c, this->TetOptimized[c]);
     solid->SetValue(c, this->TetSolid[c]);
-    sumS += q;
-    minS = std::min(minS, q);
-    smallestDihedral = std::min(smallestDihedral, d.minDegrees);
-    good += q >= 0.8 ? 1 : 0;
-    ++bins[std::min(9, std::max(0, static_cast<int>(q * 10)))];
+    summary.addElement(q, d.minDegrees);
   }
   for (vtkIdType f = 0; f < nFront; ++f)
   {
@@ -310,35 +295,9 @@ void TetMeshOutput::finish(vtkUnstructuredGrid* output, vtkTable* histogram, dou
   }
   names->InsertNextValue("Swap"); // SwapOperator
   fd->AddArray(names);
-  addValue(fd, "NumberOfElements", nTets);
-  addValue(fd, "MinNormalizedRadiusRatio", minS);
-  addValue(fd, "MeanNormalizedRadiusRatio", nTets ? sumS / nTets : 0.0);
-  addValue(fd, "FractionNormalizedRadiusRatioAtLeast0.8", nTets ? double(good) / nTets : 0.0);
-  addValue(fd, "SmallestDihedralAngle", smallestDihedral);
-  addValue(fd, "SecondsVolumeMeshing", seconds);
-  if (this->Quadratic)
-  {
-    addValue(fd, "InvalidCurvedElementsBeforeRepair", this->InvalidCurvedBefore);
-    addValue(fd, "StraightenedBoundaryEdges", this->StraightenedEdges);
-    addValue(fd, "InvalidCurvedElements", this->InvalidCurvedAfter);
-  }
-
-  auto lower = doubleArray("BinStart", 10);
-  auto upper = doubleArray("BinEnd", 10);
-  auto fraction = doubleArray("Fraction", 10);
-  vtkNew<vtkIdTypeArray> count;
-  count->SetName("Count");
-  count->SetNumberOfTuples(10);
-  for (int b = 0; b < 10; ++b)
-  {
-    lower->SetValue(b, 0.1 * b);
-    upper->SetValue(b, 0.1 * (b + 1));
-    count->SetValue(b, bins[b]);
-    fraction->SetValue(b, nTets ? double(bins[b]) / nTets : 0.0);
-  }
-  histogram->AddColumn(lower);
-  histogram->AddColumn(upper);
-  histogram->AddColumn(count);
-  histogram->AddColumn(fraction);
+  summary.invalidCurvedBefore = this->InvalidCurvedBefore;
+  summary.straightenedEdges = this->StraightenedEdges;
+  summary.invalidCurvedAfter = this->InvalidCurvedAfter;
+  return summary;
 }
 }

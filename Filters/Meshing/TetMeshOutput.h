@@ -3,6 +3,7 @@
 #ifndef afm_TetMeshOutput_h
 #define afm_TetMeshOutput_h
 
+#include "MeshQualitySummary.h"
 #include "TriangleSurfaceInput.h"
 
 #include "vtkSmartPointer.h"
@@ -11,7 +12,6 @@
 #include <vector>
 
 class vtkDataSet;
-class vtkTable;
 class vtkUnstructuredGrid;
 
 namespace afm
@@ -34,8 +34,8 @@ public:
 
   // Cell arrays NormalizedRadiusRatio, MinDihedralAngle, MaxDihedralAngle, Volume, Operator,
   // SolidId, ScaledJacobian (of the curved element for 10-node cells); point array InputPointId;
-  // field data OperatorNames and the quality summary. `seconds` is the time of the volume step.
-  void finish(vtkUnstructuredGrid* output, vtkTable* histogram, double seconds);
+  // field data OperatorNames. Returns the quality summary of these elements.
+  MeshQualitySummary finish(vtkUnstructuredGrid* output);
 
   // 10-node tets inverted somewhere before the repair, boundary edges straightened by it, and
   // those still inverted after it (valid after finish()).

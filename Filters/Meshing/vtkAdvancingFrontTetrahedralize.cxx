@@ -1,6 +1,7 @@
 #include "vtkAdvancingFrontTetrahedralize.h"
 
-#include "TetMeshOptimizer.h"
+#include "ParallelSolidMesher.h"
+#include "SolidDistribution.h"
 #include "TetMeshOutput.h"
 #include "TriangleSurfaceInput.h"
 
@@ -8,15 +9,119 @@
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <algorithm>
 #include <chrono>
-#include <numeric>
+#include <string>
 
 vtkStandardNewMacro(vtkAdvancingFrontTetrahedralize);
+
+namespace
+{
+struct LocalMesh
+{
+  afm::MeshQualitySummary summary;
+  bool quadratic = false;
+  std::string error;
+};
+
+// Meshes the solids of this rank's `input` into `output`.
+LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
+                          vtkDataSet* input,
+                          vtkUnstructuredGrid* output)
+{
+  LocalMesh local;
+  const afm::TriangleSurfaceInput surface = afm::extractTriangleSurface(input);
+  const int order = self->GetOrder();
+  local.quadratic =
+    order == vtkAdvancingFrontTetrahedralize::ORDER_QUADRATIC ||
+    (order == vtkAdvancingFrontTetrahedralize::ORDER_FROM_INPUT && surface.quadratic);
+  if (!surface.ok)
+  {
+    local.error = "Invalid input surface: " + surface.error;
+    return local;
+  }
+  if (surface.skippedOpenTriangles > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self,
+      << surface.skippedOpenTriangles
+      << " triangles with a negative SolidId (faces that bound no solid) are ignored");
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<const afm::SurfaceTriangulation*> surfaces;
+  for (const afm::SolidSurface& solid : surface.solids)
+  {
+    surfaces.push_back(&solid.surface);
+  }
+  afm::SolidMeshingOptions options;
+  options.elementSize = self->GetElementSize();
+  options.growthRate = self->GetGrowthRate();
+  options.optimize = self->GetOptimize();
+  options.optimizationPasses = self->GetOptimizationPasses();
+  options.threads = self->GetNumberOfThreads();
+  options.progress = [self](double f) { self->UpdateProgress(0.98 * f); };
+  options.abortRequested = [self]() { return self->CheckAbort(); };
+  const afm::SolidMeshingRun run = afm::meshSolids(surfaces, options);
+  if (run.aborted)
+  {
+    output->Initialize();
+    return local;
+  }
+
+  afm::TetMeshOutput mesh(input, surface, local.quadratic);
+  std::string failures;
+  for (size_t i = 0; i < surface.solids.size(); ++i)
+  {
+    const afm::SolidSurface& solid = surface.solids[i];
+    const afm::MeshedSolid& meshed = run.solids[i];
+    if (meshed.result.status != afm::TetrahedralizeResult::Status::Success)
+    {
+      failures += "solid " + std::to_string(solid.solidId) + ": " + meshed.result.message + "\n";
+    }
+    if (meshed.optimized)
+    {
+      mesh.addSolid(solid, meshed.result, meshed.origin, meshed.pointsBefore);
+    }
+    else
+    {
+      mesh.addSolid(solid, meshed.result);
+    }
+  }
+  local.summary = mesh.finish(output);
+  local.summary.seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (mesh.StraightenedEdges > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self,
+      << mesh.StraightenedEdges
+      << " curved boundary edge(s) had to be straightened to keep 10-node elements valid");
+  }
+  if (!run.memoryError.empty())
+  {
+    local.error = "Advancing front " + run.memoryError;
+  }
+  else if (mesh.InvalidCurvedAfter > 0)
+  {
+    local.error = std::to_string(mesh.InvalidCurvedAfter) +
+                  " 10-node element(s) remain inverted after the curved-element repair (cell array "
+                  "ScaledJacobian <= 0)";
+  }
+  else if (!failures.empty())
+  {
+    local.error =
+      "Advancing front could not mesh every solid (the remaining front is in the output as "
+      "triangles with Operator -1):\n" +
+      failures;
+  }
+  return local;
+}
+}
 
 vtkAdvancingFrontTetrahedralize::vtkAdvancingFrontTetrahedralize()
 {
@@ -61,86 +166,20 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
     vtkErrorMacro(<< "missing input or output");
     return 0;
   }
-
-  const afm::TriangleSurfaceInput surface = afm::extractTriangleSurface(input);
-  if (!surface.ok)
+  // Every rank goes through the same collective steps (distribution, summary), errors or not.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const vtkSmartPointer<vtkDataSet> local = afm::distributeSolids(controller, input);
+  LocalMesh mesh = meshLocalSolids(this, local, output);
+  afm::combineSummary(controller, mesh.summary);
+  mesh.summary.writeFieldData(output->GetFieldData(), mesh.quadratic);
+  if (!controller || controller->GetLocalProcessId() == 0)
   {
-    vtkErrorMacro(<< "Invalid input surface: " << surface.error);
-    return 0;
+    mesh.summary.writeHistogram(histogram); // once: a fetch appends the tables of all ranks
   }
-  if (surface.skippedOpenTriangles > 0)
-  {
-    vtkWarningMacro(
-      << surface.skippedOpenTriangles
-      << " triangles with a negative SolidId (faces that bound no solid) are ignored");
-  }
-  const bool quadratic =
-    this->Order == ORDER_QUADRATIC || (this->Order == ORDER_FROM_INPUT && surface.quadratic);
-
-  const auto start = std::chrono::steady_clock::now();
-  afm::TetMeshOutput mesh(input, surface, quadratic);
-  std::string failures;
-  const double solidCount = static_cast<double>(std::max<size_t>(1, surface.solids.size()));
-  for (size_t i = 0; i < surface.solids.size(); ++i)
-  {
-    const afm::SolidSurface& solid = surface.solids[i];
-    afm::TetrahedralizeOptions options;
-    options.elementSize = this->ElementSize;
-    options.growthRate = this->GrowthRate;
-    options.progress = [this, i, solidCount](double f)
-    { this->UpdateProgress((static_cast<double>(i) + f) / solidCount); };
-    options.abortRequested = [this]() { return this->CheckAbort(); };
-    afm::TetrahedralizeResult result = afm::tetrahedralize(solid.surface, options);
-    using Status = afm::TetrahedralizeResult::Status;
-    if (result.status == Status::Aborted)
-    {
-      output->Initialize();
-      return 1;
-    }
-    if (result.status != Status::Success)
-    {
-      failures += "solid " + std::to_string(solid.solidId) + ": " + result.message + "\n";
-    }
-    if (this->Optimize && result.status == Status::Success)
-    {
-      // Surface nodes stay where they are: the mesh keeps conforming to the input surface.
-      const std::vector<Eigen::Vector3d> before = result.points;
-      std::vector<bool> fixed(result.points.size(), false);
-      std::fill(fixed.begin(), fixed.begin() + solid.surface.points.size(), true);
-      std::vector<int> origin(result.tets.size());
-      std::iota(origin.begin(), origin.end(), 0);
-      afm::TetOptimizationOptions optimization;
-      optimization.passes = this->OptimizationPasses;
-      afm::optimizeTetMesh(result.points, result.tets, origin, fixed, optimization);
-      mesh.addSolid(solid, result, origin, before);
-    }
-    else
-    {
-      mesh.addSolid(solid, result);
-    }
-  }
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  mesh.finish(output, histogram, seconds);
   this->UpdateProgress(1.0);
-  if (mesh.StraightenedEdges > 0)
+  if (!mesh.error.empty())
   {
-    vtkWarningMacro(
-      << mesh.StraightenedEdges
-      << " curved boundary edge(s) had to be straightened to keep 10-node elements valid");
-  }
-  if (mesh.InvalidCurvedAfter > 0)
-  {
-    vtkErrorMacro(<< mesh.InvalidCurvedAfter
-                  << " 10-node element(s) remain inverted after the curved-element repair "
-                     "(cell array ScaledJacobian <= 0)");
-    return 0;
-  }
-  if (!failures.empty())
-  {
-    vtkErrorMacro(<< "Advancing front could not mesh every solid (the remaining front is in the "
-                     "output as triangles with Operator -1):\n"
-                  << failures);
+    vtkErrorMacro(<< mesh.error);
     return 0;
   }
   return 1;
@@ -154,4 +193,5 @@ void vtkAdvancingFrontTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GrowthRate: " << this->GrowthRate << "\n";
   os << indent << "Optimize: " << this->Optimize << "\n";
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

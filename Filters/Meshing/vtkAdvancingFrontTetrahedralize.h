@@ -17,7 +17,11 @@
  * the remaining front is output as triangles (Operator -1) beside the tetrahedra made so far, and
  * an error says where.
  *
- * Output port 1: vtkTable histogram of NormalizedRadiusRatio in ten bins of 0.1.
+ * Output port 1: vtkTable histogram of NormalizedRadiusRatio in ten bins of 0.1 (on rank 0).
+ *
+ * Solids are meshed in parallel on NumberOfThreads threads. Under MPI, when only rank 0 holds
+ * the surface (as the B-Rep Surface Mesh produces it), its solids are spread over the ranks;
+ * the field-data summary on every rank describes the whole mesh.
  */
 #ifndef vtkAdvancingFrontTetrahedralize_h
 #define vtkAdvancingFrontTetrahedralize_h
@@ -62,6 +66,11 @@ public:
   vtkSetClampMacro(OptimizationPasses, int, 1, 100);
   vtkGetMacro(OptimizationPasses, int);
 
+  /// Worker threads; solids are meshed in parallel, one thread per solid at a time (the result
+  /// does not depend on this). 0 (default): one per core.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+
   int ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:
@@ -81,6 +90,7 @@ private:
   double GrowthRate = 1.2;
   bool Optimize = true;
   int OptimizationPasses = 3;
+  int NumberOfThreads = 0;
 };
 
 #endif

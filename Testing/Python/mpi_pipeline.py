@@ -1,6 +1,6 @@
 """Run by pvbatch (under mpirun -np 2, or alone): the whole pipeline on a Data model; prints one
-JSON line with the gathered element count and quality summary, so the driver can compare the
-parallel run with the serial one."""
+JSON line with the gathered element count and quality summary and rank 0's own share, so the
+driver can compare the parallel run with the serial one."""
 import json
 import os
 import sys
@@ -17,11 +17,22 @@ surface = BRepSurfaceMesh(Input=reader)  # noqa: F821
 tets = AdvancingFrontTetrahedralize(Input=surface)  # noqa: F821
 tets.UpdatePipeline()
 info = tets.GetDataInformation()
-mesh = simple.servermanager.Fetch(tets)
+ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+# ParaView 5.11's Fetch() without a rank returns only rank 0's piece under pvbatch (a Wavelet
+# shows the same), so each rank's piece is fetched on its own.
+pieces = [simple.servermanager.Fetch(tets, r) for r in range(ranks)]
+mesh = pieces[0]
+histogram = simple.servermanager.Fetch(tets, 0, idx=1)
 print("RESULT " + json.dumps({
-    "ranks": vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions(),
+    "ranks": ranks,
     "cells": info.GetNumberOfCells(),
-    "fetched_cells": mesh.GetNumberOfCells(),
+    "fetched_cells": sum(p.GetNumberOfCells() for p in pieces),
+    "rank0_cells": pieces[0].GetNumberOfCells(),
+    "histogram_rows": histogram.GetNumberOfRows(),
+    "histogram_count": sum(histogram.GetColumnByName("Count").GetValue(i)
+                           for i in range(histogram.GetNumberOfRows())),
+    "elements": T.field(mesh, "NumberOfElements"),
+    "rank_elements_fields": [T.field(p, "NumberOfElements") for p in pieces],
     "surface_cells": surface.GetDataInformation().GetNumberOfCells(),
     "mean_s": T.field(mesh, "MeanNormalizedRadiusRatio"),
     "min_s": T.field(mesh, "MinNormalizedRadiusRatio"),

@@ -1,5 +1,6 @@
 """mpirun -np 2 pvbatch runs reader -> surface mesh -> tetrahedralize without errors and gives the
-serial run's element count and quality (the meshing happens once, not once per rank)."""
+serial run's element count and quality. A model with two solids is meshed half on each rank; a
+single solid is meshed on one rank only, with no duplicated output on the other."""
 import json
 import os
 import subprocess
@@ -23,15 +24,32 @@ def run(cmd):
 
 
 c = T.Checker()
-rc1, serial, _ = run(["pvbatch", script, model])
-rc2, parallel, log = run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2",
-                          "pvbatch", script, model])
-c.check(rc1 == 0 and serial is not None, "serial run failed")
-c.check(rc2 == 0 and parallel is not None, "parallel run failed")
-c.check("ERR|" not in log, "errors in the parallel run")
-if serial and parallel:
+for model, solids in (("box_with_hole.igs", 1), ("two_boxes.igs", 2)):
+    rc1, serial, _ = run(["pvbatch", script, model])
+    rc2, parallel, log = run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2",
+                              "pvbatch", script, model])
+    c.check(rc1 == 0 and serial is not None, "%s: serial run failed" % model)
+    c.check(rc2 == 0 and parallel is not None, "%s: parallel run failed" % model)
+    c.check("ERR|" not in log, "%s: errors in the parallel run" % model)
+    if not (serial and parallel):
+        continue
     c.check(parallel["ranks"] == 2, "ranks %s" % parallel["ranks"])
-    for key in ("cells", "fetched_cells", "surface_cells"):
-        c.check(parallel[key] == serial[key], "%s: parallel %s, serial %s" % (key, parallel[key], serial[key]))
-    c.check(abs(parallel["mean_s"] - serial["mean_s"]) < 1e-12, "mean S differs")
+    for key in ("cells", "fetched_cells", "surface_cells", "elements", "histogram_count"):
+        c.check(parallel[key] == serial[key],
+                "%s: %s: parallel %s, serial %s" % (model, key, parallel[key], serial[key]))
+    for key in ("mean_s", "min_s"):
+        c.check(abs(parallel[key] - serial[key]) < 1e-12,
+                "%s: %s parallel %s, serial %s" % (model, key, parallel[key], serial[key]))
+    c.check(parallel["histogram_rows"] == 10, "%s: histogram rows %s" % (model, parallel["histogram_rows"]))
+    # The summary in every piece's field data is the whole mesh's.
+    c.check(parallel["rank_elements_fields"] == [serial["elements"]] * 2,
+            "%s: per-rank summaries %s" % (model, parallel["rank_elements_fields"]))
+    share = parallel["rank0_cells"] / float(parallel["cells"])
+    print("%s: rank 0 holds %d of %d cells" % (model, parallel["rank0_cells"], parallel["cells"]))
+    if solids == 1:
+        c.check(share == 1.0, "%s: a single solid must be meshed on one rank, rank 0 has %.2f"
+                % (model, share))
+    else:
+        c.check(0.2 < share < 0.8, "%s: the solids are not spread over the ranks (rank 0 has %.2f)"
+                % (model, share))
 c.close()

@@ -1,0 +1,115 @@
+#include "MeshQualitySummary.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+
+namespace afm
+{
+namespace
+{
+void addValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+vtkSmartPointer<vtkDoubleArray> column(const char* name)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(MeshQualitySummary::Bins);
+  return a;
+}
+}
+
+void MeshQualitySummary::addElement(double s, double minDihedralDegrees)
+{
+  this->elements += 1;
+  this->sumS += s;
+  this->minS = std::min(this->minS, s);
+  this->smallestDihedral = std::min(this->smallestDihedral, minDihedralDegrees);
+  this->goodElements += s >= 0.8 ? 1 : 0;
+  ++this->bins[std::min(Bins - 1, std::max(0, static_cast<int>(s * Bins)))];
+}
+
+std::vector<double> MeshQualitySummary::sums() const
+{
+  std::vector<double> v{ this->elements,          this->sumS,
+                         this->goodElements,      this->invalidCurvedBefore,
+                         this->straightenedEdges, this->invalidCurvedAfter };
+  v.insert(v.end(), this->bins.begin(), this->bins.end());
+  return v;
+}
+
+std::vector<double> MeshQualitySummary::minima() const
+{
+  return { this->minS, this->smallestDihedral };
+}
+
+std::vector<double> MeshQualitySummary::maxima() const
+{
+  return { this->seconds };
+}
+
+void MeshQualitySummary::setFrom(const std::vector<double>& sums,
+                                 const std::vector<double>& minima,
+                                 const std::vector<double>& maxima)
+{
+  this->elements = sums[0];
+  this->sumS = sums[1];
+  this->goodElements = sums[2];
+  this->invalidCurvedBefore = sums[3];
+  this->straightenedEdges = sums[4];
+  this->invalidCurvedAfter = sums[5];
+  std::copy(sums.begin() + 6, sums.begin() + 6 + Bins, this->bins.begin());
+  this->minS = minima[0];
+  this->smallestDihedral = minima[1];
+  this->seconds = maxima[0];
+}
+
+void MeshQualitySummary::writeFieldData(vtkFieldData* fd, bool quadratic) const
+{
+  const bool any = this->elements > 0;
+  addValue(fd, "NumberOfElements", this->elements);
+  addValue(fd, "MinNormalizedRadiusRatio", any ? this->minS : 0.0);
+  addValue(fd, "MeanNormalizedRadiusRatio", any ? this->sumS / this->elements : 0.0);
+  addValue(
+    fd, "FractionNormalizedRadiusRatioAtLeast0.8", any ? this->goodElements / this->elements : 0.0);
+  addValue(fd, "SmallestDihedralAngle", any ? this->smallestDihedral : 0.0);
+  addValue(fd, "SecondsVolumeMeshing", this->seconds);
+  if (quadratic)
+  {
+    addValue(fd, "InvalidCurvedElementsBeforeRepair", this->invalidCurvedBefore);
+    addValue(fd, "StraightenedBoundaryEdges", this->straightenedEdges);
+    addValue(fd, "InvalidCurvedElements", this->invalidCurvedAfter);
+  }
+}
+
+void MeshQualitySummary::writeHistogram(vtkTable* histogram) const
+{
+  auto lower = column("BinStart");
+  auto upper = column("BinEnd");
+  auto fraction = column("Fraction");
+  vtkNew<vtkIdTypeArray> count;
+  count->SetName("Count");
+  count->SetNumberOfTuples(Bins);
+  for (int b = 0; b < Bins; ++b)
+  {
+    lower->SetValue(b, static_cast<double>(b) / Bins);
+    upper->SetValue(b, static_cast<double>(b + 1) / Bins);
+    count->SetValue(b, static_cast<vtkIdType>(this->bins[b]));
+    fraction->SetValue(b, this->elements > 0 ? this->bins[b] / this->elements : 0.0);
+  }
+  histogram->AddColumn(lower);
+  histogram->AddColumn(upper);
+  histogram->AddColumn(count);
+  histogram->AddColumn(fraction);
+}
+}

@@ -1,0 +1,47 @@
+// The quality summary of a tetrahedral mesh (counts, S statistics, histogram), computed per
+// piece and combined over pieces, so every MPI rank can report the whole mesh's numbers.
+#ifndef afm_MeshQualitySummary_h
+#define afm_MeshQualitySummary_h
+
+#include <array>
+#include <vector>
+
+class vtkFieldData;
+class vtkTable;
+
+namespace afm
+{
+struct MeshQualitySummary
+{
+  static constexpr int Bins = 10; // of S = 3r/R, 0.1 wide
+
+  double elements = 0;
+  double sumS = 0;
+  double minS = 1.0;             // 1 when there are no elements, until written
+  double smallestDihedral = 180; // degrees
+  double goodElements = 0;       // S >= 0.8
+  std::array<double, Bins> bins{};
+  double invalidCurvedBefore = 0, straightenedEdges = 0, invalidCurvedAfter = 0;
+  double seconds = 0; // wall time of the volume step (the slowest piece's when combined)
+
+  void addElement(double s, double minDihedralDegrees);
+
+  // Flattened for a reduction: entries summed, then entries combined by minimum, then maximum.
+  std::vector<double> sums() const;
+  std::vector<double> minima() const;
+  std::vector<double> maxima() const;
+  void setFrom(const std::vector<double>& sums,
+               const std::vector<double>& minima,
+               const std::vector<double>& maxima);
+
+  // Field arrays NumberOfElements, Min/MeanNormalizedRadiusRatio,
+  // FractionNormalizedRadiusRatioAtLeast0.8, SmallestDihedralAngle, SecondsVolumeMeshing and,
+  // for 10-node meshes, the curved-element repair counts.
+  void writeFieldData(vtkFieldData* fd, bool quadratic) const;
+
+  // Columns BinStart, BinEnd, Count, Fraction.
+  void writeHistogram(vtkTable* histogram) const;
+};
+}
+
+#endif

@@ -1,0 +1,152 @@
+#include "ParallelSolidMesher.h"
+
+#include "SystemMemory.h"
+#include "TetMeshOptimizer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <new>
+#include <numeric>
+#include <thread>
+
+namespace afm
+{
+namespace
+{
+// Below this much free memory the run stops with a message rather than risk the OOM killer.
+constexpr double ReservedMemoryFraction = 0.03;
+constexpr double ReservedMemoryBytes = 256.0 * 1024 * 1024;
+
+void meshOne(const SurfaceTriangulation& surface,
+             const SolidMeshingOptions& options,
+             std::atomic<double>& progress,
+             const std::atomic<bool>& stop,
+             MeshedSolid& out)
+{
+  TetrahedralizeOptions af;
+  af.elementSize = options.elementSize;
+  af.growthRate = options.growthRate;
+  af.progress = [&progress](double f) { progress.store(f); };
+  af.abortRequested = [&stop]() { return stop.load(); };
+  try
+  {
+    out.result = tetrahedralize(surface, af);
+    if (options.optimize && out.result.status == TetrahedralizeResult::Status::Success &&
+        !stop.load())
+    {
+      // Surface nodes stay where they are: the mesh keeps conforming to the input surface.
+      out.pointsBefore = out.result.points;
+      std::vector<bool> fixed(out.result.points.size(), false);
+      std::fill(fixed.begin(), fixed.begin() + static_cast<long>(surface.points.size()), true);
+      out.origin.resize(out.result.tets.size());
+      std::iota(out.origin.begin(), out.origin.end(), 0);
+      TetOptimizationOptions optimization;
+      optimization.passes = options.optimizationPasses;
+      optimizeTetMesh(out.result.points, out.result.tets, out.origin, fixed, optimization);
+      out.optimized = true;
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    out = MeshedSolid();
+    out.result.status = TetrahedralizeResult::Status::Failed;
+    out.result.message = "out of memory";
+  }
+  progress.store(1.0);
+}
+}
+
+SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfaces,
+                           const SolidMeshingOptions& options)
+{
+  SolidMeshingRun run;
+  run.solids.resize(surfaces.size());
+  const size_t n = surfaces.size();
+  if (n == 0)
+  {
+    return run;
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads =
+    std::min(n, static_cast<size_t>(options.threads > 0 ? unsigned(options.threads) : cores));
+
+  // Progress weighs each solid by its number of surface triangles.
+  std::vector<double> weight(n);
+  double total = 0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    weight[i] = static_cast<double>(std::max<size_t>(1, surfaces[i]->triangles.size()));
+    total += weight[i];
+  }
+  std::unique_ptr<std::atomic<double>[]> progress(new std::atomic<double>[n]);
+  for (size_t i = 0; i < n; ++i)
+  {
+    progress[i].store(0.0);
+  }
+
+  std::atomic<bool> stop{ false };
+  std::atomic<size_t> next{ 0 };
+  std::mutex mutex;
+  std::condition_variable done;
+  size_t running = threads;
+  std::vector<std::thread> pool;
+  for (size_t t = 0; t < threads; ++t)
+  {
+    pool.emplace_back(
+      [&]()
+      {
+        for (size_t i = next++; i < n; i = next++)
+        {
+          meshOne(*surfaces[i], options, progress[i], stop, run.solids[i]);
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        --running;
+        done.notify_one();
+      });
+  }
+
+  const double memoryTotal = totalMemoryBytes();
+  std::unique_lock<std::mutex> lock(mutex);
+  while (running > 0)
+  {
+    done.wait_for(lock, std::chrono::milliseconds(50));
+    lock.unlock();
+    if (options.progress)
+    {
+      double sum = 0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        sum += weight[i] * progress[i].load();
+      }
+      options.progress(sum / total);
+    }
+    if (!stop && options.abortRequested && options.abortRequested())
+    {
+      run.aborted = true;
+      stop = true;
+    }
+    const double available = availableMemoryBytes();
+    if (!stop && available >= 0 &&
+        available < std::max(ReservedMemoryBytes, ReservedMemoryFraction * memoryTotal))
+    {
+      run.memoryError = "stopped because the machine ran out of memory (" +
+                        std::to_string(static_cast<long long>(available / (1024 * 1024))) +
+                        " MB of " +
+                        std::to_string(static_cast<long long>(memoryTotal / (1024 * 1024))) +
+                        " MB left); use a larger ElementSize or a machine with more memory";
+      stop = true;
+    }
+    lock.lock();
+  }
+  lock.unlock();
+  for (std::thread& t : pool)
+  {
+    t.join();
+  }
+  return run;
+}
+}

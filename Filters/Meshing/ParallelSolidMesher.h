@@ -1,0 +1,46 @@
+// Meshes several solids at once: the advancing front and the optimization of each solid run on
+// a pool of worker threads while the calling thread reports progress, polls for abort and
+// watches the machine's free memory. Each solid is meshed by one thread from start to end, so
+// the results do not depend on the number of threads.
+#ifndef afm_ParallelSolidMesher_h
+#define afm_ParallelSolidMesher_h
+
+#include "Tetrahedralizer.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace afm
+{
+struct SolidMeshingOptions
+{
+  double elementSize = 0;
+  double growthRate = 1.2;
+  bool optimize = true;
+  int optimizationPasses = 3;
+  int threads = 0;                      // 0: one per core
+  std::function<void(double)> progress; // called on the calling thread only
+  std::function<bool()> abortRequested; // called on the calling thread only
+};
+
+struct MeshedSolid
+{
+  TetrahedralizeResult result;
+  bool optimized = false;
+  std::vector<int> origin;                   // when optimized: the AF tet of each tet, -1 if new
+  std::vector<Eigen::Vector3d> pointsBefore; // when optimized: the nodes before smoothing
+};
+
+struct SolidMeshingRun
+{
+  std::vector<MeshedSolid> solids; // in the order of the input surfaces
+  bool aborted = false;
+  std::string memoryError; // set when meshing stopped because memory ran out
+};
+
+SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfaces,
+                           const SolidMeshingOptions& options);
+}
+
+#endif

@@ -1,0 +1,36 @@
+#include "SystemMemory.h"
+
+#include <fstream>
+#include <string>
+
+namespace afm
+{
+namespace
+{
+double meminfo(const std::string& key)
+{
+  std::ifstream in("/proc/meminfo");
+  std::string name, unit;
+  double kilobytes = 0;
+  while (in >> name >> kilobytes)
+  {
+    std::getline(in, unit);
+    if (name == key + ":")
+    {
+      return kilobytes * 1024.0;
+    }
+  }
+  return -1;
+}
+}
+
+double totalMemoryBytes()
+{
+  return meminfo("MemTotal");
+}
+
+double availableMemoryBytes()
+{
+  return meminfo("MemAvailable");
+}
+}
