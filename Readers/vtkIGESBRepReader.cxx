@@ -89,6 +89,10 @@ int vtkIGESBRepReader::RequestData(vtkInformation*,
                             this->DisplayDeflection,
                             blocks,
                             [this](double f) { this->UpdateProgress(0.7 + 0.3 * f); });
+    if (this->CheckAbort())
+    {
+      return 1; // nothing cached: the next update reads the file again
+    }
     afm::addShapeFieldData(loaded.shape, loaded.summary, fileName, blocks->GetFieldData());
     this->Cached = blocks;
     this->CachedKey = key;
