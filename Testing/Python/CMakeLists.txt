@@ -27,6 +27,8 @@ afm_add_python_test(pipeline.state LABEL pipeline
   COMMAND ${AFM_PVPYTHON} ${here}/test_state_file.py)
 afm_add_python_test(tetrahedralize.determinism LABEL tetrahedralize
   COMMAND ${AFM_PVPYTHON} ${here}/test_determinism.py)
+afm_add_python_test(pipeline.abort LABEL pipeline
+  COMMAND ${AFM_PVPYTHON} ${here}/test_abort.py)
 afm_add_python_test(main.job LABEL reader
   COMMAND ${AFM_PVPYTHON} ${here}/test_main_job.py)
 
