@@ -22,6 +22,7 @@ struct Swapper
   std::vector<double> tetS; // S of every input tet, asked for once per edge and face
   std::vector<Tet> created;
   mutable std::vector<int> edgeBuffer; // reused: the sweep asks for every edge of every tet
+  std::vector<Tet> fanBuffer;
 
   const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
   const Tet& tet(int t) const { return tets[static_cast<std::size_t>(t)]; }
@@ -46,112 +47,62 @@ struct Swapper
     return out;
   }
 
-  // 3-2 on edge (a,b) of tet t; t must be the lowest-numbered tet of the ring so each edge is
-  // tried once.
-  bool tryThreeTwo(int t, int a, int b)
-  {
-    const std::vector<int> ring = edgeTets(a, b);
-    if (ring.size() != 3 || ring[0] != t)
-      return false;
-    for (int r : ring)
-      if (touched[static_cast<std::size_t>(r)])
-        return false;
-    // The other two nodes of each ring tet; a closed ring (interior edge) uses three nodes,
-    // each twice. A boundary edge with three tets would give four nodes.
-    std::array<int, 6> others{};
-    std::size_t n = 0;
-    for (int r : ring)
-      for (int v : tet(r))
-        if (v != a && v != b)
-          others[n++] = v;
-    if (n != 6)
-      return false;
-    std::array<int, 3> rv{ others[0], others[1], -1 };
-    for (int v : others)
-      if (v != rv[0] && v != rv[1])
-      {
-        rv[2] = v;
-        break;
-      }
-    for (int v : rv)
-      if (v < 0 || std::count(others.begin(), others.end(), v) != 2)
-        return false;
+  // The tets of a candidate are ordered by (S, index); a candidate is tried from its worst tet
+  // only, so each is tried once per sweep, and every candidate of tet t has the old worst S S(t).
+  bool worse(int t, int r) const { return oldS(t) < oldS(r) || (oldS(t) == oldS(r) && t < r); }
 
-    // Valid only when a and b lie strictly on opposite sides of the new face.
-    int oa = orient3d(p(rv[0]), p(rv[1]), p(rv[2]), p(a));
-    int ob = orient3d(p(rv[0]), p(rv[1]), p(rv[2]), p(b));
-    if (oa == 0 || ob == 0 || oa == ob)
-      return false;
-    Tet x{ rv[0], rv[1], rv[2], a };
-    Tet y{ rv[0], rv[1], rv[2], b };
-    std::swap(oa < 0 ? x[0] : y[0], oa < 0 ? x[1] : y[1]);
-
-    double oldMin = std::min({ oldS(ring[0]), oldS(ring[1]), oldS(ring[2]) });
-    if (!(std::min(quality(x), quality(y)) > oldMin))
-      return false;
-    for (int r : ring)
-      touched[static_cast<std::size_t>(r)] = 1;
-    created.push_back(x);
-    created.push_back(y);
-    return true;
-  }
-
-  // Edge removal for an interior edge (a,b) with a closed ring of 4..kMaxRing tets: the ring
-  // polygon is triangulated as a fan from one of its nodes and every triangle joined to a and b
-  // (the 4-4 swap when the ring has four nodes). The fan with the best worst S is kept. As in
-  // 3-2, t must be the lowest-numbered tet around the edge.
+  // Removal of interior edge (a,b) whose tets `around` form a closed ring of 3..kMaxRing tets:
+  // the ring polygon is triangulated as a fan from one of its nodes and every triangle joined
+  // to a and b (3-2 for three ring nodes, 4-4 for four). The fan with the best worst S above
+  // `bound` goes to `out`; returns its worst S, or `bound` when none beats it.
   static constexpr std::size_t kMaxRing = 6;
-  bool tryEdgeRemoval(int t, int a, int b)
+  double edgeRemoval(const std::vector<int>& around,
+                     int a,
+                     int b,
+                     double bound,
+                     std::vector<Tet>& out)
   {
-    const std::vector<int> around = edgeTets(a, b);
     const std::size_t n = around.size();
-    if (n < 4 || n > kMaxRing || around[0] != t)
-      return false;
-    double oldMin = 1;
-    for (int r : around)
-    {
-      if (touched[static_cast<std::size_t>(r)])
-        return false;
-      oldMin = std::min(oldMin, oldS(r));
-    }
     // Each tet gives the ordered pair (x,y) with (a,b,x,y) positive; chained, the pairs give the
     // ring in one direction. A boundary edge does not close its chain.
-    std::vector<std::array<int, 2>> pairs;
-    for (int r : around)
+    std::array<std::array<int, 2>, kMaxRing> pairs{};
+    for (std::size_t i = 0; i < n; ++i)
     {
       std::array<int, 2> xy{};
       std::size_t m = 0;
-      for (int v : tet(r))
+      for (int v : tet(around[i]))
         if (v != a && v != b)
           xy[m++] = v;
       if (orient3d(p(a), p(b), p(xy[0]), p(xy[1])) < 0)
         std::swap(xy[0], xy[1]);
-      pairs.push_back(xy);
+      pairs[i] = xy;
     }
-    std::vector<int> ring{ pairs[0][0], pairs[0][1] };
-    std::vector<char> used(n, 0);
+    std::array<int, kMaxRing + 1> ring{};
+    ring[0] = pairs[0][0];
+    ring[1] = pairs[0][1];
+    std::size_t len = 2;
+    std::array<char, kMaxRing> used{};
     used[0] = 1;
-    while (ring.size() < n + 1)
+    while (len < n + 1)
     {
       std::size_t next = n;
       for (std::size_t i = 0; i < n; ++i)
-        if (!used[i] && pairs[i][0] == ring.back())
+        if (!used[i] && pairs[i][0] == ring[len - 1])
           next = i;
       if (next == n)
-        return false;
+        return bound;
       used[next] = 1;
-      ring.push_back(pairs[next][1]);
+      ring[len++] = pairs[next][1];
     }
-    if (ring.back() != ring.front())
-      return false;
-    ring.pop_back();
+    if (ring[n] != ring[0])
+      return bound;
 
     // With this ring direction a lies below every ring-ordered triangle and b above: the new
     // tets (y,x,z,a) and (x,y,z,b) must all be positive (exact), which makes them a valid
-    // triangulation of the same cavity.
-    double bestMin = oldMin;
-    std::vector<Tet> best, fan;
-    for (std::size_t apex = 0; apex < n; ++apex)
+    // triangulation of the same cavity. With three ring nodes there is one fan (the 3-2 swap).
+    double bestMin = bound;
+    std::vector<Tet>& fan = fanBuffer;
+    for (std::size_t apex = 0; apex < (n == 3 ? 1 : n); ++apex)
     {
       fan.clear();
       double fanMin = 1;
@@ -159,32 +110,30 @@ struct Swapper
       {
         int x = ring[apex], y = ring[(apex + i) % n], z = ring[(apex + i + 1) % n];
         Tet ta{ y, x, z, a }, tb{ x, y, z, b };
+        fanMin = std::min({ fanMin, quality(ta), quality(tb) });
+        if (!(fanMin > bestMin))
+          break;
         if (!positive(ta) || !positive(tb))
         {
           fanMin = 0;
           break;
         }
-        fanMin = std::min({ fanMin, quality(ta), quality(tb) });
         fan.push_back(ta);
         fan.push_back(tb);
       }
       if (fanMin > bestMin)
       {
         bestMin = fanMin;
-        best = fan;
+        out = fan;
       }
     }
-    if (best.empty())
-      return false;
-    for (int r : around)
-      touched[static_cast<std::size_t>(r)] = 1;
-    created.insert(created.end(), best.begin(), best.end());
-    return true;
+    return bestMin;
   }
 
-  // 2-3 on the face of tet t opposite its local node k; t must be the lower-numbered of the two
-  // tets sharing the face.
-  bool tryTwoThree(int t, int k)
+  // 2-3 on the face of tet t opposite its local node k, when t is the worse of the two tets
+  // sharing the face: the three new tets go to `out`, their worst S is returned (`bound` when
+  // not better). `neighbor` gets the other tet.
+  double twoThree(int t, int k, double bound, std::vector<Tet>& out, int& neighbor) const
   {
     const Tet& t1 = tet(t);
     int d = t1[static_cast<std::size_t>(k)];
@@ -197,16 +146,16 @@ struct Swapper
       std::swap(f[0], f[1]);
     const int a = f[0], b = f[1], c = f[2];
 
-    int neighbor = -1;
+    neighbor = -1;
     for (int r : edgeTets(a, b))
       if (r != t && has(tet(r), c))
       {
         if (neighbor >= 0)
-          return false; // non-manifold face
+          return bound; // non-manifold face
         neighbor = r;
       }
-    if (neighbor < t || touched[static_cast<std::size_t>(neighbor)])
-      return false; // boundary face, already tried, or busy this sweep
+    if (neighbor < 0 || touched[static_cast<std::size_t>(neighbor)] || !worse(t, neighbor))
+      return bound; // boundary face, busy this sweep, or tried from the neighbour
     int e = -1;
     for (int v : tet(neighbor))
       if (v != a && v != b && v != c)
@@ -214,17 +163,14 @@ struct Swapper
 
     // Valid exactly when segment d-e crosses the interior of triangle abc.
     std::array<Tet, 3> fresh{ Tet{ a, b, e, d }, Tet{ b, c, e, d }, Tet{ c, a, e, d } };
+    double newMin = std::min({ quality(fresh[0]), quality(fresh[1]), quality(fresh[2]) });
+    if (!(newMin > bound))
+      return bound;
     for (const Tet& n : fresh)
       if (!positive(n))
-        return false;
-    double oldMin = std::min(oldS(t), oldS(neighbor));
-    double newMin = std::min({ quality(fresh[0]), quality(fresh[1]), quality(fresh[2]) });
-    if (!(newMin > oldMin))
-      return false;
-    touched[static_cast<std::size_t>(t)] = 1;
-    touched[static_cast<std::size_t>(neighbor)] = 1;
-    created.insert(created.end(), fresh.begin(), fresh.end());
-    return true;
+        return bound;
+    out.assign(fresh.begin(), fresh.end());
+    return newMin;
   }
 };
 
@@ -238,7 +184,8 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             bool allowTwoThree,
                             bool allowThreeTwo,
                             bool allowEdgeRemoval,
-                            std::vector<char>* activeNodes)
+                            std::vector<char>* activeNodes,
+                            double qualityCutoff)
 {
   Swapper s{ points,
              tets,
@@ -246,13 +193,18 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
              std::vector<char>(tets.size(), 0),
              {},
              {},
+             {},
              {} };
   s.tetS.reserve(tets.size());
   for (const Tet& t : tets)
     s.tetS.push_back(s.quality(t));
-  SwapCounts counts;
+  // Worst tets first: each tries every edge and face it is the worst tet of and takes the
+  // candidate whose new worst S is highest, when that beats its own S.
+  std::vector<int> order;
   for (int t = 0; t < static_cast<int>(tets.size()); ++t)
   {
+    if (!(s.oldS(t) < qualityCutoff))
+      continue;
     if (activeNodes)
     {
       const Tet& tt = tets[static_cast<std::size_t>(t)];
@@ -261,43 +213,62 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                        [&](int v) { return (*activeNodes)[static_cast<std::size_t>(v)] != 0; }))
         continue;
     }
-    bool done = false;
-    for (int e = 0; allowThreeTwo && e < 6 && !done; ++e)
+    order.push_back(t);
+  }
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return s.worse(x, y); });
+  SwapCounts counts;
+  std::vector<Tet> best, trial;
+  std::vector<int> bestRemoved;
+  for (int t : order)
+  {
+    if (s.touched[static_cast<std::size_t>(t)])
+      continue;
+    const Tet tt = tets[static_cast<std::size_t>(t)];
+    double bestMin = s.oldS(t);
+    int bestKind = -1; // 0: 3-2, 1: edge removal, 2: 2-3
+    for (int e = 0; (allowThreeTwo || allowEdgeRemoval) && e < 6; ++e)
     {
-      if (s.touched[static_cast<std::size_t>(t)])
-        break;
-      const Tet& tt = tets[static_cast<std::size_t>(t)];
-      if (s.tryThreeTwo(t,
-                        tt[static_cast<std::size_t>(kEdges[e][0])],
-                        tt[static_cast<std::size_t>(kEdges[e][1])]))
+      const int a = tt[static_cast<std::size_t>(kEdges[e][0])];
+      const int b = tt[static_cast<std::size_t>(kEdges[e][1])];
+      const std::vector<int>& ring = s.edgeTets(a, b);
+      const std::size_t n = ring.size();
+      if (n < 3 || n > Swapper::kMaxRing || (n == 3 && !allowThreeTwo) ||
+          (n > 3 && !allowEdgeRemoval))
+        continue;
+      bool ok = true;
+      for (int r : ring)
+        if (s.touched[static_cast<std::size_t>(r)] || (r != t && !s.worse(t, r)))
+          ok = false;
+      if (!ok)
+        continue;
+      const std::vector<int> around = ring; // edgeTets' buffer is reused below
+      double m = s.edgeRemoval(around, a, b, bestMin, trial);
+      if (m > bestMin)
       {
-        ++counts.threeTwo;
-        done = true;
+        bestMin = m;
+        bestKind = n == 3 ? 0 : 1;
+        best.swap(trial);
+        bestRemoved = around;
       }
     }
-    for (int e = 0; allowEdgeRemoval && e < 6 && !done; ++e)
+    for (int k = 0; allowTwoThree && k < 4; ++k)
     {
-      if (s.touched[static_cast<std::size_t>(t)])
-        break;
-      const Tet& tt = tets[static_cast<std::size_t>(t)];
-      if (s.tryEdgeRemoval(t,
-                           tt[static_cast<std::size_t>(kEdges[e][0])],
-                           tt[static_cast<std::size_t>(kEdges[e][1])]))
+      int neighbor = -1;
+      double m = s.twoThree(t, k, bestMin, trial, neighbor);
+      if (m > bestMin)
       {
-        ++counts.edgeRemoval;
-        done = true;
+        bestMin = m;
+        bestKind = 2;
+        best.swap(trial);
+        bestRemoved = { t, neighbor };
       }
     }
-    for (int k = 0; allowTwoThree && k < 4 && !done; ++k)
-    {
-      if (s.touched[static_cast<std::size_t>(t)])
-        break;
-      if (s.tryTwoThree(t, k))
-      {
-        ++counts.twoThree;
-        done = true;
-      }
-    }
+    if (bestKind < 0)
+      continue;
+    (bestKind == 0 ? counts.threeTwo : bestKind == 1 ? counts.edgeRemoval : counts.twoThree)++;
+    for (int r : bestRemoved)
+      s.touched[static_cast<std::size_t>(r)] = 1;
+    s.created.insert(s.created.end(), best.begin(), best.end());
   }
   if (activeNodes)
   {

@@ -5,14 +5,24 @@
 #include "TetAdjacency.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <thread>
 
 namespace afm
 {
 namespace
 {
 
-// The incident tets of one node, with the node's slot in each, so candidates are cheap to score.
+// Quality of a node's star at a trial position: worst S and sum(log S).
+struct StarValue
+{
+  double worst = 0;
+  double logSum = -std::numeric_limits<double>::infinity();
+  int worstTet = -1;
+};
+
+// The incident tets of one node, so candidates are cheap to score.
 struct Star
 {
   const std::vector<Eigen::Vector3d>& points;
@@ -27,27 +37,37 @@ struct Star
     return v == node ? q : points[static_cast<std::size_t>(v)];
   }
 
+  // The tet's nodes in their stored order (so S is bitwise what a mesh-wide evaluation gives).
   double quality(int t, const Eigen::Vector3d& q) const
   {
     return normalizedRadiusRatio(
       corner(t, 0, q), corner(t, 1, q), corner(t, 2, q), corner(t, 3, q));
   }
 
-  // Worst S with the node at q; also reports which tet is worst.
-  double worst(const Eigen::Vector3d& q, int* worstTet = nullptr) const
+  StarValue value(const Eigen::Vector3d& q) const
   {
-    double w = std::numeric_limits<double>::infinity();
+    StarValue r;
+    r.worst = std::numeric_limits<double>::infinity();
+    // sum(log S) as the log of the product: one log per star instead of one per tet, the
+    // product rescaled before it could underflow.
+    double logSum = 0, product = 1;
     for (const int* it = begin; it != end; ++it)
     {
       double s = quality(*it, q);
-      if (s < w)
+      if (s < r.worst)
       {
-        w = s;
-        if (worstTet)
-          *worstTet = *it;
+        r.worst = s;
+        r.worstTet = *it;
+      }
+      product *= s;
+      if (product < 1e-100)
+      {
+        logSum += std::log(product);
+        product = 1;
       }
     }
-    return w;
+    r.logSum = logSum + std::log(product);
+    return r;
   }
 
   // Exact check: S > 0 in floating point does not prove the orientation.
@@ -60,94 +80,220 @@ struct Star
   }
 };
 
+// The new position of free node v (its start position when no move is accepted). Reads only the
+// positions of v's star.
+Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
+                           const std::vector<std::array<int, 4>>& tets,
+                           const NodeTets& adj,
+                           int v,
+                           const SmoothingSweepOptions& options)
+{
+  const std::size_t sv = static_cast<std::size_t>(v);
+  Star star{
+    points, tets, adj.ids.data() + adj.offsets[sv], adj.ids.data() + adj.offsets[sv + 1], v
+  };
+  const Eigen::Vector3d start = points[sv];
+
+  // Centroid of the neighbours (with multiplicity) and a local length scale.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double length = 0;
+  int count = 0;
+  for (const int* it = star.begin; it != star.end; ++it)
+    for (int u : tets[static_cast<std::size_t>(*it)])
+      if (u != v)
+      {
+        centroid += points[static_cast<std::size_t>(u)];
+        length += (points[static_cast<std::size_t>(u)] - start).norm();
+        ++count;
+      }
+  centroid /= count;
+  length /= count;
+
+  Eigen::Vector3d best = start;
+  StarValue bestValue = star.value(start);
+  const double startWorst = bestValue.worst;
+
+  // Phase 1, max-min: a candidate is taken when it strictly raises the worst S.
+  auto tryMaxMin = [&](const Eigen::Vector3d& q)
+  {
+    StarValue value = star.value(q);
+    if (value.worst > bestValue.worst && star.allPositive(q))
+    {
+      best = q;
+      bestValue = value;
+      return true;
+    }
+    return false;
+  };
+
+  // Laplacian line search: the full step first, shorter ones if it does not help.
+  for (double t : { 1.0, 0.5, 0.25, 0.1 })
+    if (tryMaxMin(start + t * (centroid - start)))
+      break;
+
+  // Ascent on the worst tet's S (finite-difference gradient); the line search over all
+  // incident tets keeps a step from trading one bad tet for another.
+  const double h = 1e-6 * length;
+  for (int iter = 0; iter < 6; ++iter)
+  {
+    const int worstTet = bestValue.worstTet;
+    Eigen::Vector3d grad;
+    for (int d = 0; d < 3; ++d)
+    {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e[d] = h;
+      grad[d] = (star.quality(worstTet, best + e) - star.quality(worstTet, best - e)) / (2 * h);
+    }
+    double norm = grad.norm();
+    if (!(norm > 0))
+      break;
+    grad /= norm;
+    bool improved = false;
+    for (double step : { 0.2, 0.1, 0.05, 0.02, 0.005 })
+      if (tryMaxMin(best + step * length * grad))
+      {
+        improved = true;
+        break;
+      }
+    if (!improved)
+      break;
+  }
+  if (!options.smoothObjective)
+    return best;
+
+  // Phase 2: ascent on sum(log S), the worst S kept at least where it was before phase 1 (not
+  // where phase 1 left it: at the max-min point two or more tets are tied worst and nearly every
+  // direction lowers one of them). A log barrier weighs the poor tets most and cannot move a tet
+  // to S = 0.
+  const double floor = startWorst;
+  auto tryLog = [&](const Eigen::Vector3d& q)
+  {
+    StarValue value = star.value(q);
+    if (value.worst >= floor && value.logSum > bestValue.logSum && star.allPositive(q))
+    {
+      best = q;
+      bestValue = value;
+      return true;
+    }
+    return false;
+  };
+  double step = 0.1;
+  for (int iter = 0; iter < options.logIterations; ++iter)
+  {
+    // Forward differences: half the cost of central ones, and the direction is all that is used.
+    Eigen::Vector3d grad;
+    for (int d = 0; d < 3; ++d)
+    {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e[d] = h;
+      grad[d] = (star.value(best + e).logSum - bestValue.logSum) / h;
+    }
+    double norm = grad.norm();
+    if (!(norm > 0) || !std::isfinite(norm))
+      break;
+    grad /= norm;
+    bool improved = false;
+    for (int k = 0; k < 4 && !improved; ++k, step *= 0.25)
+      improved = tryLog(best + step * length * grad);
+    if (!improved)
+      break;
+    step = std::min(0.2, step * 2);
+  }
+  return best;
+}
+
+// Greedy colouring of the free nodes to smooth, in index order: a node takes the smallest colour
+// none of the nodes sharing a tet with it has. Returns the nodes grouped by colour, each group
+// ascending.
+std::vector<std::vector<int>> colourNodes(const std::vector<int>& nodes,
+                                          const std::vector<std::array<int, 4>>& tets,
+                                          const NodeTets& adj,
+                                          std::size_t numPoints)
+{
+  std::vector<int> colour(numPoints, -1);
+  std::vector<std::vector<int>> groups;
+  std::vector<char> taken;
+  for (int v : nodes)
+  {
+    taken.assign(groups.size() + 1, 0);
+    const std::size_t sv = static_cast<std::size_t>(v);
+    for (int i = adj.offsets[sv]; i < adj.offsets[sv + 1]; ++i)
+      for (int u : tets[static_cast<std::size_t>(adj.ids[static_cast<std::size_t>(i)])])
+      {
+        int c = colour[static_cast<std::size_t>(u)];
+        if (c >= 0)
+          taken[static_cast<std::size_t>(c)] = 1;
+      }
+    std::size_t c = 0;
+    while (taken[c])
+      ++c;
+    colour[sv] = static_cast<int>(c);
+    if (c == groups.size())
+      groups.emplace_back();
+    groups[c].push_back(v);
+  }
+  return groups;
+}
+
 } // namespace
 
 int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
                        const std::vector<std::array<int, 4>>& tets,
                        const std::vector<bool>& fixed,
-                       std::vector<bool>& moved)
+                       std::vector<bool>& moved,
+                       const SmoothingSweepOptions& options,
+                       const std::vector<char>* active,
+                       std::vector<char>* changed)
 {
   const NodeTets adj = buildNodeTets(static_cast<int>(points.size()), tets);
-  int moves = 0;
+  std::vector<int> nodes;
   for (std::size_t v = 0; v < points.size(); ++v)
+    if (!fixed[v] && adj.offsets[v] != adj.offsets[v + 1] && (!active || (*active)[v]))
+      nodes.push_back(static_cast<int>(v));
+  const std::vector<std::vector<int>> groups = colourNodes(nodes, tets, adj, points.size());
+
+  int moves = 0;
+  std::vector<Eigen::Vector3d> result;
+  const int threads = std::max(1, options.threads);
+  for (const std::vector<int>& group : groups)
   {
-    if (fixed[v] || adj.offsets[v] == adj.offsets[v + 1])
-      continue;
-    Star star{ points,
-               tets,
-               adj.ids.data() + adj.offsets[v],
-               adj.ids.data() + adj.offsets[v + 1],
-               static_cast<int>(v) };
-    const Eigen::Vector3d start = points[v];
-
-    // Centroid of the neighbours (with multiplicity) and a local length scale.
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    double length = 0;
-    int count = 0;
-    for (const int* it = star.begin; it != star.end; ++it)
-      for (int u : tets[static_cast<std::size_t>(*it)])
-        if (u != star.node)
-        {
-          centroid += points[static_cast<std::size_t>(u)];
-          length += (points[static_cast<std::size_t>(u)] - start).norm();
-          ++count;
-        }
-    centroid /= count;
-    length /= count;
-
-    Eigen::Vector3d best = start;
-    double bestS = star.worst(start);
-    auto tryPoint = [&](const Eigen::Vector3d& q)
+    // No node of the group is in another's star: each result reads only positions the group
+    // does not change, whatever the order or the thread computing it.
+    result.resize(group.size());
+    auto work = [&](std::size_t first, std::size_t last)
     {
-      double s = star.worst(q);
-      if (s > bestS && star.allPositive(q))
-      {
-        best = q;
-        bestS = s;
-        return true;
-      }
-      return false;
+      for (std::size_t i = first; i < last; ++i)
+        result[i] = smoothNode(points, tets, adj, group[i], options);
     };
-
-    // Laplacian line search: the full step first, shorter ones if it does not help.
-    for (double t : { 1.0, 0.5, 0.25, 0.1 })
-      if (tryPoint(start + t * (centroid - start)))
-        break;
-
-    // Ascent on the worst tet's S (finite-difference gradient); the line search over all
-    // incident tets keeps a step from trading one bad tet for another.
-    const double h = 1e-6 * length;
-    for (int iter = 0; iter < 6; ++iter)
+    const std::size_t n = group.size();
+    // Threads only pay for themselves on large groups.
+    const std::size_t useThreads = std::min<std::size_t>(
+      static_cast<std::size_t>(threads),
+      std::max<std::size_t>(1,
+                            n / static_cast<std::size_t>(std::max(1, options.minNodesPerThread))));
+    if (useThreads <= 1)
+      work(0, n);
+    else
     {
-      int worstTet = -1;
-      star.worst(best, &worstTet);
-      Eigen::Vector3d grad;
-      for (int d = 0; d < 3; ++d)
-      {
-        Eigen::Vector3d e = Eigen::Vector3d::Zero();
-        e[d] = h;
-        grad[d] = (star.quality(worstTet, best + e) - star.quality(worstTet, best - e)) / (2 * h);
-      }
-      double norm = grad.norm();
-      if (!(norm > 0))
-        break;
-      grad /= norm;
-      bool improved = false;
-      for (double step : { 0.2, 0.1, 0.05, 0.02, 0.005 })
-        if (tryPoint(best + step * length * grad))
-        {
-          improved = true;
-          break;
-        }
-      if (!improved)
-        break;
+      std::vector<std::thread> pool;
+      for (std::size_t k = 1; k < useThreads; ++k)
+        pool.emplace_back(work, n * k / useThreads, n * (k + 1) / useThreads);
+      work(0, n / useThreads);
+      for (std::thread& t : pool)
+        t.join();
     }
-
-    if (best != start)
+    for (std::size_t i = 0; i < n; ++i)
     {
-      points[v] = best;
+      const std::size_t v = static_cast<std::size_t>(group[i]);
+      if (result[i] == points[v])
+        continue;
+      points[v] = result[i];
       moved[v] = true;
       ++moves;
+      if (changed)
+        for (int k = adj.offsets[v]; k < adj.offsets[v + 1]; ++k)
+          for (int u : tets[static_cast<std::size_t>(adj.ids[static_cast<std::size_t>(k)])])
+            (*changed)[static_cast<std::size_t>(u)] = 1;
     }
   }
   return moves;

@@ -1,4 +1,5 @@
-// Quality-driven smoothing: each free node moves to raise the worst S of its incident tets.
+// Quality-driven smoothing: each free node moves to raise the worst S of its incident tets, then
+// the sum of log S of its incident tets without lowering their worst S again.
 #pragma once
 
 #include <Eigen/Dense>
@@ -9,12 +10,31 @@
 namespace afm
 {
 
-/// One Gauss-Seidel sweep over the free nodes in index order. A move is accepted only when every
-/// incident tet stays positively oriented (exact) and the incident worst S strictly rises.
-/// Sets moved[v] = true for each node moved; returns the number of accepted moves.
+struct SmoothingSweepOptions
+{
+  /// After the max-min ascent, gradient steps on sum(log S) of the node's tets that keep their
+  /// worst S at least where the max-min ascent left it.
+  bool smoothObjective = true;
+  int logIterations = 3; ///< gradient steps on sum(log S) per node and sweep
+  int threads =
+    1; ///< nodes of one colour are smoothed in parallel; the result does not depend on it
+  int minNodesPerThread = 256; ///< a colour with fewer nodes per thread uses fewer threads
+};
+
+/// One Gauss-Seidel sweep over the free nodes, colour by colour (greedy colouring in index order:
+/// no two nodes of a colour share a tet, so a colour's nodes are independent and the result is
+/// the same for every thread count), index order within a colour. A move is accepted only when
+/// every incident tet stays positively oriented (exact) and the incident worst S does not drop
+/// (it strictly rises, or it stays at least where it was and sum(log S) strictly rises).
+/// With `active` (one flag per point) only flagged nodes are tried. Sets moved[v] = true for each
+/// node moved and, with `changed`, changed[u] = 1 for every node u of a tet of a moved node (the
+/// nodes whose neighbourhood changed). Returns the number of accepted moves.
 int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
                        const std::vector<std::array<int, 4>>& tets,
                        const std::vector<bool>& fixed,
-                       std::vector<bool>& moved);
+                       std::vector<bool>& moved,
+                       const SmoothingSweepOptions& options = {},
+                       const std::vector<char>* active = nullptr,
+                       std::vector<char>* changed = nullptr);
 
 } // namespace afm

@@ -5,7 +5,9 @@
 #include "QualitySmoothing.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
+#include <thread>
 
 namespace afm
 {
@@ -31,6 +33,11 @@ void qualityStats(const std::vector<Eigen::Vector3d>& points,
   meanS = tets.empty() ? 0 : sum / static_cast<double>(tets.size());
 }
 
+double since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 } // namespace
 
 TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
@@ -42,25 +49,57 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
   TetOptimizationReport report;
   qualityStats(points, tets, report.minSBefore, report.meanSBefore);
   std::vector<bool> moved(points.size(), false);
+  SmoothingSweepOptions smoothing;
+  smoothing.smoothObjective = options.smoothObjective;
+  smoothing.logIterations = options.smoothingIterations;
+  smoothing.minNodesPerThread = options.minNodesPerThread;
+  smoothing.threads = options.threads > 0
+                        ? options.threads
+                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // A bound on swap sweeps per pass; after the first, a sweep only visits where the last one
   // changed something.
   constexpr int kMaxSwapSweeps = 8;
-  std::vector<char> active;
+  // Where something can have changed: a node's smoothing result depends only on the positions
+  // and tets of its star, a swap candidate only on its tets' nodes. Skipping the others gives the
+  // same mesh as visiting them.
+  const std::size_t n = points.size();
+  std::vector<char> smoothActive(n, 1), swapActive(n, 1), changed(n, 0);
+  double mean = report.meanSBefore;
   for (int pass = 0; pass < options.passes; ++pass)
   {
-    int changes = smoothTetMeshSweep(points, tets, fixed, moved);
-    // Smoothing moved nodes: the first sweep of a pass visits everything.
-    active.assign(points.size(), 1);
+    ++report.passes;
+    auto start = std::chrono::steady_clock::now();
+    std::fill(changed.begin(), changed.end(), 0);
+    int changes =
+      smoothTetMeshSweep(points, tets, fixed, moved, smoothing, &smoothActive, &changed);
+    report.smoothingSeconds += since(start);
+    start = std::chrono::steady_clock::now();
+    // Next smoothing: the nodes whose star moved, and (below) those of new tets.
+    smoothActive = changed;
+    for (std::size_t i = 0; i < n; ++i)
+      swapActive[i] = static_cast<char>(swapActive[i] | changed[i]);
     for (int sweep = 0; options.swaps && sweep < kMaxSwapSweeps; ++sweep)
     {
-      SwapCounts c = swapTetMeshSweep(points, tets, origin, true, true, true, &active);
-      int n = c.twoThree + c.threeTwo + c.edgeRemoval;
-      report.swaps += n;
-      changes += n;
-      if (n == 0)
+      SwapCounts c = swapTetMeshSweep(
+        points, tets, origin, true, true, true, &swapActive, options.swapQualityCutoff);
+      int swaps = c.twoThree + c.threeTwo + c.edgeRemoval;
+      report.swaps += swaps;
+      changes += swaps;
+      // swapActive now holds the nodes of the new tets.
+      for (std::size_t i = 0; i < n; ++i)
+        smoothActive[i] = static_cast<char>(smoothActive[i] | swapActive[i]);
+      if (swaps == 0)
         break;
     }
+    report.swapSeconds += since(start);
     if (changes == 0)
+      break;
+    double minS = 0, newMean = 0;
+    qualityStats(points, tets, minS, newMean);
+    report.passMeanS.push_back(newMean);
+    const double gain = newMean - mean;
+    mean = newMean;
+    if (gain < options.minMeanGain)
       break;
   }
   report.nodesMoved = static_cast<int>(std::count(moved.begin(), moved.end(), true));

@@ -1,6 +1,5 @@
 // Quality optimization of a tetrahedral mesh: smoothing of free nodes, 2-3 / 3-2 swaps and
-// removal of interior edges with 4..6 tets, all driven by the worst S = 3r/R of the elements
-// they touch.
+// removal of interior edges with 4..6 tets, all driven by S = 3r/R of the elements they touch.
 #pragma once
 
 #include <Eigen/Dense>
@@ -13,23 +12,38 @@ namespace afm
 
 struct TetOptimizationOptions
 {
-  int passes = 3;    ///< smoothing sweep + swap sweeps, repeated this many times
+  int passes = 8;    ///< at most this many passes of one smoothing sweep + swap sweeps
   bool swaps = true; ///< enable 2-3, 3-2 swaps and edge removal
+  /// Stop after a pass that raised the mean S by less than this.
+  double minMeanGain = 1e-4;
+  /// Threads for smoothing (nodes of one colour in parallel); the result is the same for any
+  /// count. 0: std::thread::hardware_concurrency().
+  int threads = 1;
+  int minNodesPerThread = 256; ///< smaller colours use fewer threads (thread start-up costs)
+  /// After the max-min ascent, smoothing raises sum(log S) around a node without lowering the
+  /// node's worst S below where it started.
+  bool smoothObjective = true;
+  int smoothingIterations = 3; ///< gradient steps on sum(log S) per node and sweep
+  /// Only tets with S below this look for a swap.
+  double swapQualityCutoff = 0.8;
 };
 
 struct TetOptimizationReport
 {
   double minSBefore = 0, minSAfter = 0, meanSBefore = 0, meanSAfter = 0;
-  int nodesMoved = 0; ///< distinct nodes whose position changed
-  int swaps = 0;      ///< 2-3, 3-2 swaps and edge removals performed
+  int nodesMoved = 0;                           ///< distinct nodes whose position changed
+  int swaps = 0;                                ///< 2-3, 3-2 swaps and edge removals performed
+  int passes = 0;                               ///< passes run
+  std::vector<double> passMeanS;                ///< mean S after each pass
+  double smoothingSeconds = 0, swapSeconds = 0; ///< wall time of the two kinds of step
 };
 
 /// Improves `tets` (4-node, positively oriented) in place. Only nodes with fixed[i] == false
 /// move; swaps replace tets and update `origin` (the input tet a tet comes from, -1 for tets made
 /// by a swap). Every boundary face (a face used by one tet) keeps its three nodes; neither step
 /// ever lowers the worst S of the elements it changes, and every tet stays positively oriented
-/// (exact orient3d). Deterministic. A free node on the boundary would move off the surface: the
-/// caller fixes every node that must stay where it is.
+/// (exact orient3d). Deterministic, and the same for every thread count. A free node on the
+/// boundary would move off the surface: the caller fixes every node that must stay where it is.
 TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
                                       std::vector<std::array<int, 4>>& tets,
                                       std::vector<int>& origin,

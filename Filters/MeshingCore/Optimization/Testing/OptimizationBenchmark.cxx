@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <numeric>
 #include <string>
 
@@ -24,14 +25,15 @@ double seconds(std::chrono::steady_clock::time_point start)
 
 void printRow(const char* label, std::size_t tets, const Stats& s, double time)
 {
-  std::printf("  %-7s tets %7zu  minS %.4f  meanS %.4f  S>=0.8 %5.1f%%  minDihedral %5.2f  %.3f s\n",
-              label,
-              tets,
-              s.minS,
-              s.meanS,
-              100 * s.fractionAbove08,
-              s.minDihedral,
-              time);
+  std::printf(
+    "  %-7s tets %7zu  minS %.4f  meanS %.4f  S>=0.8 %5.1f%%  minDihedral %5.2f  %.3f s\n",
+    label,
+    tets,
+    s.minS,
+    s.meanS,
+    100 * s.fractionAbove08,
+    s.minDihedral,
+    time);
 }
 
 void run(const std::string& name,
@@ -39,8 +41,10 @@ void run(const std::string& name,
          const TetOptimizationOptions& options)
 {
   auto start = std::chrono::steady_clock::now();
+  std::clock_t cpuStart = std::clock();
   TetrahedralizeResult mesh = tetrahedralize(surface, {});
   const double afTime = seconds(start);
+  const double afCpu = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   if (mesh.status != TetrahedralizeResult::Status::Success)
   {
     std::printf("%s: meshing failed: %s\n", name.c_str(), mesh.message.c_str());
@@ -52,13 +56,51 @@ void run(const std::string& name,
   std::iota(origin.begin(), origin.end(), 0);
   std::printf("%s\n", name.c_str());
   printRow("before", mesh.tets.size(), stats(mesh.points, mesh.tets), afTime);
+  std::printf("  meshing CPU %.3f s\n", afCpu);
   start = std::chrono::steady_clock::now();
+  cpuStart = std::clock();
   TetOptimizationReport r = optimizeTetMesh(mesh.points, mesh.tets, origin, fixed, options);
   const double optTime = seconds(start);
+  const double optCpu = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   printRow("after", mesh.tets.size(), stats(mesh.points, mesh.tets), optTime);
-  std::printf("  nodes moved %d, swaps %d, valid %d\n",
+  std::printf("  mean S after each pass:");
+  for (double m : r.passMeanS)
+    std::printf(" %.4f", m);
+  std::printf("\n");
+  // Where the poor tets are: by the number of fixed (surface) nodes.
+  {
+    int count[5] = {}, below[5] = {};
+    double sum[5] = {};
+    for (const auto& t : mesh.tets)
+    {
+      int f = 0;
+      for (int v : t)
+        f += fixed[static_cast<std::size_t>(v)] ? 1 : 0;
+      const auto& p = mesh.points;
+      double q = normalizedRadiusRatio(p[static_cast<std::size_t>(t[0])],
+                                       p[static_cast<std::size_t>(t[1])],
+                                       p[static_cast<std::size_t>(t[2])],
+                                       p[static_cast<std::size_t>(t[3])]);
+      ++count[f];
+      sum[f] += q;
+      below[f] += q < 0.8 ? 1 : 0;
+    }
+    for (int f = 0; f < 5; ++f)
+      if (count[f])
+        std::printf("    %d fixed nodes: %6d tets, mean S %.4f, %5.1f%% below 0.8\n",
+                    f,
+                    count[f],
+                    sum[f] / count[f],
+                    100.0 * below[f] / count[f]);
+  }
+  std::printf("  passes %d, nodes moved %d, swaps %d, smoothing %.3f s, swaps %.3f s, CPU %.3f s, "
+              "valid %d\n",
+              r.passes,
               r.nodesMoved,
               r.swaps,
+              r.smoothingSeconds,
+              r.swapSeconds,
+              optCpu,
               allPositive(mesh.points, mesh.tets) ? 1 : 0);
 }
 
@@ -69,6 +111,14 @@ int main(int argc, char** argv)
   TetOptimizationOptions options;
   if (argc > 1)
     options.passes = std::atoi(argv[1]);
+  if (argc > 2)
+    options.threads = std::atoi(argv[2]);
+  if (const char* cutoff = std::getenv("AFM_SWAP_CUTOFF"))
+    options.swapQualityCutoff = std::atof(cutoff);
+  if (const char* gain = std::getenv("AFM_MIN_GAIN"))
+    options.minMeanGain = std::atof(gain);
+  if (const char* iterations = std::getenv("AFM_SMOOTHING_ITERATIONS"))
+    options.smoothingIterations = std::atoi(iterations);
   const std::string filter = argc > 3 ? argv[3] : "";
   auto want = [&](const char* name) { return filter.empty() || filter == name; };
   if (want("icosphere"))

@@ -409,3 +409,37 @@ TEST(TetMeshOptimizer, ActiveNodeSweepsMatchFullSweeps)
   EXPECT_TRUE(allPositive(partial.points, partial.tets));
   EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(partial.tets));
 }
+
+TEST(TetMeshOptimizer, SameResultForAnyThreadCount)
+{
+  // Smoothing runs the nodes of one colour in parallel: 1, 2 and 3 threads must give bitwise
+  // the same points and tets. Every colour is split between the threads.
+  const Mesh before = jitteredBcc(8, 0.25, 23);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
+  std::vector<Mesh> runs;
+  for (int threads : { 1, 2, 3 })
+  {
+    Mesh m = before;
+    TetOptimizationOptions o;
+    o.threads = threads;
+    o.minNodesPerThread = 1;
+    TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
+    if (threads == 1)
+      expectInvariants(before, m, r);
+    runs.push_back(m);
+  }
+  for (std::size_t k = 1; k < runs.size(); ++k)
+  {
+    ASSERT_EQ(runs[0].points.size(), runs[k].points.size());
+    EXPECT_EQ(std::memcmp(runs[0].points.data(),
+                          runs[k].points.data(),
+                          runs[0].points.size() * sizeof(Eigen::Vector3d)),
+              0);
+    EXPECT_EQ(runs[0].tets, runs[k].tets);
+    EXPECT_EQ(runs[0].origin, runs[k].origin);
+  }
+  EXPECT_NE(std::memcmp(before.points.data(),
+                        runs[0].points.data(),
+                        before.points.size() * sizeof(Eigen::Vector3d)),
+            0);
+}
