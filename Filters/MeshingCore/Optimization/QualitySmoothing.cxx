@@ -134,7 +134,7 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
   // Ascent on the worst tet's S (finite-difference gradient); the line search over all
   // incident tets keeps a step from trading one bad tet for another.
   const double h = 1e-6 * length;
-  for (int iter = 0; iter < 6; ++iter)
+  for (int iter = 0; iter < 3; ++iter)
   {
     const int worstTet = bestValue.worstTet;
     Eigen::Vector3d grad;

@@ -36,6 +36,47 @@ void printRow(const char* label, std::size_t tets, const Stats& s, double time)
     time);
 }
 
+// The best S any apex can give a tet on triangle (a,b,c) (pattern search from above the
+// centroid): a bound on the tets of a fixed boundary face.
+double bestApexS(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  Eigen::Vector3d n = (b - a).cross(c - a);
+  const double edge = ((b - a).norm() + (c - b).norm() + (a - c).norm()) / 3;
+  n.normalize();
+  // Try both sides: the caller does not know which one the mesh is on.
+  double best = 0;
+  for (double side : { 1.0, -1.0 })
+  {
+    Eigen::Vector3d p = (a + b + c) / 3 + side * 0.8165 * edge * n;
+    auto score = [&](const Eigen::Vector3d& q)
+    { return std::max(normalizedRadiusRatio(a, b, c, q), normalizedRadiusRatio(b, a, c, q)); };
+    double s = score(p);
+    for (double step = 0.2 * edge; step > 1e-4 * edge; step *= 0.5)
+    {
+      bool improved = true;
+      while (improved)
+      {
+        improved = false;
+        for (int d = 0; d < 3; ++d)
+          for (double sign : { 1.0, -1.0 })
+          {
+            Eigen::Vector3d q = p;
+            q[d] += sign * step;
+            double sq = score(q);
+            if (sq > s)
+            {
+              s = sq;
+              p = q;
+              improved = true;
+            }
+          }
+      }
+    }
+    best = std::max(best, s);
+  }
+  return best;
+}
+
 void run(const std::string& name,
          const SurfaceTriangulation& surface,
          const TetOptimizationOptions& options)
@@ -85,6 +126,38 @@ void run(const std::string& name,
       sum[f] += q;
       below[f] += q < 0.8 ? 1 : 0;
     }
+    // Tets on a boundary face that no apex could bring to S >= 0.8.
+    int forced = 0, forcedBelow = 0;
+    for (const auto& t : mesh.tets)
+    {
+      int f = 0, free = -1;
+      for (int k = 0; k < 4; ++k)
+        if (fixed[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])])
+          ++f;
+        else
+          free = k;
+      if (f < 3)
+        continue;
+      const auto& p = mesh.points;
+      std::array<Eigen::Vector3d, 3> tri;
+      for (int k = 0, m = 0; k < 4; ++k)
+        if (k != free && m < 3)
+          tri[static_cast<std::size_t>(m++)] =
+            p[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
+      if (bestApexS(tri[0], tri[1], tri[2]) < 0.8)
+      {
+        ++forced;
+        double q = normalizedRadiusRatio(p[static_cast<std::size_t>(t[0])],
+                                         p[static_cast<std::size_t>(t[1])],
+                                         p[static_cast<std::size_t>(t[2])],
+                                         p[static_cast<std::size_t>(t[3])]);
+        forcedBelow += q < 0.8 ? 1 : 0;
+      }
+    }
+    std::printf(
+      "    %d tets with 3+ fixed nodes on a triangle no apex brings to 0.8 (%.1f%% of all)\n",
+      forced,
+      100.0 * forced / static_cast<double>(mesh.tets.size()));
     for (int f = 0; f < 5; ++f)
       if (count[f])
         std::printf("    %d fixed nodes: %6d tets, mean S %.4f, %5.1f%% below 0.8\n",
