@@ -7,4 +7,7 @@ target_compile_options(TestBRepModel PRIVATE ${AFM_WARNING_FLAGS})
 add_test(NAME reader.core COMMAND TestBRepModel)
 set_tests_properties(reader.core PROPERTIES LABELS "reader")
 
+# The fuzzer's regression inputs through the read path (and, with clang, the fuzz target itself).
+add_subdirectory(Fuzz)
+
 add_subdirectory(Python)

@@ -43,7 +43,8 @@ struct FaceKey
 
 std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& solids,
                                              double tolerance,
-                                             std::vector<std::string>& warnings)
+                                             std::vector<std::string>& warnings,
+                                             const Message_ProgressRange& progress)
 {
   if (solids.size() < 2)
   {
@@ -76,7 +77,7 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
   builder.SetArguments(arguments);
   builder.SetFuzzyValue(tolerance);
   builder.SetRunParallel(Standard_False);
-  builder.Perform();
+  builder.Perform(progress);
   if (builder.HasErrors())
   {
     warnings.emplace_back("touching solids could not be glued; their meshes will not conform");
@@ -123,7 +124,9 @@ bool hasCoincidentFaces(const std::vector<TopoDS_Shape>& faces, double tolerance
   return false;
 }
 
-std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces, double tolerance)
+std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces,
+                                          double tolerance,
+                                          const Message_ProgressRange& progress)
 {
   BOPAlgo_MakerVolume maker;
   TopTools_ListOfShape arguments;
@@ -136,7 +139,7 @@ std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces
   maker.SetRunParallel(Standard_False);
   maker.SetIntersect(Standard_True);
   maker.SetAvoidInternalShapes(Standard_True);
-  maker.Perform();
+  maker.Perform(progress);
   if (maker.HasErrors())
   {
     return {};

@@ -4,6 +4,7 @@
 #ifndef afm_AssemblyGlue_h
 #define afm_AssemblyGlue_h
 
+#include <Message_ProgressRange.hxx>
 #include <TopoDS_Shape.hxx>
 
 #include <string>
@@ -13,18 +14,25 @@ namespace afm
 {
 // Splits touching solids at their contacts (OCCT's General Fuse) so that a face common to two
 // solids is one face used by both. Returns the solids unchanged if they do not touch, or if
-// gluing would change their number (overlapping solids: a warning says so).
-std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& solids,
-                                             double tolerance,
-                                             std::vector<std::string>& warnings);
+// gluing would change their number (overlapping solids: a warning says so). A user break from
+// `progress` stops the General Fuse; the solids are then returned unchanged, with a warning.
+std::vector<TopoDS_Shape> glueTouchingSolids(
+  const std::vector<TopoDS_Shape>& solids,
+  double tolerance,
+  std::vector<std::string>& warnings,
+  const Message_ProgressRange& progress = Message_ProgressRange());
 
 // Whether two of the faces lie on top of each other (same area, centre and extent within
 // `tolerance`): the mark of an assembly written as loose faces.
 bool hasCoincidentFaces(const std::vector<TopoDS_Shape>& faces, double tolerance);
 
 // Builds every solid bounded by the faces (OCCT's Maker Volume), merging coincident faces
-// into one face shared by the solids on both sides. Returns an empty list if it fails.
-std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces, double tolerance);
+// into one face shared by the solids on both sides. Returns an empty list if it fails (or is
+// stopped by a user break from `progress`).
+std::vector<TopoDS_Shape> solidsFromFaces(
+  const std::vector<TopoDS_Shape>& faces,
+  double tolerance,
+  const Message_ProgressRange& progress = Message_ProgressRange());
 }
 
 #endif

@@ -1,6 +1,7 @@
 #include "BRepModel.h"
 
 #include "AssemblyGlue.h"
+#include "OCCTGuard.h"
 #include "OCCTMessages.h"
 
 #include <BRepAdaptor_Curve.hxx>
@@ -37,9 +38,22 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace afm
 {
@@ -117,7 +131,8 @@ int countFreeEdges(const TopoDS_Shape& shape)
 // along a line (a box standing on a larger box) into one non-manifold shell.
 TopoDS_Shape sewFaces(const std::vector<TopoDS_Shape>& faces,
                       double maxTolerance,
-                      double& toleranceUsed)
+                      double& toleranceUsed,
+                      OCCTDeadline& deadline)
 {
   TopoDS_Shape best;
   int bestFree = -1;
@@ -130,7 +145,8 @@ TopoDS_Shape sewFaces(const std::vector<TopoDS_Shape>& faces,
       {
         sewing.Add(f);
       }
-      sewing.Perform();
+      sewing.Perform(deadline.range());
+      deadline.check("sewing");
       TopoDS_Shape sewn = sewing.SewedShape();
       if (sewn.IsNull())
       {
@@ -188,7 +204,8 @@ bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
 // lone faces are kept too.
 TopoDS_Shape buildSolids(const TopoDS_Shape& input,
                          double relativeSewingTolerance,
-                         BRepLoadResult& result)
+                         BRepLoadResult& result,
+                         OCCTDeadline& deadline)
 {
   std::vector<TopoDS_Shape> solids, openParts;
   for (TopExp_Explorer ex(input, TopAbs_SOLID); ex.More(); ex.Next())
@@ -204,11 +221,16 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
   const double diagonal = boundingDiagonal(input);
   const double maxTolerance = relativeSewingTolerance * diagonal;
   std::vector<TopoDS_Shape> assembled;
-  if (!looseFaces.empty() && hasCoincidentFaces(looseFaces, maxTolerance * 1e-3))
-  {
-    assembled = solidsFromFaces(looseFaces, maxTolerance * 1e-3);
-    result.summary.sewingToleranceUsed = maxTolerance * 1e-3;
-  }
+  runOCCTStage("building solids from the faces of an assembly",
+               [&]
+               {
+                 if (!looseFaces.empty() && hasCoincidentFaces(looseFaces, maxTolerance * 1e-3))
+                 {
+                   assembled = solidsFromFaces(looseFaces, maxTolerance * 1e-3, deadline.range());
+                   deadline.check("building solids from the faces of an assembly");
+                   result.summary.sewingToleranceUsed = maxTolerance * 1e-3;
+                 }
+               });
   if (!assembled.empty())
   {
     solids.insert(solids.end(), assembled.begin(), assembled.end());
@@ -216,7 +238,9 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
   else if (!looseFaces.empty())
   {
     double toleranceUsed = 0;
-    TopoDS_Shape sewn = sewFaces(looseFaces, maxTolerance, toleranceUsed);
+    TopoDS_Shape sewn;
+    runOCCTStage("sewing",
+                 [&] { sewn = sewFaces(looseFaces, maxTolerance, toleranceUsed, deadline); });
     result.summary.sewingToleranceUsed = toleranceUsed;
     if (sewn.IsNull())
     {
@@ -224,32 +248,44 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
     }
     else
     {
-      BRep_Builder builder;
-      auto addShellOrSolid = [&](const TopoDS_Shell& shell)
-      {
-        TopoDS_Solid solid;
-        if (solidFromClosedShell(shell, solid))
-          solids.push_back(solid);
-        else
-          openParts.push_back(shell);
-      };
-      for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next())
-      {
-        addShellOrSolid(TopoDS::Shell(ex.Current()));
-      }
-      // A single face closed on itself (a periodic NURBS sphere) is a shell of its own.
-      for (TopExp_Explorer ex(sewn, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next())
-      {
-        TopoDS_Shell shell;
-        builder.MakeShell(shell);
-        builder.Add(shell, ex.Current());
-        addShellOrSolid(shell);
-      }
+      runOCCTStage("making solids from closed shells",
+                   [&]
+                   {
+                     BRep_Builder builder;
+                     auto addShellOrSolid = [&](const TopoDS_Shell& shell)
+                     {
+                       TopoDS_Solid solid;
+                       if (solidFromClosedShell(shell, solid))
+                         solids.push_back(solid);
+                       else
+                         openParts.push_back(shell);
+                     };
+                     for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next())
+                     {
+                       addShellOrSolid(TopoDS::Shell(ex.Current()));
+                     }
+                     // A single face closed on itself (a periodic NURBS sphere) is a shell of its
+                     // own.
+                     for (TopExp_Explorer ex(sewn, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next())
+                     {
+                       TopoDS_Shell shell;
+                       builder.MakeShell(shell);
+                       builder.Add(shell, ex.Current());
+                       addShellOrSolid(shell);
+                     }
+                   });
     }
   }
 
-  solids = glueTouchingSolids(
-    solids, std::max(maxTolerance * 1e-3, Precision::Confusion()), result.warnings);
+  runOCCTStage("gluing touching solids",
+               [&]
+               {
+                 solids = glueTouchingSolids(solids,
+                                             std::max(maxTolerance * 1e-3, Precision::Confusion()),
+                                             result.warnings,
+                                             deadline.range());
+                 deadline.check("gluing touching solids");
+               });
   BRep_Builder builder;
   TopoDS_Compound compound;
   builder.MakeCompound(compound);
@@ -267,11 +303,14 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
 bool readIGES(const std::string& fileName,
               TopoDS_Shape& shape,
               std::string& fileUnit,
-              std::string& error)
+              std::string& error,
+              OCCTDeadline& deadline)
 {
   Interface_Static::SetCVal("xstep.cascade.unit", "MM");
   IGESControl_Reader reader;
-  if (reader.ReadFile(fileName.c_str()) != IFSelect_RetDone)
+  IFSelect_ReturnStatus status = IFSelect_RetVoid;
+  runOCCTStage("reading", [&] { status = reader.ReadFile(fileName.c_str()); });
+  if (status != IFSelect_RetDone)
   {
     error = "not a readable IGES file (the Start/Global/Directory/Parameter sections could not "
             "be parsed)";
@@ -293,13 +332,20 @@ bool readIGES(const std::string& fileName,
     fileUnit = (flag >= 1 && flag <= 11 && flag != 3) ? flagNames[flag] : "MM";
   }
   reader.SetReadVisible(Standard_False);
-  if (reader.NbRootsForTransfer() == 0)
+  int roots = 0;
+  runOCCTStage("listing the entities to transfer", [&] { roots = reader.NbRootsForTransfer(); });
+  if (roots == 0)
   {
     error = "the IGES file has no entity that can be transferred to a shape";
     return false;
   }
-  reader.TransferRoots();
-  shape = reader.OneShape();
+  runOCCTStage("transferring the entities to shapes",
+               [&]
+               {
+                 reader.TransferRoots(deadline.range());
+                 deadline.check("transferring the entities to shapes");
+                 shape = reader.OneShape();
+               });
   return true;
 }
 
@@ -326,25 +372,40 @@ std::string stepUnitName(const std::string& name)
 bool readSTEP(const std::string& fileName,
               TopoDS_Shape& shape,
               std::string& fileUnit,
-              std::string& error)
+              std::string& error,
+              OCCTDeadline& deadline)
 {
   Interface_Static::SetCVal("xstep.cascade.unit", "MM");
   STEPControl_Reader reader;
-  if (reader.ReadFile(fileName.c_str()) != IFSelect_RetDone)
+  IFSelect_ReturnStatus status = IFSelect_RetVoid;
+  runOCCTStage("reading", [&] { status = reader.ReadFile(fileName.c_str()); });
+  if (status != IFSelect_RetDone)
   {
     error = "not a readable STEP file";
     return false;
   }
-  TColStd_SequenceOfAsciiString lengthUnits, angleUnits, solidAngleUnits;
-  reader.FileUnits(lengthUnits, angleUnits, solidAngleUnits);
-  fileUnit = lengthUnits.IsEmpty() ? "MM" : stepUnitName(lengthUnits.First().ToCString());
-  if (reader.NbRootsForTransfer() == 0)
+  int roots = 0;
+  runOCCTStage("listing the entities to transfer",
+               [&]
+               {
+                 TColStd_SequenceOfAsciiString lengthUnits, angleUnits, solidAngleUnits;
+                 reader.FileUnits(lengthUnits, angleUnits, solidAngleUnits);
+                 fileUnit =
+                   lengthUnits.IsEmpty() ? "MM" : stepUnitName(lengthUnits.First().ToCString());
+                 roots = reader.NbRootsForTransfer();
+               });
+  if (roots == 0)
   {
     error = "the STEP file has no entity that can be transferred to a shape";
     return false;
   }
-  reader.TransferRoots();
-  shape = reader.OneShape();
+  runOCCTStage("transferring the entities to shapes",
+               [&]
+               {
+                 reader.TransferRoots(deadline.range());
+                 deadline.check("transferring the entities to shapes");
+                 shape = reader.OneShape();
+               });
   return true;
 }
 
@@ -354,7 +415,9 @@ bool readBRep(const std::string& fileName,
               std::string& error)
 {
   BRep_Builder builder;
-  if (!BRepTools::Read(shape, fileName.c_str(), builder) || shape.IsNull())
+  bool read = false;
+  runOCCTStage("reading", [&] { read = BRepTools::Read(shape, fileName.c_str(), builder); });
+  if (!read || shape.IsNull())
   {
     error = "not a readable OCCT BRep file";
     return false;
@@ -433,58 +496,95 @@ double millimetresPerUnit(const std::string& unitName)
 BRepSummary summarizeShape(const TopoDS_Shape& shape)
 {
   BRepSummary s;
-  TopTools_IndexedMapOfShape solids, shells, faces, edges;
-  TopExp::MapShapes(shape, TopAbs_SOLID, solids);
-  TopExp::MapShapes(shape, TopAbs_SHELL, shells);
-  TopExp::MapShapes(shape, TopAbs_FACE, faces);
-  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
-  s.solids = solids.Extent();
-  s.shells = shells.Extent();
-  s.faces = faces.Extent();
-  s.edges = edges.Extent();
-  for (int i = 1; i <= shells.Extent(); ++i)
-  {
-    if (countFreeEdges(shells(i)) == 0)
-    {
-      ++s.closedShells;
-    }
-  }
-  s.freeEdges = countFreeEdges(shape);
-  for (int i = 1; i <= solids.Extent(); ++i)
-  {
-    // The adaptive integration: the default Gauss rule is ~1% off on NURBS faces.
-    GProp_GProps props;
-    BRepGProp::VolumeProperties(solids(i), props, 1e-9);
-    s.volume += props.Mass();
-  }
-  // Tight bounds of the geometry, without the shape tolerances Bnd_Box adds by default.
-  Bnd_Box box;
-  BRepBndLib::AddOptimal(shape, box, Standard_False, Standard_False);
-  if (!box.IsVoid())
-  {
-    box.Get(s.bounds[0], s.bounds[2], s.bounds[4], s.bounds[1], s.bounds[3], s.bounds[5]);
-  }
+  runOCCTStage("summarizing the shape",
+               [&]
+               {
+                 TopTools_IndexedMapOfShape solids, shells, faces, edges;
+                 TopExp::MapShapes(shape, TopAbs_SOLID, solids);
+                 TopExp::MapShapes(shape, TopAbs_SHELL, shells);
+                 TopExp::MapShapes(shape, TopAbs_FACE, faces);
+                 TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+                 s.solids = solids.Extent();
+                 s.shells = shells.Extent();
+                 s.faces = faces.Extent();
+                 s.edges = edges.Extent();
+                 for (int i = 1; i <= shells.Extent(); ++i)
+                 {
+                   if (countFreeEdges(shells(i)) == 0)
+                   {
+                     ++s.closedShells;
+                   }
+                 }
+                 s.freeEdges = countFreeEdges(shape);
+                 for (int i = 1; i <= solids.Extent(); ++i)
+                 {
+                   // The adaptive integration: the default Gauss rule is ~1% off on NURBS faces.
+                   GProp_GProps props;
+                   BRepGProp::VolumeProperties(solids(i), props, 1e-9);
+                   s.volume += props.Mass();
+                 }
+                 // Tight bounds of the geometry, without the shape tolerances Bnd_Box adds by
+                 // default.
+                 Bnd_Box box;
+                 BRepBndLib::AddOptimal(shape, box, Standard_False, Standard_False);
+                 if (!box.IsVoid())
+                 {
+                   box.Get(
+                     s.bounds[0], s.bounds[2], s.bounds[4], s.bounds[1], s.bounds[3], s.bounds[5]);
+                 }
+               });
   return s;
+}
+
+bool shapeToText(const TopoDS_Shape& shape, std::string& text, std::string& error)
+{
+  try
+  {
+    runOCCTStage("writing the shape as BRep text",
+                 [&]
+                 {
+                   std::ostringstream out;
+                   BRepTools::Write(
+                     shape, out, Standard_False, Standard_False, TopTools_FormatVersion_CURRENT);
+                   if (!out)
+                   {
+                     throw std::runtime_error("the stream failed");
+                   }
+                   text = out.str();
+                 });
+  }
+  catch (const OCCTStageError& e)
+  {
+    text.clear();
+    error = e.what();
+    return false;
+  }
+  return true;
 }
 
 std::string shapeToText(const TopoDS_Shape& shape)
 {
-  std::ostringstream out;
-  BRepTools::Write(shape, out, Standard_False, Standard_False, TopTools_FormatVersion_CURRENT);
-  return out.str();
+  std::string text, error;
+  shapeToText(shape, text, error);
+  return text;
 }
 
 bool shapeFromText(const std::string& text, TopoDS_Shape& shape, std::string& error)
 {
   try
   {
-    std::istringstream in(text);
-    BRep_Builder builder;
-    BRepTools::Read(shape, in, builder);
+    runOCCTStage("parsing the BRep text",
+                 [&]
+                 {
+                   std::istringstream in(text);
+                   BRep_Builder builder;
+                   BRepTools::Read(shape, in, builder);
+                 });
   }
-  catch (const Standard_Failure& failure)
+  catch (const OCCTStageError& e)
   {
-    error = std::string("the BRep text could not be parsed: ") + failure.GetMessageString();
+    shape.Nullify();
+    error = std::string("the BRep text could not be parsed: ") + e.what();
     return false;
   }
   if (shape.IsNull())
@@ -495,13 +595,17 @@ bool shapeFromText(const std::string& text, TopoDS_Shape& shape, std::string& er
   return true;
 }
 
-BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& options)
+namespace
+{
+// The whole load in the calling process; the errors do not name the file yet.
+BRepLoadResult loadHere(const std::string& fileName, const BRepLoadOptions& options)
 {
   BRepLoadResult result;
   auto fail = [&](const std::string& why)
   {
     result.ok = false;
     result.error = why;
+    result.shape.Nullify();
     return result;
   };
   auto progress = [&](double f)
@@ -510,21 +614,6 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
       options.progress(f);
   };
 
-  if (fileName.empty())
-  {
-    return fail("no file name given");
-  }
-  {
-    std::ifstream probe(fileName, std::ios::binary | std::ios::ate);
-    if (!probe)
-    {
-      return fail("the file does not exist or cannot be opened");
-    }
-    if (probe.tellg() <= 0)
-    {
-      return fail("the file is empty");
-    }
-  }
   CADFormat format =
     options.format == CADFormat::Auto ? formatFromExtension(fileName) : options.format;
   if (format == CADFormat::Auto)
@@ -533,6 +622,7 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
   }
 
   std::vector<std::string> occtMessages;
+  OCCTDeadline deadline(options.timeBudgetSeconds);
   try
   {
     ScopedOCCTMessageCapture capture(occtMessages);
@@ -543,13 +633,13 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
     switch (format)
     {
       case CADFormat::STEP:
-        read = readSTEP(fileName, shape, fileUnit, error);
+        read = readSTEP(fileName, shape, fileUnit, error, deadline);
         break;
       case CADFormat::BRep:
         read = readBRep(fileName, shape, fileUnit, error);
         break;
       default:
-        read = readIGES(fileName, shape, fileUnit, error);
+        read = readIGES(fileName, shape, fileUnit, error, deadline);
     }
     if (!read)
     {
@@ -561,14 +651,25 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
       return fail("the file contains no surface geometry (no faces could be built from it)");
     }
 
-    shape = buildSolids(shape, options.sewingTolerance, result);
+    shape = buildSolids(shape, options.sewingTolerance, result, deadline);
     progress(0.8);
-    if (options.heal && !BRepCheck_Analyzer(shape).IsValid())
+    if (options.heal)
     {
-      ShapeFix_Shape fix(shape);
-      fix.Perform();
-      shape = fix.Shape();
-      result.warnings.emplace_back("the shape failed the B-Rep validity check and was healed");
+      runOCCTStage("healing",
+                   [&]
+                   {
+                     if (BRepCheck_Analyzer(shape).IsValid())
+                     {
+                       return;
+                     }
+                     deadline.check("checking the shape");
+                     ShapeFix_Shape fix(shape);
+                     fix.Perform(deadline.range());
+                     deadline.check("healing");
+                     shape = fix.Shape();
+                     result.warnings.emplace_back(
+                       "the shape failed the B-Rep validity check and was healed");
+                   });
     }
 
     const std::string outputUnit = options.outputUnit.empty() ? fileUnit : options.outputUnit;
@@ -579,7 +680,7 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
     }
     if (std::abs(outMM - 1.0) > 1e-12)
     {
-      shape = scaled(shape, 1.0 / outMM);
+      runOCCTStage("converting units", [&] { shape = scaled(shape, 1.0 / outMM); });
       result.summary.sewingToleranceUsed /= outMM;
     }
 
@@ -590,6 +691,10 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
     result.summary.fileUnit = canonicalUnitName(fileUnit);
     result.shape = shape;
     progress(1.0);
+  }
+  catch (const OCCTStageError& e)
+  {
+    return fail(e.what());
   }
   catch (const Standard_Failure& failure)
   {
@@ -607,6 +712,327 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
       " free edge(s) remain after sewing");
   }
   result.ok = true;
+  return result;
+}
+
+// The worker process: it loads the file and sends its progress, stages and result through a
+// pipe as records of one type byte, an 8-byte length and the payload.
+void putBytes(int fd, const void* data, size_t size)
+{
+  const char* p = static_cast<const char*>(data);
+  while (size > 0)
+  {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      _exit(3); // the caller has gone
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+}
+
+void putRecord(int fd, char type, const std::string& payload)
+{
+  const uint64_t size = payload.size();
+  putBytes(fd, &type, 1);
+  putBytes(fd, &size, sizeof size);
+  putBytes(fd, payload.data(), payload.size());
+}
+
+void putField(std::string& out, const std::string& field)
+{
+  out += std::to_string(field.size());
+  out += ':';
+  out += field;
+}
+
+std::string exactText(double value)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%a", value);
+  return buffer;
+}
+
+std::string encodeResult(const BRepLoadResult& r, const std::string& text)
+{
+  std::string out;
+  putField(out, r.ok ? "1" : "0");
+  putField(out, r.error);
+  putField(out, std::to_string(r.warnings.size()));
+  for (const auto& w : r.warnings)
+    putField(out, w);
+  const BRepSummary& s = r.summary;
+  for (const int n : { s.solids, s.shells, s.closedShells, s.faces, s.edges, s.freeEdges })
+    putField(out, std::to_string(n));
+  putField(out, exactText(s.volume));
+  for (const double b : s.bounds)
+    putField(out, exactText(b));
+  putField(out, s.unit);
+  putField(out, s.fileUnit);
+  putField(out, exactText(s.sewingToleranceUsed));
+  putField(out, text);
+  return out;
+}
+
+class FieldReader
+{
+public:
+  explicit FieldReader(const std::string& data)
+    : Data(data)
+  {
+  }
+  std::string next()
+  {
+    const size_t colon = Data.find(':', Pos);
+    if (colon == std::string::npos)
+      throw std::runtime_error("the worker's result is cut short");
+    const size_t size = std::stoul(Data.substr(Pos, colon - Pos));
+    if (colon + 1 + size > Data.size())
+      throw std::runtime_error("the worker's result is cut short");
+    std::string field = Data.substr(colon + 1, size);
+    Pos = colon + 1 + size;
+    return field;
+  }
+  int integer() { return std::stoi(next()); }
+  double real() { return std::strtod(next().c_str(), nullptr); }
+
+private:
+  const std::string& Data;
+  size_t Pos = 0;
+};
+
+[[noreturn]] void runWorker(int fd, const std::string& fileName, const BRepLoadOptions& options)
+{
+  // Die with the caller; keep the caller's signal handlers out of the worker's crashes.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  // OCCT's IGES parser prints with printf; the caller's console is not the worker's to use.
+  const int devNull = ::open("/dev/null", O_WRONLY);
+  if (devNull >= 0)
+  {
+    ::dup2(devNull, STDOUT_FILENO);
+    ::close(devNull);
+  }
+  for (const int sig : { SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGSYS })
+    signal(sig, SIG_DFL);
+  setOCCTStageListener([fd](const char* stage) { putRecord(fd, 'S', stage); });
+  BRepLoadOptions here = options;
+  here.progress = [fd](double f) { putRecord(fd, 'P', exactText(f)); };
+  BRepLoadResult result = loadHere(fileName, here);
+  std::string text, error;
+  if (result.ok && !shapeToText(result.shape, text, error))
+  {
+    result.ok = false;
+    result.error = error;
+  }
+  putRecord(fd, 'R', encodeResult(result, text));
+  ::close(fd);
+  _exit(0);
+}
+
+std::string signalName(int sig)
+{
+  switch (sig)
+  {
+    case SIGSEGV:
+      return "access violation (SIGSEGV)";
+    case SIGBUS:
+      return "bus error (SIGBUS)";
+    case SIGILL:
+      return "illegal instruction (SIGILL)";
+    case SIGFPE:
+      return "arithmetic exception (SIGFPE)";
+    case SIGABRT:
+      return "abort (SIGABRT, e.g. heap corruption detected by the C library)";
+    case SIGKILL:
+      return "killed (SIGKILL, e.g. out of memory)";
+    default:
+      return std::string("signal ") + std::to_string(sig);
+  }
+}
+
+// Loads in a forked worker. Returns false (and leaves `result` alone) if no worker could be
+// started, so that the caller loads in its own process instead.
+bool loadInWorker(const std::string& fileName,
+                  const BRepLoadOptions& options,
+                  BRepLoadResult& result)
+{
+  int fds[2];
+  if (::pipe(fds) != 0)
+    return false;
+  // Buffered output would otherwise be written twice, once by the worker.
+  std::fflush(nullptr);
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0)
+  {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return false;
+  }
+  if (pid == 0)
+  {
+    ::close(fds[0]);
+    runWorker(fds[1], fileName, options);
+  }
+  ::close(fds[1]);
+  const int fd = fds[0];
+
+  // The worker stops its interruptible stages itself at the budget; this is for the others.
+  const double grace = 30;
+  const auto end = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(options.timeBudgetSeconds + grace));
+  std::string buffer, stage = "starting", payload;
+  bool haveResult = false, timedOut = false;
+  char chunk[65536];
+  while (true)
+  {
+    int waitMs = -1;
+    if (options.timeBudgetSeconds > 0)
+    {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        end - std::chrono::steady_clock::now());
+      if (left.count() <= 0)
+      {
+        timedOut = true;
+        break;
+      }
+      waitMs = static_cast<int>(std::min<long long>(left.count(), 1000));
+    }
+    pollfd p{ fd, POLLIN, 0 };
+    const int ready = ::poll(&p, 1, waitMs);
+    if (ready < 0 && errno != EINTR)
+      break;
+    if (ready <= 0)
+      continue;
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      break; // end of file: the worker finished or died
+    buffer.append(chunk, static_cast<size_t>(n));
+    // Hand over every complete record.
+    size_t pos = 0;
+    while (buffer.size() - pos >= 9)
+    {
+      uint64_t size = 0;
+      std::memcpy(&size, buffer.data() + pos + 1, sizeof size);
+      if (buffer.size() - pos - 9 < size)
+        break;
+      const char type = buffer[pos];
+      std::string body = buffer.substr(pos + 9, size);
+      pos += 9 + size;
+      if (type == 'S')
+        stage = body;
+      else if (type == 'P' && options.progress)
+        options.progress(std::strtod(body.c_str(), nullptr));
+      else if (type == 'R')
+      {
+        payload = std::move(body);
+        haveResult = true;
+      }
+    }
+    buffer.erase(0, pos);
+  }
+  if (timedOut)
+    ::kill(pid, SIGKILL);
+  ::close(fd);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+
+  result = BRepLoadResult();
+  if (timedOut)
+  {
+    std::ostringstream out;
+    out << "timed out after " << options.timeBudgetSeconds << " s while " << stage
+        << " (the worker process was stopped)";
+    result.error = out.str();
+    return true;
+  }
+  if (!haveResult)
+  {
+    if (WIFSIGNALED(status))
+      result.error = "OCCT crashed while " + stage + ": " + signalName(WTERMSIG(status)) +
+                     " in the reader's worker process";
+    else
+      result.error = "the reader's worker process stopped while " + stage + " (exit status " +
+                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+    return true;
+  }
+  try
+  {
+    FieldReader in(payload);
+    result.ok = in.integer() == 1;
+    result.error = in.next();
+    const int warnings = in.integer();
+    for (int i = 0; i < warnings; ++i)
+      result.warnings.push_back(in.next());
+    BRepSummary& s = result.summary;
+    for (int* n : { &s.solids, &s.shells, &s.closedShells, &s.faces, &s.edges, &s.freeEdges })
+      *n = in.integer();
+    s.volume = in.real();
+    for (double& b : s.bounds)
+      b = in.real();
+    s.unit = in.next();
+    s.fileUnit = in.next();
+    s.sewingToleranceUsed = in.real();
+    const std::string text = in.next();
+    if (result.ok)
+    {
+      std::string error;
+      if (!shapeFromText(text, result.shape, error))
+      {
+        result.ok = false;
+        result.error = "the worker's shape could not be read back: " + error;
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    result = BRepLoadResult();
+    result.error = e.what();
+  }
+  return true;
+}
+}
+
+BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& options)
+{
+  BRepLoadResult result;
+  auto fail = [&](const std::string& why)
+  {
+    result.ok = false;
+    result.error = (fileName.empty() ? std::string("(no file name)") : fileName) + ": " + why;
+    result.shape.Nullify();
+    return result;
+  };
+  if (fileName.empty())
+  {
+    return fail("no file name given");
+  }
+  {
+    std::ifstream probe(fileName, std::ios::binary | std::ios::ate);
+    if (!probe)
+    {
+      return fail("the file does not exist or cannot be opened");
+    }
+    if (probe.tellg() <= 0)
+    {
+      return fail("the file is empty");
+    }
+  }
+  if (!options.isolate || !loadInWorker(fileName, options, result))
+  {
+    result = loadHere(fileName, options);
+  }
+  if (!result.ok)
+  {
+    return fail(result.error.empty() ? "the reader failed without saying why" : result.error);
+  }
   return result;
 }
 }

@@ -30,6 +30,16 @@ struct BRepLoadOptions
   // Output length unit ("MM", "M", "IN", ...); empty keeps the file's own unit.
   std::string outputUnit;
   std::function<void(double)> progress; // 0..1
+  // Wall-clock budget of one load in seconds (<= 0: none). The stages that report progress
+  // (transfer, sewing, healing, gluing) stop when it is spent and the load fails with
+  // "timed out after N s while sewing". Reading the file itself cannot be interrupted.
+  double timeBudgetSeconds = 300;
+  // Load in a forked worker process and take the shape back as BRep text, so that what OCCT
+  // does wrong on a malformed file (heap corruption, an abort, a hang in a stage that cannot be
+  // interrupted) ends the worker, not the caller: the load fails with "OCCT crashed while
+  // transferring ..." or "timed out ...". Without it (or if fork() fails) crashes that raise a
+  // signal are still caught in-process (OCCTGuard.h), but memory corruption is not.
+  bool isolate = true;
 };
 
 struct BRepSummary
@@ -50,7 +60,8 @@ struct BRepSummary
 struct BRepLoadResult
 {
   bool ok = false;
-  std::string error; // set when !ok: what is wrong with the file
+  // Set when !ok: "<file name>: what is wrong", e.g. "a.igs: OCCT crashed while healing: ...".
+  std::string error;
   std::vector<std::string> warnings;
   TopoDS_Shape shape; // compound of solids, then open shells / loose faces
   BRepSummary summary;
@@ -59,13 +70,17 @@ struct BRepLoadResult
 // Returns the format implied by the file name's extension (any case), or Auto if unknown.
 CADFormat formatFromExtension(const std::string& fileName);
 
+// Never throws and never lets a crash inside OCCT end the process (see OCCTGuard.h).
 BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& options);
 
-// Topology counts, volume and bounds of a shape (the unit fields are left empty).
+// Topology counts, volume and bounds of a shape (the unit fields are left empty). Throws
+// std::runtime_error (OCCTStageError) if OCCT fails or crashes on the shape.
 BRepSummary summarizeShape(const TopoDS_Shape& shape);
 
 // The exact shape as BRepTools ASCII text (geometry and topology, no triangulation) and back.
+// shapeToText returns "" if OCCT fails or crashes; the three-argument form says why.
 std::string shapeToText(const TopoDS_Shape& shape);
+bool shapeToText(const TopoDS_Shape& shape, std::string& text, std::string& error);
 bool shapeFromText(const std::string& text, TopoDS_Shape& shape, std::string& error);
 
 // The short IGES name of a length unit ("INCH" -> "IN", "millimetre" -> "MM").

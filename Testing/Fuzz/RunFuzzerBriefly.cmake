@@ -1,0 +1,10 @@
+# ctest helper: runs the libFuzzer target for a few seconds over the regression inputs.
+file(REMOVE_RECURSE ${SCRATCH})
+file(MAKE_DIRECTORY ${SCRATCH})
+execute_process(
+  COMMAND ${FUZZER} -max_total_time=20 -timeout=30 -rss_limit_mb=4096 -print_final_stats=1
+    ${SCRATCH} ${SEEDS}
+  RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "the fuzzer found a problem (exit code ${result}); see the log above")
+endif()
