@@ -54,6 +54,25 @@ inline std::set<std::array<int, 3>> boundaryFaces(const Tets& tets)
   return out;
 }
 
+/// True when no face is used by more than two tets (a conforming mesh: every interior face is
+/// shared by exactly two tets, every other face is a boundary face used once).
+inline bool facesUsedAtMostTwice(const Tets& tets)
+{
+  std::map<std::array<int, 3>, int> count;
+  for (const auto& t : tets)
+    for (int k = 0; k < 4; ++k)
+    {
+      std::array<int, 3> f{};
+      for (int i = 0, n = 0; i < 4; ++i)
+        if (i != k)
+          f[static_cast<std::size_t>(n++)] = t[static_cast<std::size_t>(i)];
+      std::sort(f.begin(), f.end());
+      if (++count[f] > 2)
+        return false;
+    }
+  return true;
+}
+
 inline double totalVolume(const Points& p, const Tets& tets)
 {
   double v = 0;
