@@ -80,3 +80,8 @@ if(corpus_files)
 else()
   afm_add_python_test(corpus.reader LABEL corpus COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py none)
 endif()
+
+# Issue 6: the GUI's quality views (crinkle clip coloured by S with its legend; the histogram in
+# a Bar Chart View), checked pixel by pixel.
+afm_add_python_test(quality.gui LABEL gui TIMEOUT 300
+  COMMAND ${AFM_PVPYTHON} ${here}/test_gui_quality.py)
