@@ -85,3 +85,9 @@ endif()
 # a Bar Chart View), checked pixel by pixel.
 afm_add_python_test(quality.gui LABEL gui TIMEOUT 300
   COMMAND ${AFM_PVPYTHON} ${here}/test_gui_quality.py)
+
+# Issue 6: a pvserver on localhost runs the pipeline (plugin loaded on the server); what the
+# client fetches equals a builtin run. Skipped when pvserver is not installed.
+find_program(AFM_PVSERVER pvserver)
+afm_add_python_test(pipeline.clientserver LABEL clientserver TIMEOUT 300
+  COMMAND ${AFM_PVPYTHON} ${here}/test_client_server.py ${AFM_PVPYTHON} ${AFM_PVSERVER})
