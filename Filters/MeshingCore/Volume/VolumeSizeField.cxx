@@ -53,14 +53,43 @@ VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
     Dims[k] = static_cast<int>(std::ceil(extent[k] / Spacing)) + 3;
   Values.assign(static_cast<std::size_t>(Dims[0]) * Dims[1] * Dims[2], Cap);
 
-  // Seed the grid nodes of each surface node's cell with the graded value, then propagate.
+  // The surface itself may grade faster than the growth rate (a patch refined 1:50 next to
+  // coarse triangles, a fine cavity close to a coarse outer shell). The slope from the growth rate
+  // would then ask for elements far smaller than the coarse triangles right at them, and the fine
+  // front would fill the room those triangles' own elements need. So the slope is raised until
+  // the field at every surface node is at least half that node's own size.
+  std::vector<double> nodeSize(points.size(), 0.0);
+  for (std::size_t n = 0; n < points.size(); ++n)
+    if (count[n] > 0)
+      nodeSize[n] = std::min(Cap, sum[n] / count[n]);
+  constexpr double keptFraction = 0.5;
+  constexpr double largestSlope = 8.0;
+  for (int attempt = 0;; ++attempt)
+  {
+    propagate(points, nodeSize);
+    bool consistent = true;
+    for (std::size_t n = 0; n < points.size() && consistent; ++n)
+      consistent = nodeSize[n] == 0 || sizeAt(points[n]) >= keptFraction * nodeSize[n];
+    if (consistent || Slope >= largestSlope || attempt >= 12)
+      break;
+    Slope = std::min(largestSlope, std::max(2 * Slope, 0.05));
+  }
+  Minimum = *std::min_element(Values.begin(), Values.end());
+}
+
+// Seeds the grid nodes of each surface node's cell with the graded value, then propagates
+// h(x) = min_i (h_i + Slope |x - x_i|) over the grid.
+void VolumeSizeField::propagate(const std::vector<Eigen::Vector3d>& points,
+                                const std::vector<double>& nodeSize)
+{
+  std::fill(Values.begin(), Values.end(), Cap);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   for (std::size_t n = 0; n < points.size(); ++n)
   {
-    if (count[n] == 0)
+    if (nodeSize[n] == 0)
       continue;
-    const double h = std::min(Cap, sum[n] / count[n]);
+    const double h = nodeSize[n];
     const Eigen::Vector3d g = (points[n] - Origin) / Spacing;
     const int i0 = static_cast<int>(std::floor(g.x())), j0 = static_cast<int>(std::floor(g.y())),
               k0 = static_cast<int>(std::floor(g.z()));
@@ -103,7 +132,6 @@ VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
           }
         }
   }
-  Minimum = *std::min_element(Values.begin(), Values.end());
 }
 
 double VolumeSizeField::sizeAt(const Eigen::Vector3d& x) const

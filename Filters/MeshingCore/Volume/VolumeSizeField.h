@@ -24,6 +24,7 @@ public:
   double minimumSize() const { return Minimum; }
 
 private:
+  void propagate(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& nodeSize);
   int cellIndex(int i, int j, int k) const { return (k * Dims[1] + j) * Dims[0] + i; }
 
   Eigen::Vector3d Origin;
