@@ -53,6 +53,7 @@ int ActiveGuards = 0; // stages running in all threads (GuardMutex)
 constexpr int MaxGuardedThreads = 64;
 std::atomic<pthread_t> GuardedThreads[MaxGuardedThreads];
 std::atomic<bool> GuardedSlotUsed[MaxGuardedThreads];
+std::atomic<unsigned> GuardedSignals[MaxGuardedThreads]; // signals handed to OCCT per slot
 
 thread_local int ThreadDepth = 0;
 thread_local int ThreadSlot = -1;
@@ -60,17 +61,18 @@ thread_local bool ThreadOwnsAltStack = false;
 constexpr size_t AltStackSize = 256 * 1024;
 thread_local std::unique_ptr<char[]> ThreadAltStack;
 
-bool currentThreadIsGuarded()
+// The slot of the calling thread if it is inside a stage, else -1.
+int guardedSlot()
 {
   const pthread_t self = pthread_self();
   for (int i = 0; i < MaxGuardedThreads; ++i)
   {
     if (GuardedSlotUsed[i].load() && pthread_equal(GuardedThreads[i].load(), self))
     {
-      return true;
+      return i;
     }
   }
-  return false;
+  return -1;
 }
 
 void callAction(const struct sigaction& action, int sig, siginfo_t* info, void* context)
@@ -103,8 +105,10 @@ void callAction(const struct sigaction& action, int sig, siginfo_t* info, void* 
 
 void dispatch(int sig, siginfo_t* info, void* context)
 {
-  if (currentThreadIsGuarded())
+  const int slot = guardedSlot();
+  if (slot >= 0)
   {
+    ++GuardedSignals[slot];
     // OCCT's handler longjmps to the stage and does not restore the signal mask.
     sigset_t set;
     sigemptyset(&set);
@@ -283,6 +287,7 @@ void runOCCTStage(const char* stage, const std::function<void()>& work)
 {
   ScopedStage scopedStage(stage);
   ScopedSignalGuard guard;
+  const unsigned signalsBefore = ThreadSlot >= 0 ? GuardedSignals[ThreadSlot].load() : 0;
   try
   {
     runCatchingSignals(work);
@@ -293,7 +298,9 @@ void runOCCTStage(const char* stage, const std::function<void()>& work)
   }
   catch (const Standard_Failure& failure)
   {
-    const bool crashed = failure.IsKind(STANDARD_TYPE(OSD_Signal));
+    // A SIGFPE arrives as Standard_NumericError, so count the signals too.
+    const bool crashed = failure.IsKind(STANDARD_TYPE(OSD_Signal)) ||
+                         (ThreadSlot >= 0 && GuardedSignals[ThreadSlot].load() != signalsBefore);
     const char* message = failure.GetMessageString();
     std::ostringstream out;
     out << (crashed ? "OCCT crashed while " : "OCCT failed while ") << stage << ": "
