@@ -66,7 +66,8 @@ SurfaceValidation validateSurface(const SurfaceTriangulation& input)
   const int pointCount = static_cast<int>(P.size());
   for (int i = 0; i < pointCount; ++i)
     if (!P[i].allFinite())
-      return fail("point " + std::to_string(i) + " has a non-finite coordinate " + format(P[i]));
+      return fail("point " + std::to_string(i) + " has a non-finite coordinate (NaN or infinite) " +
+                  format(P[i]));
   // Duplicated points among those the triangles use.
   std::vector<char> used(P.size(), 0);
   for (std::size_t t = 0; t < T.size(); ++t)
@@ -93,16 +94,41 @@ SurfaceValidation validateSurface(const SurfaceTriangulation& input)
     for (std::size_t i = 1; i < order.size(); ++i)
       if (P[order[i]] == P[order[i - 1]])
         return fail("points " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) +
-                    " are duplicates at " + format(P[order[i]]));
+                    " are duplicates at " + format(P[order[i]]) +
+                    " (both used by triangles: an unwelded seam, or coincident shells)");
   }
+  auto nodes = [](const std::array<int, 3>& tri)
+  {
+    return "(" + std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
+           std::to_string(tri[2]) + ")";
+  };
   for (std::size_t t = 0; t < T.size(); ++t)
   {
     const auto& tri = T[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0] ||
-        degenerate(P[tri[0]], P[tri[1]], P[tri[2]]))
-      return fail("triangle " + std::to_string(t) + " (" + std::to_string(tri[0]) + ", " +
-                  std::to_string(tri[1]) + ", " + std::to_string(tri[2]) + ") has zero area at " +
-                  format(P[tri[0]]));
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0])
+      return fail("triangle " + std::to_string(t) + " " + nodes(tri) +
+                  " repeats a point (zero area) at " +
+                  format(P[tri[0] == tri[1] || tri[0] == tri[2] ? tri[0] : tri[1]]));
+    if (degenerate(P[tri[0]], P[tri[1]], P[tri[2]]))
+      return fail("triangle " + std::to_string(t) + " " + nodes(tri) +
+                  " has zero area: its points are collinear, " + format(P[tri[0]]) + ", " +
+                  format(P[tri[1]]) + ", " + format(P[tri[2]]));
+  }
+  // The same three points twice (a duplicated triangle, or a shell given twice on shared points).
+  {
+    std::vector<std::pair<std::array<int, 3>, int>> sorted(T.size());
+    for (std::size_t t = 0; t < T.size(); ++t)
+    {
+      sorted[t] = { T[t], static_cast<int>(t) };
+      std::sort(sorted[t].first.begin(), sorted[t].first.end());
+    }
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+      if (sorted[i].first == sorted[i - 1].first)
+        return fail("triangles " + std::to_string(sorted[i - 1].second) + " and " +
+                    std::to_string(sorted[i].second) + " are duplicates on the same points " +
+                    nodes(sorted[i].first) + " at " + format(P[sorted[i].first[0]]) +
+                    " (a triangle given twice, or coincident shells)");
   }
 
   // Edges: each used by exactly two triangles, once in each direction.
@@ -123,8 +149,11 @@ SurfaceValidation validateSurface(const SurfaceTriangulation& input)
         use.firstTriangle = static_cast<int>(t);
       use.lastTriangle = static_cast<int>(t);
     }
-  for (const auto& [key, use] : edges)
+  // In triangle order, so that the edge reported does not depend on the hash table's order.
+  for (std::size_t edgeOf = 0; edgeOf < 3 * T.size(); ++edgeOf)
   {
+    const long long key = edgeKey(T[edgeOf / 3][edgeOf % 3], T[edgeOf / 3][(edgeOf % 3 + 1) % 3]);
+    const EdgeUse& use = edges.at(key);
     const int u = static_cast<int>(key >> 32), v = static_cast<int>(key & 0xffffffff);
     const std::string where = "edge (" + std::to_string(u) + ", " + std::to_string(v) + ") from " +
                               format(P[u]) + " to " + format(P[v]) + " (triangle " +
@@ -133,8 +162,15 @@ SurfaceValidation validateSurface(const SurfaceTriangulation& input)
     if (uses == 1)
       return fail("surface is not closed: " + where + " belongs to one triangle only");
     if (uses > 2)
+    {
+      std::string list;
+      for (std::size_t t = 0; t < T.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+          if (edgeKey(T[t][k], T[t][(k + 1) % 3]) == key)
+            list += (list.empty() ? "" : ", ") + std::to_string(t);
       return fail("surface is not edge-manifold: " + where + " belongs to " + std::to_string(uses) +
-                  " triangles");
+                  " triangles (" + list + ")");
+    }
     if (use.forward != 1)
       return fail("surface is not consistently oriented: " + where +
                   " is used twice in the same direction, by triangles " +

@@ -71,9 +71,9 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
   TetrahedralizeResult result;
   if (surface.triangles.empty())
   {
-    result.status = TetrahedralizeResult::Status::Success;
-    result.points = surface.points;
-    result.message = "empty input";
+    result.status = TetrahedralizeResult::Status::InvalidInput;
+    result.message = "empty input: the surface has no triangles (" +
+                     std::to_string(surface.points.size()) + " points)";
     return result;
   }
   const SurfaceValidation validation = validateSurface(surface);

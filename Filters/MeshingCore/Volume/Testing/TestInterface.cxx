@@ -26,6 +26,21 @@ void expectInvalid(const SurfaceTriangulation& s, const std::string& fragment)
 }
 } // namespace
 
+// One test per kind of invalid input; each asserts InvalidInput and the words that name the
+// problem, and that the message names the offending ids.
+
+namespace
+{
+SurfaceTriangulation joined(SurfaceTriangulation a, const SurfaceTriangulation& b)
+{
+  const int offset = static_cast<int>(a.points.size());
+  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+  for (auto t : b.triangles)
+    a.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  return a;
+}
+} // namespace
+
 TEST(InputValidation, OpenSurfaceNamesTheEdge)
 {
   SurfaceTriangulation s = subdividedCube(2);
@@ -39,6 +54,7 @@ TEST(InputValidation, InconsistentOrientation)
   SurfaceTriangulation s = subdividedCube(2);
   std::swap(s.triangles[3][1], s.triangles[3][2]);
   expectInvalid(s, "consistently oriented");
+  expectInvalid(s, "by triangles 0 and 3");
 }
 
 TEST(InputValidation, NonManifoldEdge)
@@ -48,36 +64,115 @@ TEST(InputValidation, NonManifoldEdge)
   expectInvalid(s, "edge-manifold");
 }
 
+TEST(InputValidation, ThreeTrianglesOnAnEdge)
+{
+  // Two tetrahedra on the shared face (0,1,2), with that face kept: its edges have three
+  // triangles each, every other edge two.
+  SurfaceTriangulation s;
+  s.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  s.triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 }, // tet above
+                  { 2, 1, 4 }, { 0, 4, 1 }, { 0, 2, 4 } };            // tet below, open at 012
+  expectInvalid(s, "not edge-manifold");
+  expectInvalid(s, "belongs to 3 triangles");
+}
+
 TEST(InputValidation, SelfIntersection)
 {
   SurfaceTriangulation s = subdividedCube(1);
   SurfaceTriangulation other =
     icosphere(1, 0.4, Eigen::Vector3d(1.0, 0.5, 0.5)); // pokes through x = 1
-  const int offset = static_cast<int>(s.points.size());
-  s.points.insert(s.points.end(), other.points.begin(), other.points.end());
-  for (auto t : other.triangles)
-    s.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
-  expectInvalid(s, "intersects itself");
+  expectInvalid(joined(s, other), "intersects itself");
 }
 
-TEST(InputValidation, NaNDuplicatesAndZeroArea)
+TEST(InputValidation, InterpenetratingCubes)
+{
+  SurfaceTriangulation second = subdividedCube(2);
+  for (auto& p : second.points)
+    p += Eigen::Vector3d(0.5, 0.3, 0.2);
+  const SurfaceTriangulation s = joined(subdividedCube(2), second);
+  expectInvalid(s, "intersects itself");
+  expectInvalid(s, "triangles ");
+}
+
+TEST(InputValidation, CoincidentShells)
+{
+  // The same sphere twice with its own copies of the points: duplicated points.
+  const SurfaceTriangulation sphere = icosphere(1);
+  expectInvalid(joined(sphere, sphere), "duplicates");
+  expectInvalid(joined(sphere, sphere), "coincident shells");
+  // The same sphere twice on the same points: duplicated triangles.
+  SurfaceTriangulation shared = sphere;
+  shared.triangles.insert(shared.triangles.end(), sphere.triangles.begin(), sphere.triangles.end());
+  expectInvalid(shared, "triangles 0 and 80 are duplicates");
+}
+
+TEST(InputValidation, NaNCoordinate)
 {
   SurfaceTriangulation nan = subdividedCube(1);
   nan.points[2].y() = std::numeric_limits<double>::quiet_NaN();
   expectInvalid(nan, "non-finite");
+  expectInvalid(nan, "point 2 ");
+}
 
+TEST(InputValidation, InfiniteCoordinate)
+{
+  SurfaceTriangulation inf = subdividedCube(1);
+  inf.points[5].z() = -std::numeric_limits<double>::infinity();
+  expectInvalid(inf, "non-finite");
+  expectInvalid(inf, "point 5 ");
+}
+
+TEST(InputValidation, DuplicatedPoints)
+{
+  // Two points with identical coordinates, used by different triangles.
   SurfaceTriangulation duplicated = subdividedCube(1);
   duplicated.points.push_back(duplicated.points[0]);
   duplicated.triangles[0][0] = static_cast<int>(duplicated.points.size()) - 1;
   expectInvalid(duplicated, "duplicates");
+  expectInvalid(duplicated, "points 0 and 8");
+}
 
+TEST(InputValidation, ZeroAreaTriangle)
+{
+  // A closed, consistently oriented surface with one triangle of three distinct collinear
+  // points: triangle (a,b,c) is split at the midpoint m of its edge (a,b) and (a,b,m) closes it.
+  SurfaceTriangulation s = subdividedCube(1);
+  const auto t = s.triangles[0];
+  s.points.push_back(0.5 * (s.points[t[0]] + s.points[t[1]]));
+  const int m = static_cast<int>(s.points.size()) - 1;
+  s.triangles[0] = { t[0], m, t[2] };
+  s.triangles.push_back({ m, t[1], t[2] });
+  s.triangles.push_back({ t[0], t[1], m });
+  expectInvalid(s, "zero area");
+  expectInvalid(s, "collinear");
+  expectInvalid(s, "triangle " + std::to_string(s.triangles.size() - 1));
+}
+
+TEST(InputValidation, RepeatedIndex)
+{
   SurfaceTriangulation flat = subdividedCube(1);
   flat.triangles.push_back({ 0, 0, 1 });
-  expectInvalid(flat, "zero area");
+  expectInvalid(flat, "repeats a point");
+  expectInvalid(flat, "triangle 12 (0, 0, 1)");
+}
 
+TEST(InputValidation, IndexOutOfRange)
+{
   SurfaceTriangulation badIndex = subdividedCube(1);
   badIndex.triangles[0][1] = 99;
   expectInvalid(badIndex, "does not exist");
+  expectInvalid(badIndex, "triangle 0 refers to point 99");
+  SurfaceTriangulation negative = subdividedCube(1);
+  negative.triangles[4][2] = -1;
+  expectInvalid(negative, "triangle 4 refers to point -1");
+}
+
+TEST(InputValidation, EmptyInput)
+{
+  expectInvalid(SurfaceTriangulation{}, "empty input");
+  SurfaceTriangulation pointsOnly = subdividedCube(1);
+  pointsOnly.triangles.clear();
+  expectInvalid(pointsOnly, "no triangles");
 }
 
 TEST(Orientation, InwardSurfaceIsDetectedAndMeshed)
@@ -112,13 +207,6 @@ TEST(Orientation, TwoSeparateSolids)
   const auto result = run(s);
   ASSERT_EQ(result.status, Status::Success) << result.message;
   EXPECT_TRUE(checkMesh(s, result).valid());
-}
-
-TEST(Interface, EmptyInputGivesEmptyOutput)
-{
-  const auto result = run(SurfaceTriangulation{});
-  EXPECT_EQ(result.status, Status::Success);
-  EXPECT_TRUE(result.tets.empty());
 }
 
 TEST(Interface, ProgressIsMonotoneAndEndsAtOne)
