@@ -14,6 +14,10 @@ namespace afm
 namespace
 {
 
+// Smaller gains (of the worst S, or of sum(log S)) are rounding noise: a node at its optimum
+// would otherwise keep moving by an ulp and keep its neighbours active.
+constexpr double kMinGain = 1e-9;
+
 // Quality of a node's star at a trial position: worst S and sum(log S).
 struct StarValue
 {
@@ -117,7 +121,7 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
   auto tryMaxMin = [&](const Eigen::Vector3d& q)
   {
     StarValue value = star.value(q);
-    if (value.worst > bestValue.worst && star.allPositive(q))
+    if (value.worst > bestValue.worst + kMinGain && star.allPositive(q))
     {
       best = q;
       bestValue = value;
@@ -169,7 +173,7 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
   auto tryLog = [&](const Eigen::Vector3d& q)
   {
     StarValue value = star.value(q);
-    if (value.worst >= floor && value.logSum > bestValue.logSum && star.allPositive(q))
+    if (value.worst >= floor && value.logSum > bestValue.logSum + kMinGain && star.allPositive(q))
     {
       best = q;
       bestValue = value;
@@ -248,15 +252,23 @@ int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
   const NodeTets adj = buildNodeTets(static_cast<int>(points.size()), tets);
   std::vector<int> nodes;
   for (std::size_t v = 0; v < points.size(); ++v)
-    if (!fixed[v] && adj.offsets[v] != adj.offsets[v + 1] && (!active || (*active)[v]))
+    if (!fixed[v] && adj.offsets[v] != adj.offsets[v + 1])
       nodes.push_back(static_cast<int>(v));
   const std::vector<std::vector<int>> groups = colourNodes(nodes, tets, adj, points.size());
+  // A node is tried when flagged at the start or when a node of its star moved earlier in this
+  // sweep (the flags are only raised between colours, so that stays thread-independent).
+  std::vector<char> tryNode = active ? *active : std::vector<char>(points.size(), 1);
 
   int moves = 0;
   std::vector<Eigen::Vector3d> result;
+  std::vector<int> group;
   const int threads = std::max(1, options.threads);
-  for (const std::vector<int>& group : groups)
+  for (const std::vector<int>& colour : groups)
   {
+    group.clear();
+    for (int v : colour)
+      if (tryNode[static_cast<std::size_t>(v)])
+        group.push_back(v);
     // No node of the group is in another's star: each result reads only positions the group
     // does not change, whatever the order or the thread computing it.
     result.resize(group.size());
@@ -290,10 +302,13 @@ int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
       points[v] = result[i];
       moved[v] = true;
       ++moves;
-      if (changed)
-        for (int k = adj.offsets[v]; k < adj.offsets[v + 1]; ++k)
-          for (int u : tets[static_cast<std::size_t>(adj.ids[static_cast<std::size_t>(k)])])
+      for (int k = adj.offsets[v]; k < adj.offsets[v + 1]; ++k)
+        for (int u : tets[static_cast<std::size_t>(adj.ids[static_cast<std::size_t>(k)])])
+        {
+          tryNode[static_cast<std::size_t>(u)] = 1;
+          if (changed)
             (*changed)[static_cast<std::size_t>(u)] = 1;
+        }
     }
   }
   return moves;

@@ -26,9 +26,12 @@ struct SmoothingSweepOptions
 /// the same for every thread count), index order within a colour. A move is accepted only when
 /// every incident tet stays positively oriented (exact) and the incident worst S does not drop
 /// (it strictly rises, or it stays at least where it was and sum(log S) strictly rises).
-/// With `active` (one flag per point) only flagged nodes are tried. Sets moved[v] = true for each
-/// node moved and, with `changed`, changed[u] = 1 for every node u of a tet of a moved node (the
-/// nodes whose neighbourhood changed). Returns the number of accepted moves.
+/// With `active` (one flag per point) only flagged nodes are tried, and those of a later colour
+/// whose star a move of this sweep changed: a node whose star (positions and tets) is as it was
+/// when it was last tried without moving would not move (up to the rounding of sums taken in tet
+/// order, which swaps renumber). Sets moved[v] = true for each node moved and, with `changed`,
+/// changed[u] = 1 for every node u of a tet of a moved node (the nodes whose neighbourhood
+/// changed). Returns the number of accepted moves.
 int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
                        const std::vector<std::array<int, 4>>& tets,
                        const std::vector<bool>& fixed,

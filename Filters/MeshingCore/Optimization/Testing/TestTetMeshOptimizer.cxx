@@ -1,5 +1,6 @@
 #include "EdgeFaceSwaps.h"
 #include "MeshChecks.h"
+#include "QualitySmoothing.h"
 #include "TetMeshOptimizer.h"
 
 #include <gtest/gtest.h>
@@ -442,4 +443,78 @@ TEST(TetMeshOptimizer, SameResultForAnyThreadCount)
                         runs[0].points.data(),
                         before.points.size() * sizeof(Eigen::Vector3d)),
             0);
+}
+
+TEST(TetMeshOptimizer, ActiveSmoothingMatchesFullSmoothing)
+{
+  // A smoothing sweep that tries only the nodes whose star changed in the sweep before (and
+  // those a move of this sweep reaches) gives bitwise what a sweep over every node gives. Free:
+  // the cell centres with i+j+k even (no two share a tet, so each settles on its own and is
+  // then skipped) and the interior cell corners below z = 0.5 (which keep interacting).
+  const int n = 6;
+  Mesh m = jitteredBcc(n, 0.25, 31);
+  const std::size_t corners = static_cast<std::size_t>((n + 1) * (n + 1) * (n + 1));
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+  {
+    if (i >= corners)
+    {
+      const int c = static_cast<int>(i - corners);
+      m.fixed[i] = (c % n + c / n % n + c / (n * n)) % 2 != 0;
+    }
+    else if (!m.fixed[i])
+      m.fixed[i] = m.points[i].z() > 0.5;
+  }
+  ASSERT_TRUE(allPositive(m.points, m.tets));
+  std::vector<bool> moved(m.points.size(), false);
+  std::vector<char> changed(m.points.size(), 1);
+  int skipped = 0;
+  for (int sweep = 0; sweep < 8; ++sweep)
+  {
+    const std::vector<char> active = changed;
+    Points full = m.points;
+    std::vector<bool> movedFull = moved;
+    smoothTetMeshSweep(full, m.tets, m.fixed, movedFull);
+    std::fill(changed.begin(), changed.end(), 0);
+    smoothTetMeshSweep(m.points, m.tets, m.fixed, moved, {}, &active, &changed);
+    ASSERT_EQ(std::memcmp(full.data(), m.points.data(), full.size() * sizeof(Eigen::Vector3d)), 0)
+      << "sweep " << sweep;
+    for (std::size_t i = 0; i < active.size(); ++i)
+      skipped += !m.fixed[i] && !active[i] ? 1 : 0;
+  }
+  std::printf("free nodes skipped over 8 sweeps: %d\n", skipped);
+  EXPECT_GT(skipped, 0);
+}
+
+TEST(TetMeshOptimizer, MoveActivatesLaterNeighbours)
+{
+  // Only node u is flagged; once it moves, its free neighbours of later colours are tried in the
+  // same sweep (and move: the mesh is jittered). Every other node that moves is in the star of
+  // one that moved.
+  Mesh m = jitteredBcc(4, 0.25, 41);
+  const std::size_t n = m.points.size();
+  std::size_t u = 0;
+  while (m.fixed[u])
+    ++u; // the first free node: colour 0
+  std::vector<char> active(n, 0), changed(n, 0);
+  active[u] = 1;
+  std::vector<bool> moved(n, false);
+  smoothTetMeshSweep(m.points, m.tets, m.fixed, moved, {}, &active, &changed);
+  ASSERT_TRUE(moved[u]);
+  std::set<std::size_t> star;
+  for (const auto& t : m.tets)
+    if (std::find(t.begin(), t.end(), static_cast<int>(u)) != t.end())
+      for (int v : t)
+        star.insert(static_cast<std::size_t>(v));
+  int neighboursMoved = 0;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (moved[v])
+    {
+      EXPECT_TRUE(changed[v]);
+    }
+    if (star.count(v) && v != u && moved[v])
+      ++neighboursMoved;
+  }
+  EXPECT_GT(neighboursMoved, 0);
+  EXPECT_TRUE(allPositive(m.points, m.tets));
 }
