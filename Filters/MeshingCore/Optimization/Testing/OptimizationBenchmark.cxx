@@ -126,38 +126,55 @@ void run(const std::string& name,
       sum[f] += q;
       below[f] += q < 0.8 ? 1 : 0;
     }
-    // Tets on a boundary face that no apex could bring to S >= 0.8.
-    int forced = 0, forcedBelow = 0;
+    // What the fixed surface forces: tets with four fixed nodes (only swaps change them), and
+    // tets on a fixed triangle (three fixed nodes) that no apex could bring to S >= 0.8, or to
+    // S >= 0.5. The minimum S and dihedral are also given over the tets not forced below 0.5.
+    int allFixed = 0, capped08 = 0, capped05 = 0;
+    double freeMinS = 1, freeMinDihedral = 180;
     for (const auto& t : mesh.tets)
     {
+      const auto& p = mesh.points;
+      std::array<Eigen::Vector3d, 4> x;
       int f = 0, free = -1;
       for (int k = 0; k < 4; ++k)
+      {
+        x[static_cast<std::size_t>(k)] =
+          p[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
         if (fixed[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])])
           ++f;
         else
           free = k;
-      if (f < 3)
-        continue;
-      const auto& p = mesh.points;
-      std::array<Eigen::Vector3d, 3> tri;
-      for (int k = 0, m = 0; k < 4; ++k)
-        if (k != free && m < 3)
-          tri[static_cast<std::size_t>(m++)] =
-            p[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
-      if (bestApexS(tri[0], tri[1], tri[2]) < 0.8)
+      }
+      double cap = 1;
+      if (f == 4)
       {
-        ++forced;
-        double q = normalizedRadiusRatio(p[static_cast<std::size_t>(t[0])],
-                                         p[static_cast<std::size_t>(t[1])],
-                                         p[static_cast<std::size_t>(t[2])],
-                                         p[static_cast<std::size_t>(t[3])]);
-        forcedBelow += q < 0.8 ? 1 : 0;
+        ++allFixed;
+        cap = 0;
+      }
+      else if (f == 3)
+      {
+        std::array<Eigen::Vector3d, 3> tri;
+        for (int k = 0, m = 0; k < 4; ++k)
+          if (k != free)
+            tri[static_cast<std::size_t>(m++)] = x[static_cast<std::size_t>(k)];
+        cap = bestApexS(tri[0], tri[1], tri[2]);
+        capped08 += cap < 0.8 ? 1 : 0;
+        capped05 += cap < 0.5 ? 1 : 0;
+      }
+      if (cap >= 0.5)
+      {
+        freeMinS = std::min(freeMinS, normalizedRadiusRatio(x[0], x[1], x[2], x[3]));
+        freeMinDihedral =
+          std::min(freeMinDihedral, dihedralAngles(x[0], x[1], x[2], x[3]).minDegrees);
       }
     }
-    std::printf(
-      "    %d tets with 3+ fixed nodes on a triangle no apex brings to 0.8 (%.1f%% of all)\n",
-      forced,
-      100.0 * forced / static_cast<double>(mesh.tets.size()));
+    std::printf("    forced: %d tets with 4 fixed nodes, %d on a fixed triangle capped below S 0.8 "
+                "(%d below 0.5); the others: min S %.4f, min dihedral %.2f\n",
+                allFixed,
+                capped08,
+                capped05,
+                freeMinS,
+                freeMinDihedral);
     for (int f = 0; f < 5; ++f)
       if (count[f])
         std::printf("    %d fixed nodes: %6d tets, mean S %.4f, %5.1f%% below 0.8\n",
