@@ -116,15 +116,38 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
   Eigen::Vector3d best = start;
   StarValue bestValue = star.value(start);
   const double startWorst = bestValue.worst;
+  // The positions taken, in order. S > 0 in floating point does not prove the orientation: the
+  // exact check runs once, on the last one, and on the ones before only if that fails. Each of
+  // them keeps the worst S at least where it started.
+  std::array<Eigen::Vector3d, 16> taken;
+  std::size_t numTaken = 0;
+  auto take = [&](const Eigen::Vector3d& q, const StarValue& value)
+  {
+    best = q;
+    bestValue = value;
+    if (numTaken == taken.size())
+    {
+      // Full (not with the default iteration counts): forget the oldest.
+      std::copy(taken.begin() + 1, taken.end(), taken.begin());
+      --numTaken;
+    }
+    taken[numTaken++] = q;
+  };
+  auto finish = [&]() -> Eigen::Vector3d
+  {
+    while (numTaken > 0)
+      if (star.allPositive(taken[--numTaken]))
+        return taken[numTaken];
+    return start;
+  };
 
   // Phase 1, max-min: a candidate is taken when it strictly raises the worst S.
   auto tryMaxMin = [&](const Eigen::Vector3d& q)
   {
     StarValue value = star.value(q);
-    if (value.worst > bestValue.worst + kMinGain && star.allPositive(q))
+    if (value.worst > bestValue.worst + kMinGain)
     {
-      best = q;
-      bestValue = value;
+      take(q, value);
       return true;
     }
     return false;
@@ -163,7 +186,7 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
       break;
   }
   if (!options.smoothObjective)
-    return best;
+    return finish();
 
   // Phase 2: ascent on sum(log S), the worst S kept at least where it was before phase 1 (not
   // where phase 1 left it: at the max-min point two or more tets are tied worst and nearly every
@@ -173,10 +196,9 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
   auto tryLog = [&](const Eigen::Vector3d& q)
   {
     StarValue value = star.value(q);
-    if (value.worst >= floor && value.logSum > bestValue.logSum + kMinGain && star.allPositive(q))
+    if (value.worst >= floor && value.logSum > bestValue.logSum + kMinGain)
     {
-      best = q;
-      bestValue = value;
+      take(q, value);
       return true;
     }
     return false;
@@ -203,7 +225,7 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
       break;
     step = std::min(0.2, step * 2);
   }
-  return best;
+  return finish();
 }
 
 // Greedy colouring of the free nodes to smooth, in index order: a node takes the smallest colour
