@@ -518,3 +518,96 @@ TEST(TetMeshOptimizer, MoveActivatesLaterNeighbours)
   EXPECT_GT(neighboursMoved, 0);
   EXPECT_TRUE(allPositive(m.points, m.tets));
 }
+
+namespace
+{
+// One free node (index 6, off-centre) inside a fixed irregular octahedron: eight tets.
+Mesh octahedronStar(const Eigen::Vector3d& inner)
+{
+  Mesh m;
+  m.points = { { 1.0, 0, 0 }, { -0.9, 0, 0 }, { 0, 1.3, 0 }, { 0, -1.1, 0 },
+               { 0, 0, 0.8 }, { 0, 0, -1.0 }, inner };
+  m.fixed = { true, true, true, true, true, true, false };
+  for (int x : { 0, 1 })
+    for (int y : { 2, 3 })
+      for (int z : { 4, 5 })
+        m.tets.push_back({ 6, x, y, z });
+  for (auto& t : m.tets)
+    if (orient3d(m.points[static_cast<std::size_t>(t[0])],
+                 m.points[static_cast<std::size_t>(t[1])],
+                 m.points[static_cast<std::size_t>(t[2])],
+                 m.points[static_cast<std::size_t>(t[3])]) < 0)
+      std::swap(t[0], t[1]);
+  m.origin = { 0, 1, 2, 3, 4, 5, 6, 7 };
+  return m;
+}
+} // namespace
+
+TEST(TetMeshOptimizer, LogPhaseRaisesTheMean)
+{
+  // Max-min alone stops moving a node once its worst tet is as good as it gets; the sum(log S)
+  // phase (which may give back worst S down to where the node started) keeps improving the
+  // other tets. One free node in a fixed octahedron: a small gain, never below the start.
+  {
+    const Mesh start = octahedronStar({ 0.35, -0.3, 0.1 });
+    ASSERT_TRUE(allPositive(start.points, start.tets));
+    const Stats s0 = stats(start.points, start.tets);
+    Stats result[2];
+    for (int withLog : { 0, 1 })
+    {
+      Mesh m = start;
+      std::vector<bool> moved(m.points.size(), false);
+      SmoothingSweepOptions o;
+      o.smoothObjective = withLog != 0;
+      for (int sweep = 0; sweep < 30; ++sweep)
+        smoothTetMeshSweep(m.points, m.tets, m.fixed, moved, o);
+      EXPECT_TRUE(allPositive(m.points, m.tets));
+      result[withLog] = stats(m.points, m.tets);
+      EXPECT_GE(result[withLog].minS, s0.minS);
+    }
+    EXPECT_GT(result[1].meanS, result[0].meanS);
+  }
+  // On a whole mesh the gain is large: smoothing only, as many passes as it takes.
+  const Mesh before = jitteredBcc(6, 0.25, 43);
+  Stats result[2];
+  for (int withLog : { 0, 1 })
+  {
+    Mesh m = before;
+    TetOptimizationOptions o;
+    o.swaps = false;
+    o.smoothObjective = withLog != 0;
+    o.passes = 20;
+    TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
+    expectInvariants(before, m, r);
+    result[withLog] = stats(m.points, m.tets);
+  }
+  std::printf("BCC smoothing: max-min mean %.4f (%.1f%% >= 0.8), with log phase mean %.4f "
+              "(%.1f%%)\n",
+              result[0].meanS,
+              100 * result[0].fractionAbove08,
+              result[1].meanS,
+              100 * result[1].fractionAbove08);
+  // (Here the fraction >= 0.8 drops, 92% -> 84%: the log phase balances the half-pyramids on
+  // the fixed cube faces. On advancing-front meshes it rises, see README.md.)
+  EXPECT_GT(result[1].meanS, result[0].meanS + 0.01);
+}
+
+TEST(TetMeshOptimizer, PassesStopWhenTheMeanStopsRising)
+{
+  const Mesh before = jitteredGrid(6, 0.2, 15);
+  Mesh m = before;
+  TetOptimizationOptions o;
+  o.passes = 50;
+  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
+  expectInvariants(before, m, r);
+  ASSERT_EQ(static_cast<int>(r.passMeanS.size()), r.passes);
+  ASSERT_GE(r.passes, 2);
+  EXPECT_LT(r.passes, 50);
+  // Every pass but the last gained at least minMeanGain; the last gained less.
+  for (int p = 1; p + 1 < r.passes; ++p)
+    EXPECT_GE(r.passMeanS[static_cast<std::size_t>(p)] -
+                r.passMeanS[static_cast<std::size_t>(p) - 1],
+              o.minMeanGain);
+  EXPECT_LT(r.passMeanS.back() - r.passMeanS[r.passMeanS.size() - 2], o.minMeanGain);
+  EXPECT_DOUBLE_EQ(r.passMeanS.back(), r.meanSAfter);
+}
