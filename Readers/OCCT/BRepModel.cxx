@@ -1,6 +1,7 @@
 #include "BRepModel.h"
 
 #include "AssemblyGlue.h"
+#include "IGESPrecheck.h"
 #include "OCCTGuard.h"
 #include "OCCTMessages.h"
 
@@ -47,6 +48,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include <fcntl.h>
@@ -307,6 +309,15 @@ bool readIGES(const std::string& fileName,
               OCCTDeadline& deadline)
 {
   Interface_Static::SetCVal("xstep.cascade.unit", "MM");
+  {
+    std::ifstream in(fileName, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    error = precheckIGESText(text);
+    if (!error.empty())
+    {
+      return false;
+    }
+  }
   IGESControl_Reader reader;
   IFSelect_ReturnStatus status = IFSelect_RetVoid;
   runOCCTStage("reading", [&] { status = reader.ReadFile(fileName.c_str()); });

@@ -9,9 +9,11 @@
 # - As its own project, to fuzz (needs clang with libFuzzer):
 #     cmake -S Testing/Fuzz -B /tmp/afm-fuzz -DCMAKE_CXX_COMPILER=clang++
 #     cmake --build /tmp/afm-fuzz
-#     /tmp/afm-fuzz/fuzz_iges_reader -timeout=30 -rss_limit_mb=4096 CORPUS_DIR Data/ \
-#       Testing/Fuzz/regressions/
-#   (libFuzzer adds new inputs to the first directory, so give it a scratch one first.)
+#     ASAN_OPTIONS=detect_leaks=0 /tmp/afm-fuzz/fuzz_iges_reader -detect_leaks=0 -timeout=30 \
+#       -rss_limit_mb=4096 -max_total_time=600 CORPUS_DIR Data/ Testing/Fuzz/regressions/
+#   (libFuzzer adds new inputs to the first directory, so give it a scratch one first; add
+#   -fork=1 -ignore_crashes=1 to keep going after a finding. See FuzzEntry.h for the
+#   AFM_FUZZ_* environment variables.)
 cmake_minimum_required(VERSION 3.16)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
@@ -50,8 +52,9 @@ target_include_directories(afm_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_D
 
 set(AFM_FUZZ_REGRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 add_test(NAME reader.fuzz_regressions COMMAND afm_fuzz_regressions ${AFM_FUZZ_REGRESSIONS})
+# OCCT leaks (and a caught crash leaks what the abandoned frames held): no leak checking.
 set_tests_properties(reader.fuzz_regressions PROPERTIES LABELS "reader" TIMEOUT 600
-  ENVIRONMENT "AFM_FUZZ_BUDGET=60")
+  ENVIRONMENT "AFM_FUZZ_BUDGET=60;ASAN_OPTIONS=detect_leaks=0")
 
 if(AFM_FUZZ_TARGET)
   # A few seconds of fuzzing from the regressions; new inputs go to a scratch directory.
@@ -62,13 +65,14 @@ if(AFM_FUZZ_TARGET)
 else()
   find_program(AFM_CLANGXX NAMES clang++ clang++-14)
   if(AFM_CLANGXX)
-    # Builds this directory as its own clang project and runs its tests (fuzz.short_run).
+    # Builds this directory as its own clang project and runs its tests there (the regressions
+    # under AddressSanitizer, then fuzz.short_run).
     add_test(NAME reader.fuzz_build COMMAND ${CMAKE_CTEST_COMMAND}
       --build-and-test ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/clang-fuzz
       --build-generator ${CMAKE_GENERATOR}
       --build-options -DCMAKE_CXX_COMPILER=${AFM_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DOpenCASCADE_DIR=${OpenCASCADE_DIR}
-      --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure -L fuzz)
+      --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
     set_tests_properties(reader.fuzz_build PROPERTIES LABELS "reader;fuzz" TIMEOUT 1200)
   endif()
 endif()
