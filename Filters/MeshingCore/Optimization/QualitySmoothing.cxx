@@ -90,7 +90,8 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
                            const std::vector<std::array<int, 4>>& tets,
                            const NodeTets& adj,
                            int v,
-                           const SmoothingSweepOptions& options)
+                           const SmoothingSweepOptions& options,
+                           double meshMin)
 {
   const std::size_t sv = static_cast<std::size_t>(v);
   Star star{
@@ -153,15 +154,18 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
     return false;
   };
 
+  // Phase 1 only below the relaxed floor: above it, the log phase may trade worst S down to the
+  // floor, and a max-min step every sweep would undo that every sweep.
+  const bool maxMin = !options.smoothObjective || startWorst < options.relaxedFloor;
   // Laplacian line search: the full step first, shorter ones if it does not help.
   for (double t : { 1.0, 0.5, 0.25, 0.1 })
-    if (tryMaxMin(start + t * (centroid - start)))
+    if (maxMin && tryMaxMin(start + t * (centroid - start)))
       break;
 
   // Ascent on the worst tet's S (finite-difference gradient); the line search over all
   // incident tets keeps a step from trading one bad tet for another.
   const double h = 1e-6 * length;
-  for (int iter = 0; iter < 3; ++iter)
+  for (int iter = 0; iter < (maxMin ? 3 : 0); ++iter)
   {
     const int worstTet = bestValue.worstTet;
     Eigen::Vector3d grad;
@@ -190,9 +194,10 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
 
   // Phase 2: ascent on sum(log S), the worst S kept at least where it was before phase 1 (not
   // where phase 1 left it: at the max-min point two or more tets are tied worst and nearly every
-  // direction lowers one of them). A log barrier weighs the poor tets most and cannot move a tet
-  // to S = 0.
-  const double floor = startWorst;
+  // direction lowers one of them), or at least at the relaxed floor when it was above it, and
+  // never below the mesh's worst S. A log barrier weighs the poor tets most and cannot move a
+  // tet to S = 0.
+  const double floor = std::max(meshMin, std::min(startWorst, options.relaxedFloor));
   auto tryLog = [&](const Eigen::Vector3d& q)
   {
     StarValue value = star.value(q);
@@ -281,6 +286,15 @@ int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
   // sweep (the flags are only raised between colours, so that stays thread-independent).
   std::vector<char> tryNode = active ? *active : std::vector<char>(points.size(), 1);
 
+  // The relaxed floor of the log phase never goes below the mesh's worst S at the start.
+  double meshMin = options.relaxedFloor < 1 ? 1 : 0;
+  if (options.relaxedFloor < 1)
+    for (const auto& t : tets)
+      meshMin = std::min(meshMin,
+                         normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
+                                               points[static_cast<std::size_t>(t[1])],
+                                               points[static_cast<std::size_t>(t[2])],
+                                               points[static_cast<std::size_t>(t[3])]));
   int moves = 0;
   std::vector<Eigen::Vector3d> result;
   std::vector<int> group;
@@ -297,7 +311,7 @@ int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
     auto work = [&](std::size_t first, std::size_t last)
     {
       for (std::size_t i = first; i < last; ++i)
-        result[i] = smoothNode(points, tets, adj, group[i], options);
+        result[i] = smoothNode(points, tets, adj, group[i], options, meshMin);
     };
     const std::size_t n = group.size();
     // Threads only pay for themselves on large groups.

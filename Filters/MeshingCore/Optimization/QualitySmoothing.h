@@ -1,5 +1,5 @@
 // Quality-driven smoothing: each free node moves to raise the worst S of its incident tets, then
-// the sum of log S of its incident tets without lowering their worst S again.
+// the sum of log S of its incident tets, its worst S kept above a floor.
 #pragma once
 
 #include <Eigen/Dense>
@@ -13,25 +13,31 @@ namespace afm
 struct SmoothingSweepOptions
 {
   /// After the max-min ascent, gradient steps on sum(log S) of the node's tets that keep their
-  /// worst S at least where the max-min ascent left it.
+  /// worst S above the floor below.
   bool smoothObjective = true;
   int logIterations = 3; ///< gradient steps on sum(log S) per node and sweep
-  int threads =
-    1; ///< nodes of one colour are smoothed in parallel; the result does not depend on it
+  /// The log phase keeps the node's worst S >= max(the mesh's worst S at the start of the sweep,
+  /// min(the node's worst S before, relaxedFloor)); 1: never below where it was. The max-min
+  /// ascent runs only for nodes whose worst S is below it.
+  double relaxedFloor = 0.6;
+  /// Nodes of one colour are smoothed in parallel; the result does not depend on it.
+  int threads = 1;
   int minNodesPerThread = 256; ///< a colour with fewer nodes per thread uses fewer threads
 };
 
 /// One Gauss-Seidel sweep over the free nodes, colour by colour (greedy colouring in index order:
 /// no two nodes of a colour share a tet, so a colour's nodes are independent and the result is
 /// the same for every thread count), index order within a colour. A move is accepted only when
-/// every incident tet stays positively oriented (exact) and the incident worst S does not drop
-/// (it strictly rises, or it stays at least where it was and sum(log S) strictly rises).
+/// every incident tet stays positively oriented (exact) and either the incident worst S strictly
+/// rises, or sum(log S) strictly rises with the incident worst S at least at the floor of
+/// `relaxedFloor` (so no tet goes below the mesh's worst S at the start of the sweep).
 /// With `active` (one flag per point) only flagged nodes are tried, and those of a later colour
 /// whose star a move of this sweep changed: a node whose star (positions and tets) is as it was
-/// when it was last tried without moving would not move (up to the rounding of sums taken in tet
-/// order, which swaps renumber). Sets moved[v] = true for each node moved and, with `changed`,
-/// changed[u] = 1 for every node u of a tet of a moved node (the nodes whose neighbourhood
-/// changed). Returns the number of accepted moves.
+/// when it was last tried without moving would not move (the mesh's worst S, which can raise its
+/// floor, only rises; up to the rounding of sums taken in tet order, which swaps renumber). Sets
+/// moved[v] = true for each node moved and, with `changed`, changed[u] = 1 for every node u of a
+/// tet of a moved node (the nodes whose neighbourhood changed). Returns the number of accepted
+/// moves.
 int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
                        const std::vector<std::array<int, 4>>& tets,
                        const std::vector<bool>& fixed,

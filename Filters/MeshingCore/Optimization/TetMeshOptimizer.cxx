@@ -53,6 +53,7 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
   smoothing.smoothObjective = options.smoothObjective;
   smoothing.logIterations = options.smoothingIterations;
   smoothing.minNodesPerThread = options.minNodesPerThread;
+  smoothing.relaxedFloor = options.smoothingRelaxedFloor;
   smoothing.threads = options.threads > 0
                         ? options.threads
                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

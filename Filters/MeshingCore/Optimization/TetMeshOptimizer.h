@@ -14,15 +14,20 @@ struct TetOptimizationOptions
 {
   int passes = 8;    ///< at most this many passes of one smoothing sweep + swap sweeps
   bool swaps = true; ///< enable 2-3, 3-2 swaps and edge removal
-  /// Stop after a pass that raised the mean S by less than this.
-  double minMeanGain = 1e-4;
+  /// Stop after a pass that raised the mean S by less than this (1e-4 runs twice as many passes
+  /// on advancing-front meshes for +0.001).
+  double minMeanGain = 2e-3;
   /// Threads for smoothing (nodes of one colour in parallel); the result is the same for any
   /// count. 0: std::thread::hardware_concurrency().
   int threads = 1;
   int minNodesPerThread = 256; ///< smaller colours use fewer threads (thread start-up costs)
-  /// After the max-min ascent, smoothing raises sum(log S) around a node without lowering the
-  /// node's worst S below where it started.
+  /// After the max-min ascent, smoothing raises sum(log S) around a node, keeping the node's
+  /// worst S >= max(the mesh's worst S, min(its worst S before, smoothingRelaxedFloor)).
   bool smoothObjective = true;
+  /// 1 keeps every node's worst S from dropping; lower lets a node whose tets are all above this
+  /// trade worst S down to it for the others (mean S +0.01 on advancing-front meshes), and skips
+  /// the max-min ascent for it (half the smoothing time).
+  double smoothingRelaxedFloor = 0.6;
   int smoothingIterations = 3; ///< gradient steps on sum(log S) per node and sweep
   /// Only tets with S below this look for a swap.
   double swapQualityCutoff = 0.8;
@@ -40,10 +45,12 @@ struct TetOptimizationReport
 
 /// Improves `tets` (4-node, positively oriented) in place. Only nodes with fixed[i] == false
 /// move; swaps replace tets and update `origin` (the input tet a tet comes from, -1 for tets made
-/// by a swap). Every boundary face (a face used by one tet) keeps its three nodes; neither step
-/// ever lowers the worst S of the elements it changes, and every tet stays positively oriented
-/// (exact orient3d). Deterministic, and the same for every thread count. A free node on the
-/// boundary would move off the surface: the caller fixes every node that must stay where it is.
+/// by a swap). Every boundary face (a face used by one tet) keeps its three nodes; the mesh-wide
+/// minimum S never drops (a swap always raises the worst S of the tets it replaces; a smoothing
+/// move never takes a tet below the mesh's worst S at the start of its sweep, nor the node's
+/// worst S below min(where it was, smoothingRelaxedFloor)), and every tet stays positively
+/// oriented (exact orient3d). Deterministic, and the same for every thread count. A free node on
+/// the boundary would move off the surface: the caller fixes every node that must stay where it is.
 TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
                                       std::vector<std::array<int, 4>>& tets,
                                       std::vector<int>& origin,

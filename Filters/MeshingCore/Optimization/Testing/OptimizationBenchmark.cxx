@@ -103,7 +103,21 @@ void run(const std::string& name,
   TetOptimizationReport r = optimizeTetMesh(mesh.points, mesh.tets, origin, fixed, options);
   const double optTime = seconds(start);
   const double optCpu = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-  printRow("after", mesh.tets.size(), stats(mesh.points, mesh.tets), optTime);
+  const Stats after = stats(mesh.points, mesh.tets);
+  printRow("after", mesh.tets.size(), after, optTime);
+  std::fprintf(stderr,
+               "%-24s minS %.3f mean %.4f >=0.8 %5.1f%% dihedral %5.2f  passes %d  CPU AF %.3f "
+               "opt %.3f  wall AF %.3f opt %.3f\n",
+               name.c_str(),
+               after.minS,
+               after.meanS,
+               100 * after.fractionAbove08,
+               after.minDihedral,
+               r.passes,
+               afCpu,
+               optCpu,
+               afTime,
+               optTime);
   std::printf("  mean S after each pass:");
   for (double m : r.passMeanS)
     std::printf(" %.4f", m);
