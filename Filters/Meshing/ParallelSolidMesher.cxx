@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -17,14 +19,23 @@ namespace afm
 {
 namespace
 {
-// Below this much free memory the run stops with a message rather than risk the OOM killer.
-constexpr double ReservedMemoryFraction = 0.03;
-constexpr double ReservedMemoryBytes = 256.0 * 1024 * 1024;
+// Below this much free memory the run stops with a message rather than risk the OOM killer:
+// AFM_MEMORY_RESERVE_MB, or by default 3% of the machine's memory and at least 256 MB.
+double reservedMemoryBytes(double total)
+{
+  const char* mb = std::getenv("AFM_MEMORY_RESERVE_MB");
+  if (mb && *mb)
+  {
+    return std::atof(mb) * 1024 * 1024;
+  }
+  return std::max(256.0 * 1024 * 1024, 0.03 * total);
+}
 
 void meshOne(const SurfaceTriangulation& surface,
              const SolidMeshingOptions& options,
              std::atomic<double>& progress,
              const std::atomic<bool>& stop,
+             std::atomic<bool>& allocationFailed,
              MeshedSolid& out)
 {
   TetrahedralizeOptions af;
@@ -55,6 +66,7 @@ void meshOne(const SurfaceTriangulation& surface,
     out = MeshedSolid();
     out.result.status = TetrahedralizeResult::Status::Failed;
     out.result.message = "out of memory";
+    allocationFailed.store(true);
   }
   progress.store(1.0);
 }
@@ -88,7 +100,7 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
     progress[i].store(0.0);
   }
 
-  std::atomic<bool> stop{ false };
+  std::atomic<bool> stop{ false }, allocationFailed{ false };
   std::atomic<size_t> next{ 0 };
   std::mutex mutex;
   std::condition_variable done;
@@ -101,7 +113,11 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
       {
         for (size_t i = next++; i < n; i = next++)
         {
-          meshOne(*surfaces[i], options, progress[i], stop, run.solids[i]);
+          meshOne(*surfaces[i], options, progress[i], stop, allocationFailed, run.solids[i]);
+          if (allocationFailed)
+          {
+            stop = true;
+          }
         }
         std::lock_guard<std::mutex> lock(mutex);
         --running;
@@ -110,6 +126,7 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
   }
 
   const double memoryTotal = totalMemoryBytes();
+  const double memoryReserve = reservedMemoryBytes(memoryTotal);
   std::unique_lock<std::mutex> lock(mutex);
   while (running > 0)
   {
@@ -130,14 +147,13 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
       stop = true;
     }
     const double available = availableMemoryBytes();
-    if (!stop && available >= 0 &&
-        available < std::max(ReservedMemoryBytes, ReservedMemoryFraction * memoryTotal))
+    if (!stop && available >= 0 && available < memoryReserve)
     {
-      run.memoryError = "stopped because the machine ran out of memory (" +
-                        std::to_string(static_cast<long long>(available / (1024 * 1024))) +
-                        " MB of " +
-                        std::to_string(static_cast<long long>(memoryTotal / (1024 * 1024))) +
-                        " MB left); use a larger ElementSize or a machine with more memory";
+      const auto mb = [](double bytes) { return std::to_string(std::llround(bytes / 1048576)); };
+      run.memoryError = "stopped because the machine is running out of memory (" + mb(available) +
+                        " MB of " + mb(memoryTotal) + " MB free, below the reserve of " +
+                        mb(memoryReserve) +
+                        " MB); use a larger ElementSize or a machine with more memory";
       stop = true;
     }
     lock.lock();
@@ -146,6 +162,11 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
   for (std::thread& t : pool)
   {
     t.join();
+  }
+  if (allocationFailed && run.memoryError.empty())
+  {
+    run.memoryError = "ran out of memory (an allocation failed); use a larger ElementSize or a "
+                      "machine with more memory";
   }
   return run;
 }

@@ -36,7 +36,8 @@ struct SolidMeshingRun
 {
   std::vector<MeshedSolid> solids; // in the order of the input surfaces
   bool aborted = false;
-  std::string memoryError; // set when meshing stopped because memory ran out
+  std::string memoryError; // set when meshing stopped because memory ran out (then no solid
+                           // is complete enough to output)
 };
 
 SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfaces,

@@ -15,6 +15,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <chrono>
+#include <new>
 #include <string>
 
 vtkStandardNewMacro(vtkAdvancingFrontTetrahedralize);
@@ -66,10 +67,16 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   options.threads = self->GetNumberOfThreads();
   options.progress = [self](double f) { self->UpdateProgress(0.98 * f); };
   options.abortRequested = [self]() { return self->CheckAbort(); };
-  const afm::SolidMeshingRun run = afm::meshSolids(surfaces, options);
+  afm::SolidMeshingRun run = afm::meshSolids(surfaces, options);
   if (run.aborted)
   {
     output->Initialize();
+    return local;
+  }
+  if (!run.memoryError.empty())
+  {
+    output->Initialize();
+    local.error = "Advancing front " + run.memoryError;
     return local;
   }
 
@@ -91,6 +98,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
     {
       mesh.addSolid(solid, meshed.result);
     }
+    run.solids[i] = afm::MeshedSolid(); // copied into the output: free it now
   }
   local.summary = mesh.finish(output);
   local.summary.seconds =
@@ -102,11 +110,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
       << mesh.StraightenedEdges
       << " curved boundary edge(s) had to be straightened to keep 10-node elements valid");
   }
-  if (!run.memoryError.empty())
-  {
-    local.error = "Advancing front " + run.memoryError;
-  }
-  else if (mesh.InvalidCurvedAfter > 0)
+  if (mesh.InvalidCurvedAfter > 0)
   {
     local.error = std::to_string(mesh.InvalidCurvedAfter) +
                   " 10-node element(s) remain inverted after the curved-element repair (cell array "
@@ -169,7 +173,18 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
   // Every rank goes through the same collective steps (distribution, summary), errors or not.
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const vtkSmartPointer<vtkDataSet> local = afm::distributeSolids(controller, input);
-  LocalMesh mesh = meshLocalSolids(this, local, output);
+  LocalMesh mesh;
+  try
+  {
+    mesh = meshLocalSolids(this, local, output);
+  }
+  catch (const std::bad_alloc&)
+  {
+    output->Initialize();
+    mesh = LocalMesh();
+    mesh.error = "Advancing front ran out of memory (an allocation failed); use a larger "
+                 "ElementSize or a machine with more memory";
+  }
   afm::combineSummary(controller, mesh.summary);
   mesh.summary.writeFieldData(output->GetFieldData(), mesh.quadratic);
   if (!controller || controller->GetLocalProcessId() == 0)

@@ -19,6 +19,8 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <new>
+
 vtkStandardNewMacro(vtkBRepSurfaceMesh);
 
 vtkBRepSurfaceMesh::vtkBRepSurfaceMesh() = default;
@@ -67,7 +69,17 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
   options.growthRate = this->GrowthRate;
   options.progress = [this](double f) { this->UpdateProgress(f); };
   options.abortRequested = [this]() { return this->CheckAbort(); };
-  const afm::BRepSurfaceMeshResult mesh = afm::meshBRepSurface(shape, options);
+  afm::BRepSurfaceMeshResult mesh;
+  try
+  {
+    mesh = afm::meshBRepSurface(shape, options);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< "Surface meshing ran out of memory (an allocation failed); use a larger "
+                     "ElementSize or a machine with more memory");
+    return 0;
+  }
   if (mesh.aborted)
   {
     return 1;
