@@ -577,7 +577,7 @@ RandomCase nestedShells(Random& random, int index)
 {
   RandomCase c;
   std::ostringstream what;
-  const int level = random.integer(2, 3);
+  const int level = index % 4 == 3 ? 3 : 2;
   const SurfaceTriangulation unit = icosphere(level);
   const double a = random.uniform(0, 0.08);
   const SurfaceTriangulation outer =
@@ -675,13 +675,14 @@ RandomCase unevenSizes(Random& random, int index)
   }
   else
   {
+    // Edges of about 0.6 outside, 0.3 x radius on the cavity: 1:30 to 1:100.
     const SurfaceTriangulation outer = icosphere(1);
-    const double radius = random.uniform(0.04, 0.15);
+    const double radius = random.uniform(0.02, 0.07);
     const double room = icosphereInradius(outer) - radius - 0.05;
-    const SurfaceTriangulation cavity = icosphere(3, radius, room * random.inBall());
+    const SurfaceTriangulation cavity = icosphere(2, radius, room * random.inBall());
     addShell(c, outer, false, false);
     addShell(c, cavity, true, false);
-    what << "coarse icosphere 1 with a fine icosphere 3 cavity of radius " << fixed(radius);
+    what << "coarse icosphere 1 with a fine icosphere 2 cavity of radius " << fixed(radius);
   }
   randomPlacement(c, random, false, what);
   c.description = what.str();
