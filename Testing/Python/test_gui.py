@@ -4,6 +4,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 import afm_testing as T
 
@@ -24,7 +25,10 @@ if os.path.exists(errors):
     os.remove(errors)
 env["AFM_GUI_ERRORS"] = errors
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gui_open_model.py")
-cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "paraview",
+# --dr and private settings: the "Welcome to ParaView" dialog stays closed (see
+# test_gui_quality.py: modal under Xvfb, it would wait forever).
+env["XDG_CONFIG_HOME"] = tempfile.mkdtemp(prefix="afm_gui_settings_")
+cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "paraview", "--dr",
        "--script=" + script, "--exit"]
 proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                       timeout=300, text=True)

@@ -183,26 +183,38 @@ print("histogram counts: %s" % counts)
 if bars:
     tallest = max(h for _, h in bars)
     scale = tallest / float(max(counts))  # pixels per element
-    expected = [(x, n * scale) for x, n in zip(centres, counts) if n * scale >= 4]
-    c.check(len(bars) == len(expected), "%d bars drawn, %d bins are tall enough to show"
-            % (len(bars), len(expected)))
-    if len(bars) == len(expected) and len(bars) >= 2:
-        for (px, h), (s, want) in zip(bars, expected):
-            c.check(abs(h - want) <= 0.05 * want + 3, "the bar of S = %.2f is %d px, its count makes "
-                    "it %.0f px" % (s, h, want))
-        # Bars stand at their bin centres on the bottom axis, which spans S = 0 .. 1: from the
-        # left axis (the column with the most dark pixels) to the bottom axis line's right end
-        # (the row with the most dark pixels).
-        dark = chart.max(axis=-1) < 110
-        axis_row = int(np.argmax(dark.sum(axis=1)))
-        x0 = int(np.argmax(dark.sum(axis=0)))
-        x1 = int(np.nonzero(dark[axis_row])[0].max())
-        print("chart: the S axis runs from x = %d to %d (row %d)" % (x0, x1, axis_row))
-        c.check(x1 - x0 > WIDTH / 2, "the S axis spans only %d px" % (x1 - x0))
-        for (px, _), (s, _) in zip(bars, expected):
-            want = x0 + s * (x1 - x0)
-            c.check(abs(px - want) <= 0.01 * (x1 - x0) + 2,
-                    "the bar of S = %.2f is at x = %.0f, its bin centre at %.0f" % (s, px, want))
+    # Bars stand at their bin centres on the bottom axis, which spans S = 0 .. 1: from the left
+    # axis (the column with the most dark pixels) to the bottom axis line's right end (the row
+    # with the most dark pixels).
+    dark = chart.max(axis=-1) < 110
+    axis_row = int(np.argmax(dark.sum(axis=1)))
+    x0 = int(np.argmax(dark.sum(axis=0)))
+    x1 = int(np.nonzero(dark[axis_row])[0].max())
+    print("chart: the S axis runs from x = %d to %d (row %d)" % (x0, x1, axis_row))
+    c.check(x1 - x0 > WIDTH / 2, "the S axis spans only %d px" % (x1 - x0))
+    tolerance = 0.01 * (x1 - x0) + 2
+
+    def bar_at(s):
+        want = x0 + s * (x1 - x0)
+        near_bars = [b for b in bars if abs(b[0] - want) <= tolerance]
+        return near_bars[0] if near_bars else None
+
+    # Every bin tall enough to see has its bar, of its height, at its centre; every visible bar
+    # belongs to a bin with elements (a bar of a pixel or two may or may not be drawn).
+    for s, n in zip(centres, counts):
+        if n * scale >= 4:
+            b = bar_at(s)
+            c.check(b is not None, "no bar at the bin centre S = %.2f (%d elements)" % (s, n))
+            if b is not None:
+                c.check(abs(b[1] - n * scale) <= 0.05 * n * scale + 3, "the bar of S = %.2f is %d "
+                        "px, its count makes it %.0f px" % (s, b[1], n * scale))
+    for px, h in bars:
+        if h >= 4:
+            s = (px - x0) / float(x1 - x0)
+            owners = [n for sc, n in zip(centres, counts)
+                      if abs(x0 + sc * (x1 - x0) - px) <= tolerance]
+            c.check(owners and owners[0] > 0, "a bar of %d px at S = %.2f where no bin has elements"
+                    % (h, s))
 
 if not c.failures and os.environ.get("AFM_UPDATE_DOC_IMAGES") == "1":
     images = os.path.join(T.SOURCE_DIR, "Documentation", "images")
