@@ -4,7 +4,7 @@
 # Idempotent: when everything is already installed it only checks and exits.
 set -eu
 
-PACKAGES="cmake g++ make git ca-certificates libgtest-dev libgmock-dev clang-format
+PACKAGES="cmake g++ make git ca-certificates libgtest-dev libgmock-dev clang-format clang libclang-rt-14-dev
 paraview paraview-dev python3-paraview python3-numpy
 libeigen3-dev
 libocct-data-exchange-dev libocct-modeling-algorithms-dev
