@@ -27,4 +27,7 @@ set_tests_properties(reader.mutations PROPERTIES LABELS "reader" TIMEOUT 900)
 # The fuzzer's regression inputs through the read path (and, with clang, the fuzz target itself).
 add_subdirectory(Fuzz)
 
+# The meshing core's C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+add_subdirectory(Sanitizers)
+
 add_subdirectory(Python)
