@@ -1,6 +1,7 @@
 // Benchmark of the optimization (not a test): advancing-front meshes of the synthetic surfaces,
 // surface nodes fixed, quality before and after and the time of both steps.
-// Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]
+// Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]; one summary line per
+// surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS override options.
 #include "MeshChecks.h"
 #include "SyntheticSurfaces.h"
 #include "TetMeshOptimizer.h"
