@@ -36,12 +36,15 @@ void meshOne(const SurfaceTriangulation& surface,
              std::atomic<double>& progress,
              const std::atomic<bool>& stop,
              std::atomic<bool>& allocationFailed,
+             int optimizerThreads,
              MeshedSolid& out)
 {
   TetrahedralizeOptions af;
   af.elementSize = options.elementSize;
   af.growthRate = options.growthRate;
-  af.progress = [&progress](double f) { progress.store(f); };
+  // The advancing front takes the larger share of a solid's time; optimization the rest.
+  const double frontShare = options.optimize ? 0.7 : 1.0;
+  af.progress = [&progress, frontShare](double f) { progress.store(frontShare * f); };
   af.abortRequested = [&stop]() { return stop.load(); };
   try
   {
@@ -57,6 +60,10 @@ void meshOne(const SurfaceTriangulation& surface,
       std::iota(out.origin.begin(), out.origin.end(), 0);
       TetOptimizationOptions optimization;
       optimization.passes = options.optimizationPasses;
+      optimization.threads = optimizerThreads;
+      optimization.abortRequested = [&stop]() { return stop.load(); };
+      optimization.progress = [&progress, frontShare](double f)
+      { progress.store(frontShare + (1 - frontShare) * f); };
       optimizeTetMesh(out.result.points, out.result.tets, out.origin, fixed, optimization);
       out.optimized = true;
     }
@@ -83,8 +90,10 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
     return run;
   }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const size_t threads =
-    std::min(n, static_cast<size_t>(options.threads > 0 ? unsigned(options.threads) : cores));
+  const size_t allThreads = options.threads > 0 ? unsigned(options.threads) : cores;
+  const size_t threads = std::min(n, allThreads);
+  // Fewer solids than threads: the optimizer of each uses the spare ones (same result).
+  const int optimizerThreads = static_cast<int>(std::max<size_t>(1, allThreads / threads));
 
   // Progress weighs each solid by its number of surface triangles.
   std::vector<double> weight(n);
@@ -113,7 +122,13 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
       {
         for (size_t i = next++; i < n; i = next++)
         {
-          meshOne(*surfaces[i], options, progress[i], stop, allocationFailed, run.solids[i]);
+          meshOne(*surfaces[i],
+                  options,
+                  progress[i],
+                  stop,
+                  allocationFailed,
+                  optimizerThreads,
+                  run.solids[i]);
           if (allocationFailed)
           {
             stop = true;

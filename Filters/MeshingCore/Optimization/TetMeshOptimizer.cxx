@@ -66,7 +66,8 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
   const std::size_t n = points.size();
   std::vector<char> smoothActive(n, 1), swapActive(n, 1), changed(n, 0);
   double mean = report.meanSBefore;
-  for (int pass = 0; pass < options.passes; ++pass)
+  const auto aborted = [&options]() { return options.abortRequested && options.abortRequested(); };
+  for (int pass = 0; pass < options.passes && !aborted(); ++pass)
   {
     ++report.passes;
     auto start = std::chrono::steady_clock::now();
@@ -79,7 +80,7 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     smoothActive = changed;
     for (std::size_t i = 0; i < n; ++i)
       swapActive[i] = static_cast<char>(swapActive[i] | changed[i]);
-    for (int sweep = 0; options.swaps && sweep < kMaxSwapSweeps; ++sweep)
+    for (int sweep = 0; options.swaps && sweep < kMaxSwapSweeps && !aborted(); ++sweep)
     {
       SwapCounts c = swapTetMeshSweep(
         points, tets, origin, true, true, true, &swapActive, options.swapQualityCutoff);
@@ -100,6 +101,8 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     report.passMeanS.push_back(newMean);
     const double gain = newMean - mean;
     mean = newMean;
+    if (options.progress)
+      options.progress(static_cast<double>(pass + 1) / options.passes);
     if (gain < options.minMeanGain)
       break;
   }

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace afm
@@ -24,13 +25,17 @@ struct TetOptimizationOptions
   /// After the max-min ascent, smoothing raises sum(log S) around a node, keeping the node's
   /// worst S >= max(the mesh's worst S, min(its worst S before, smoothingRelaxedFloor)).
   bool smoothObjective = true;
-  /// 1 keeps every node's worst S from dropping; lower lets a node whose tets are all above this
-  /// trade worst S down to it for the others (mean S +0.01 on advancing-front meshes), and skips
-  /// the max-min ascent for it (half the smoothing time).
-  double smoothingRelaxedFloor = 0.6;
+  /// 1 (default) keeps every node's worst S from dropping, as smoothing must; lower lets a node
+  /// whose tets are all above this trade worst S down to it for the others (0.6: mean S +0.01
+  /// on advancing-front meshes), and skips the max-min ascent for it (half the smoothing time).
+  double smoothingRelaxedFloor = 1.0;
   int smoothingIterations = 3; ///< gradient steps on sum(log S) per node and sweep
   /// Only tets with S below this look for a swap.
   double swapQualityCutoff = 0.8;
+  /// Polled between sweeps; true stops early (the mesh is valid after every sweep).
+  std::function<bool()> abortRequested;
+  /// Called after each pass with the fraction of `passes` done.
+  std::function<void(double)> progress;
 };
 
 struct TetOptimizationReport
