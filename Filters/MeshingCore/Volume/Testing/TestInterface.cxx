@@ -235,6 +235,13 @@ TEST(Interface, AbortStopsTheRun)
   const MeshReport report = checkMesh(icosphere(3), result);
   EXPECT_EQ(report.nonPositive, 0);
   EXPECT_EQ(report.facesSharedByMoreThanTwo, 0);
+  // Nothing of the aborted run lingers: the next run equals an uninterrupted one (the sanitizer
+  // build runs this with LeakSanitizer, so the aborted run's memory is checked too).
+  const auto again = tetrahedralize(icosphere(3), TetrahedralizeOptions());
+  const auto uninterrupted = tetrahedralize(icosphere(3), TetrahedralizeOptions());
+  ASSERT_EQ(again.status, Status::Success);
+  EXPECT_EQ(again.tets, uninterrupted.tets);
+  EXPECT_EQ(again.points, uninterrupted.points);
 }
 
 TEST(Interface, ElementSizeCapsTheInteriorSize)
