@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace afm
@@ -12,6 +15,8 @@ namespace afm
 namespace
 {
 constexpr int maxRecoveries = 60;
+constexpr int maxStalledRecoveries = 6;
+constexpr double stepsPerElement = 3;
 constexpr int candidatesTried = 8;
 } // namespace
 
@@ -127,34 +132,48 @@ void AdvancingFrontDriver::reportProgress()
 TetrahedralizeResult::Status AdvancingFrontDriver::run()
 {
   using Status = TetrahedralizeResult::Status;
-  // A generous bound on the loop: many times the element count the size field implies (about
-  // 8.5 regular tetrahedra per h^3).
-  const double smallest = std::max(Sizes.minimumSize(), 1e-300);
-  const double expectedTets =
-    std::min(1e9, 8.5 * EnclosedVolume / (smallest * smallest * smallest));
-  const long long maxSteps =
-    64LL * (State.front.faceCount() + static_cast<long long>(expectedTets)) + 1000000LL;
+  // Work budget: queue steps (each at most a few operator attempts) proportional to n log n,
+  // n = front faces at the start plus the most elements the mesh has held so far. Normal runs
+  // need fewer than 10 steps per element; recovery re-advances the cavities it opens, and the
+  // budget bounds how often that may happen.
+  const long long initialFaces = State.front.faceCount();
+  auto workBudget = [&](long long peakTets)
+  {
+    const double n = static_cast<double>(initialFaces + peakTets);
+    return static_cast<long long>(stepsPerElement * n * std::log2(n + 2.0)) + 60000LL;
+  };
+  long long peakTets = State.liveTetCount();
   long long steps = 0;
   int level = 0;
   int successesSinceFill = 0;
   int recoveries = 0;
+  // Progress between recoveries: the front should be smaller each time the run gets stuck again.
+  // `maxStalledRecoveries` recoveries in a row that do not achieve that (typically the same region
+  // stuck in the same state again) make the run hopeless.
+  int previousStuckFront = std::numeric_limits<int>::max();
+  int stalled = 0;
+  std::string reason;
   Recovery recovery(State, Sizes);
   pushAllEdges();
   while (State.front.faceCount() > 0)
   {
-    if (++steps > maxSteps)
+    ++steps;
+    if ((steps & 1023) == 0)
     {
-      Message = "gave up after " + std::to_string(maxSteps) + " steps with " +
-                std::to_string(State.front.faceCount()) + " front faces left";
-      return Status::Failed;
+      peakTets = std::max<long long>(peakTets, State.liveTetCount());
+      if (steps > workBudget(peakTets))
+      {
+        reason = "the work budget of " + std::to_string(workBudget(peakTets)) +
+                 " steps (n log n in the input and element count) ran out";
+        break;
+      }
+      reportProgress();
     }
-    if (steps % 64 == 0 && Options.abortRequested && Options.abortRequested())
+    if ((steps & 63) == 0 && Options.abortRequested && Options.abortRequested())
     {
       Message = "aborted on request";
       return Status::Aborted;
     }
-    if (steps % 1024 == 0)
-      reportProgress();
 
     if (Queue.empty())
     {
@@ -164,11 +183,30 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
         ++level;
       else
       {
-        // Stuck at the most relaxed checks: recover.
-        if (++recoveries > maxRecoveries)
+        // Stuck at the most relaxed checks: recover, unless recovery stopped making progress.
+        const int front = State.front.faceCount();
+        if (front < previousStuckFront)
+          stalled = 0;
+        else if (++stalled >= maxStalledRecoveries)
+        {
+          reason = "no progress in " + std::to_string(stalled) +
+                   " recovery attempts in a row (the front, " + std::to_string(front) +
+                   " faces, is stuck again at no fewer faces than the time before)";
           break;
-        if (!recovery.recover())
+        }
+        previousStuckFront = front;
+        if (recoveries >= maxRecoveries)
+        {
+          reason =
+            "the limit of " + std::to_string(maxRecoveries) + " recovery attempts was reached";
           break;
+        }
+        ++recoveries;
+        if (!recovery.recover(stalled > 0))
+        {
+          reason = "no recovery step applies";
+          break;
+        }
         level = 0;
       }
       successesSinceFill = 0;
@@ -188,15 +226,26 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
     }
   }
   reportProgress();
+  if (std::getenv("AFM_VOLUME_TRACE"))
+    std::fprintf(stderr,
+                 "driver: %lld steps, %d tets, %d recoveries, front %d\n",
+                 steps,
+                 State.liveTetCount(),
+                 recoveries,
+                 State.front.faceCount());
   if (State.front.faceCount() == 0)
     return Status::Success;
   const int stuck = recovery.stuckNode();
-  const Eigen::Vector3d& p = State.points[stuck];
   std::ostringstream s;
   s.precision(10);
   s << "the advancing front could not be closed: " << State.front.faceCount()
-    << " front faces remain after " << recoveries << " recovery attempts; stuck near node " << stuck
-    << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+    << " front faces remain after " << recoveries << " recovery attempts and " << steps
+    << " steps; " << reason;
+  if (stuck >= 0)
+  {
+    const Eigen::Vector3d& p = State.points[stuck];
+    s << "; stuck near node " << stuck << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  }
   Message = s.str();
   return Status::Failed;
 }

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 
 namespace afm
 {
@@ -86,10 +88,27 @@ Recovery::Recovery(MeshState& state, const VolumeSizeField& sizes)
 {
 }
 
-bool Recovery::recover()
+bool Recovery::recover(bool stalled)
 {
-  return closeSmallComponents() || rebuildAroundSmallestComponent() ||
-         connectFacesToNearbyNodes() || removeElementsNearStuckPlace();
+  const int before = State.front.faceCount();
+  int step = 0;
+  bool changed = false;
+  if (!stalled)
+    changed = (++step, closeSmallComponents()) || (++step, rebuildAroundSmallestComponent()) ||
+              (++step, connectFacesToNearbyNodes()) || (++step, removeElementsNearStuckPlace());
+  else
+    changed = (++step, closeSmallComponents()) || (++step, connectFacesToNearbyNodes()) ||
+              (++step, rebuildAroundSmallestComponent()) ||
+              (++step, removeElementsNearStuckPlace());
+  if (std::getenv("AFM_VOLUME_TRACE"))
+    std::fprintf(stderr,
+                 "recovery%s: step %d, front %d -> %d faces, %d tets\n",
+                 stalled ? " (stalled)" : "",
+                 step,
+                 before,
+                 State.front.faceCount(),
+                 State.liveTetCount());
+  return changed;
 }
 
 int Recovery::stuckNode() const
@@ -148,6 +167,7 @@ bool Recovery::connectFacesToNearbyNodes()
 {
   const CheckTolerances anyValid = checkTolerances(checkLevelCount - 1);
   int budget = faceConnectionBudget;
+  bool connected = false;
   for (int faceId : State.front.liveFaces())
   {
     if (--budget < 0)
@@ -181,9 +201,12 @@ bool Recovery::connectFacesToNearbyNodes()
               [](const Move& x, const Move& y) { return x.quality > y.quality; });
     for (const Move& move : moves)
       if (executeMove(State, move, anyValid, 0.0))
-        return true;
+      {
+        connected = true;
+        break;
+      }
   }
-  return false;
+  return connected;
 }
 
 bool Recovery::removeElementsNearStuckPlace()

@@ -3,7 +3,7 @@
 //  1. close each small front component from one Steiner point that sees all of its faces;
 //  2. remove the elements around the smallest stuck component ring by ring until the enlarged
 //     cavity has such a Steiner point, and fill it from there;
-//  3. join a front face to any nearby front node the exact checks allow;
+//  3. join every front face it can to a nearby front node the exact checks allow (one tet each);
 //  4. remove the elements near the stuck place so the front re-advances there.
 // Every step keeps the mesh valid: elements are only added through the exact checks.
 #pragma once
@@ -19,8 +19,11 @@ class Recovery
 public:
   Recovery(MeshState& state, const VolumeSizeField& sizes);
 
-  /// Runs the steps above until one changes the mesh; false when none could.
-  bool recover();
+  /// Runs the steps above until one changes the mesh; false when none could. `stalled`: the
+  /// front got stuck again without getting smaller than before; then step 3 (joining faces to
+  /// nearby nodes, every face that can be joined) comes before the removals of steps 2 and 4,
+  /// which would otherwise replay the same stuck state.
+  bool recover(bool stalled = false);
   /// Where the front is stuck (a node of the smallest remaining component).
   int stuckNode() const;
 

@@ -8,6 +8,8 @@
 //
 //   AFM_PROPERTY_CASE=family:index  runs that case only (e.g. "torus:12"), printing its outcome
 //   AFM_PROPERTY_DUMP=directory     writes the input and mesh of every case that is not a Success
+//   AFM_PROPERTY_CASES=N            runs only the first N cases of each family (for slow builds,
+//                                   e.g. with sanitizers); the default runs all 500
 #include "LegacyVtkWriter.h"
 #include "MeshValidation.h"
 #include "RandomSurfaces.h"
@@ -16,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -39,23 +42,10 @@ constexpr double budgetSeconds = 20;
 // regression and fails the test, and a listed case that succeeds is reported so that the list
 // shrinks. A hang, a crash or an invalid mesh fails the test for every case, listed or not.
 const std::set<std::string> knownFailures = {
-  // thin stretched tori (tube about two elements across), stuck in recovery
+  // thin stretched tori (tube about two elements across, triangles stretched 3:1 along the
+  // tube): the stuck section of the tube has no kernel point and re-advancing replays it
   "torus:42",
   "torus:43",
-  // coarse icosphere (edges 0.6) with a 1:30..1:100 finer cavity: the fronts meet and stay stuck
-  "uneven:3",
-  "uneven:11",
-  "uneven:15",
-  "uneven:23",
-  "uneven:27",
-  "uneven:31",
-  "uneven:43",
-  "uneven:51",
-  "uneven:55",
-  "uneven:59",
-  "uneven:79",
-  // a cavity 2e-6 (relative) from the outer wall
-  "degenerate:6",
 };
 
 const char* statusName(Status s)
@@ -175,6 +165,9 @@ TEST(RandomSurfaces, FiveHundredCases)
     onlyFamily = s.substr(0, colon);
     onlyIndex = colon == std::string::npos ? -1 : std::atoi(s.c_str() + colon + 1);
   }
+  int casesPerFamily = -1; // all
+  if (const char* n = std::getenv("AFM_PROPERTY_CASES"))
+    casesPerFamily = std::max(0, std::atoi(n));
   std::map<std::string, Tally> tallies;
   std::vector<std::string> failures, problems;
   int total = 0;
@@ -188,6 +181,8 @@ TEST(RandomSurfaces, FiveHundredCases)
     {
       if (onlyIndex >= 0 && i != onlyIndex)
         continue;
+      if (casesPerFamily >= 0 && i >= casesPerFamily)
+        break;
       const RandomCase c = randomCase(family.name, i, propertySeed);
       const std::string name = c.family + ":" + std::to_string(i) + " (" + c.description + ", " +
                                std::to_string(c.surface.triangles.size()) + " triangles)";
