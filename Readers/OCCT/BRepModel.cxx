@@ -1,7 +1,6 @@
 #include "BRepModel.h"
 
 #include "AssemblyGlue.h"
-#include "IGESPrecheck.h"
 #include "OCCTGuard.h"
 #include "OCCTMessages.h"
 
@@ -48,7 +47,6 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 
 #include <fcntl.h>
@@ -309,15 +307,6 @@ bool readIGES(const std::string& fileName,
               OCCTDeadline& deadline)
 {
   Interface_Static::SetCVal("xstep.cascade.unit", "MM");
-  {
-    std::ifstream in(fileName, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    error = precheckIGESText(text);
-    if (!error.empty())
-    {
-      return false;
-    }
-  }
   IGESControl_Reader reader;
   IFSelect_ReturnStatus status = IFSelect_RetVoid;
   runOCCTStage("reading", [&] { status = reader.ReadFile(fileName.c_str()); });

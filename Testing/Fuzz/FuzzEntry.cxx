@@ -77,7 +77,9 @@ FuzzOutcome runReadPath(const uint8_t* data, size_t size)
     if (outcome.error.find("crashed while") != std::string::npos)
     {
       keepCaughtCrash(data, size);
-      if (std::getenv("AFM_FUZZ_CAUGHT_IS_CRASH") != nullptr)
+      const char* asCrash = std::getenv("AFM_FUZZ_CAUGHT_IS_CRASH");
+      if (asCrash != nullptr &&
+          (std::string(asCrash) == "1" || outcome.error.find(asCrash) != std::string::npos))
       {
         contractBroken("(AFM_FUZZ_CAUGHT_IS_CRASH) " + outcome.error);
       }

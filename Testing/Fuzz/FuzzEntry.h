@@ -27,7 +27,8 @@ struct FuzzOutcome
 // loaded shape, or a BRep text that OCCT wrote but cannot read back with the same faces.
 // Environment: AFM_FUZZ_BUDGET (seconds, default 10) is the loader's time budget;
 // AFM_FUZZ_CAUGHT_DIR, if set, receives a copy of every input on which OCCT crashed and the
-// guard caught it; AFM_FUZZ_CAUGHT_IS_CRASH makes such an input abort (to minimize it);
+// guard caught it; AFM_FUZZ_CAUGHT_IS_CRASH=1 makes such an input abort (to minimize it), or
+// any other value only those whose error contains that text (e.g. "while transferring");
 // AFM_FUZZ_IN_PROCESS loads without the worker process (BRepLoadOptions::isolate = false).
 FuzzOutcome runReadPath(const uint8_t* data, size_t size);
 }
