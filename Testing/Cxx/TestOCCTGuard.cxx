@@ -35,6 +35,16 @@ void foreignHandler(int, siginfo_t*, void*)
   signal(SIGSEGV, SIG_DFL);
 }
 
+// Recurses until the stack overflows (n never gets back below zero).
+int deepRecursion(int n)
+{
+  volatile char frame[4096];
+  frame[0] = static_cast<char>(n);
+  if (n < 0)
+    return 0;
+  return deepRecursion(n + 1) + frame[0];
+}
+
 void crash()
 {
   volatile int* volatile pointer = nullptr;
@@ -119,6 +129,15 @@ TEST(OCCTGuard, ManyCrashesInARowAndIntegerDivisionByZero)
                                          (void)x;
                                        });
   EXPECT_NE(error.find("crashed while dividing"), std::string::npos) << error;
+}
+
+TEST(OCCTGuard, StackOverflowInAStageIsCaughtOnTheAlternateStack)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    const std::string error = stageError("recursing", [] { deepRecursion(0); });
+    EXPECT_NE(error.find("OCCT crashed while recursing"), std::string::npos) << error;
+  }
 }
 
 TEST(OCCTGuard, ExceptionsAndNestedStages)
