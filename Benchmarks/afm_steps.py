@@ -138,6 +138,11 @@ def pipeline(simple, args):
     if errors.messages:
         result["error"] = "; ".join(errors.messages)
         return result
+    fd = simple.servermanager.Fetch(tets).GetFieldData()
+    for key, name in (("front_seconds", "SecondsAdvancingFront"),
+                      ("optimization_seconds", "SecondsOptimization")):
+        if fd.GetArray(name):
+            result[key] = fd.GetArray(name).GetValue(0)
     save_vtu(simple, tets, args.out)
     return result
 

@@ -61,7 +61,9 @@ def ours(model, workdir, timeout):
     # the conforming tet mesh, so the exact boundary = surface check applies to one solid only.
     single = bl.model_info(model)["original"]["solids"] == 1
     row = measured("ours", out, result["surface_seconds"] + result["volume_seconds"],
-                   "h=%.3g (default), %d triangles" % (result["element_size"], result["triangles"]),
+                   "h=%.3g (default), %d triangles; advancing front %.2f s, optimization %.2f s"
+                   % (result["element_size"], result["triangles"], result.get("front_seconds", 0),
+                      result.get("optimization_seconds", 0)),
                    surface=out[:-4] + "_surface.vtu" if single else None)
     return row, result["element_size"]
 

@@ -68,7 +68,9 @@ void MeshQualitySummary::setFrom(const std::vector<double>& sums,
   this->invalidCurvedBefore = sums[3];
   this->straightenedEdges = sums[4];
   this->invalidCurvedAfter = sums[5];
-  std::copy(sums.begin() + 6, sums.begin() + 6 + Bins, this->bins.begin());
+  this->frontSeconds = sums[6];
+  this->optimizationSeconds = sums[7];
+  std::copy(sums.begin() + 8, sums.begin() + 8 + Bins, this->bins.begin());
   this->minS = minima[0];
   this->smallestDihedral = minima[1];
   this->seconds = maxima[0];
@@ -84,6 +86,8 @@ void MeshQualitySummary::writeFieldData(vtkFieldData* fd, bool quadratic) const
     fd, "FractionNormalizedRadiusRatioAtLeast0.8", any ? this->goodElements / this->elements : 0.0);
   addValue(fd, "SmallestDihedralAngle", any ? this->smallestDihedral : 0.0);
   addValue(fd, "SecondsVolumeMeshing", this->seconds);
+  addValue(fd, "SecondsAdvancingFront", this->frontSeconds);
+  addValue(fd, "SecondsOptimization", this->optimizationSeconds);
   if (quadratic)
   {
     addValue(fd, "InvalidCurvedElementsBeforeRepair", this->invalidCurvedBefore);

@@ -23,6 +23,8 @@ struct MeshQualitySummary
   std::array<double, Bins> bins{};
   double invalidCurvedBefore = 0, straightenedEdges = 0, invalidCurvedAfter = 0;
   double seconds = 0; // wall time of the volume step (the slowest piece's when combined)
+  // Thread time of the advancing front and of the optimization, summed over solids and pieces.
+  double frontSeconds = 0, optimizationSeconds = 0;
 
   void addElement(double s, double minDihedralDegrees);
 
@@ -35,8 +37,9 @@ struct MeshQualitySummary
                const std::vector<double>& maxima);
 
   // Field arrays NumberOfElements, Min/MeanNormalizedRadiusRatio,
-  // FractionNormalizedRadiusRatioAtLeast0.8, SmallestDihedralAngle, SecondsVolumeMeshing and,
-  // for 10-node meshes, the curved-element repair counts.
+  // FractionNormalizedRadiusRatioAtLeast0.8, SmallestDihedralAngle, SecondsVolumeMeshing,
+  // SecondsAdvancingFront, SecondsOptimization and, for 10-node meshes, the curved-element
+  // repair counts.
   void writeFieldData(vtkFieldData* fd, bool quadratic) const;
 
   // Columns BinStart, BinEnd, Count, Fraction.

@@ -31,6 +31,11 @@ double reservedMemoryBytes(double total)
   return std::max(256.0 * 1024 * 1024, 0.03 * total);
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void meshOne(const SurfaceTriangulation& surface,
              const SolidMeshingOptions& options,
              std::atomic<double>& progress,
@@ -48,7 +53,9 @@ void meshOne(const SurfaceTriangulation& surface,
   af.abortRequested = [&stop]() { return stop.load(); };
   try
   {
+    const auto start = std::chrono::steady_clock::now();
     out.result = tetrahedralize(surface, af);
+    out.frontSeconds = secondsSince(start);
     if (options.optimize && out.result.status == TetrahedralizeResult::Status::Success &&
         !stop.load())
     {
@@ -64,7 +71,9 @@ void meshOne(const SurfaceTriangulation& surface,
       optimization.abortRequested = [&stop]() { return stop.load(); };
       optimization.progress = [&progress, frontShare](double f)
       { progress.store(frontShare + (1 - frontShare) * f); };
+      const auto optimizationStart = std::chrono::steady_clock::now();
       optimizeTetMesh(out.result.points, out.result.tets, out.origin, fixed, optimization);
+      out.optimizationSeconds = secondsSince(optimizationStart);
       out.optimized = true;
     }
   }

@@ -30,6 +30,7 @@ struct MeshedSolid
   bool optimized = false;
   std::vector<int> origin;                   // when optimized: the AF tet of each tet, -1 if new
   std::vector<Eigen::Vector3d> pointsBefore; // when optimized: the nodes before smoothing
+  double frontSeconds = 0, optimizationSeconds = 0; // wall time of the two steps
 };
 
 struct SolidMeshingRun

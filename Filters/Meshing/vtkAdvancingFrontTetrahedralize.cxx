@@ -82,10 +82,13 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
 
   afm::TetMeshOutput mesh(input, surface, local.quadratic);
   std::string failures;
+  double frontSeconds = 0, optimizationSeconds = 0;
   for (size_t i = 0; i < surface.solids.size(); ++i)
   {
     const afm::SolidSurface& solid = surface.solids[i];
     const afm::MeshedSolid& meshed = run.solids[i];
+    frontSeconds += meshed.frontSeconds;
+    optimizationSeconds += meshed.optimizationSeconds;
     if (meshed.result.status != afm::TetrahedralizeResult::Status::Success)
     {
       failures += "solid " + std::to_string(solid.solidId) + ": " + meshed.result.message + "\n";
@@ -101,6 +104,8 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
     run.solids[i] = afm::MeshedSolid(); // copied into the output: free it now
   }
   local.summary = mesh.finish(output);
+  local.summary.frontSeconds = frontSeconds;
+  local.summary.optimizationSeconds = optimizationSeconds;
   local.summary.seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (mesh.StraightenedEdges > 0)

@@ -1,6 +1,6 @@
 """pvpython: the same input and options give byte-identical mesh files whatever the number of
 threads (two solids meshed on 1 and on 2 threads, and again), and the surface mesh is identical
-from run to run. The field SecondsVolumeMeshing (a wall time) is the one value left out."""
+from run to run. The wall times in field data (Seconds*) are the values left out."""
 import filecmp
 import os
 import tempfile
@@ -19,7 +19,8 @@ def write(proxy, name, port=0):
     data = simple.servermanager.Fetch(proxy, idx=port) if port else simple.servermanager.Fetch(proxy)
     copy = data.NewInstance()
     copy.DeepCopy(data)
-    copy.GetFieldData().RemoveArray("SecondsVolumeMeshing")
+    for name in ("SecondsVolumeMeshing", "SecondsAdvancingFront", "SecondsOptimization"):
+        copy.GetFieldData().RemoveArray(name)
     path = os.path.join(tmp, name + ".vtu")
     T.write_xml(vtkXMLUnstructuredGridWriter(), path, copy)
     return path, copy

@@ -111,7 +111,8 @@ c.check(T.field(o_data, "MinNormalizedRadiusRatio") >= T.field(p_data, "MinNorma
 c.check(T.field(o_data, "MeanNormalizedRadiusRatio") > T.field(p_data, "MeanNormalizedRadiusRatio"),
         "optimization did not raise the mean S")
 flags = o_data.GetCellData().GetArray("Optimized").GetRange()
-c.check(flags == (0.0, 1.0), "Optimized flags %s" % (flags,))
+# 1 where optimization moved a node of the tet or made it (on a small sphere that can be all).
+c.check(flags[1] == 1.0 and flags[0] in (0.0, 1.0), "Optimized flags %s" % (flags,))
 c.check(p_data.GetCellData().GetArray("Optimized").GetRange()[1] == 0, "flags set without optimization")
 
 # Order = Linear on quadratic input gives 4-node tets.
