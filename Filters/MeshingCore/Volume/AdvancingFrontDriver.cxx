@@ -16,6 +16,7 @@ namespace
 {
 constexpr int maxRecoveries = 60;
 constexpr int maxStalledRecoveries = 6;
+constexpr int maxRecoveriesWithoutNewSmallest = 20;
 constexpr double stepsPerElement = 3;
 constexpr int candidatesTried = 8;
 } // namespace
@@ -70,6 +71,29 @@ void AdvancingFrontDriver::pushEdgesOfTetsFrom(int firstTet)
         if (State.front.hasEdge(tet[i], tet[j]))
           pushEdge(tet[i], tet[j]);
   }
+}
+
+void AdvancingFrontDriver::pushEdgesAroundTetsFrom(int firstTet)
+{
+  std::vector<int> nodes;
+  for (int t = firstTet; t < static_cast<int>(State.tets.size()); ++t)
+    if (State.tetAlive[t])
+      nodes.insert(nodes.end(), State.tets[t].begin(), State.tets[t].end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  std::vector<std::pair<int, int>> edges;
+  for (int n : nodes)
+    for (int f : State.front.facesAt(n))
+    {
+      const Face& face = State.front.face(f);
+      for (int i = 0; i < 3; ++i)
+        if (face[i] < face[(i + 1) % 3])
+          edges.emplace_back(face[i], face[(i + 1) % 3]);
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  for (const auto& [a, b] : edges)
+    pushEdge(a, b);
 }
 
 bool AdvancingFrontDriver::entryIsCurrent(const QueueEntry& entry) const
@@ -146,15 +170,23 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
   long long steps = 0;
   int level = 0;
   int successesSinceFill = 0;
+  // Per level, the tet count when the last pass at that level started (-1: no pass since the
+  // start or the last recovery). A pass ends when every queued edge failed at that level, so a
+  // later pass at the same level retries only the edges around elements built since then; the
+  // others would fail the same way again. Recovery (which also removes elements) resets this.
+  std::vector<int> lastPassStart(checkLevelCount, -1);
   int recoveries = 0;
   // Progress between recoveries: the front should be smaller each time the run gets stuck again.
   // `maxStalledRecoveries` recoveries in a row that do not achieve that (typically the same region
   // stuck in the same state again) make the run hopeless.
   int previousStuckFront = std::numeric_limits<int>::max();
+  int smallestStuckFront = std::numeric_limits<int>::max();
+  int sinceSmallest = 0;
   int stalled = 0;
   std::string reason;
   Recovery recovery(State, Sizes);
   pushAllEdges();
+  lastPassStart[0] = static_cast<int>(State.tets.size());
   while (State.front.faceCount() > 0)
   {
     ++steps;
@@ -195,6 +227,20 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
           break;
         }
         previousStuckFront = front;
+        // Cycles (stuck at 34 faces, rings removed, stuck at 42, closed to 34, ...) escape the
+        // test above: the smallest stuck front must also improve now and then.
+        if (front < smallestStuckFront)
+        {
+          smallestStuckFront = front;
+          sinceSmallest = 0;
+        }
+        else if (++sinceSmallest >= maxRecoveriesWithoutNewSmallest)
+        {
+          reason = "no progress in " + std::to_string(sinceSmallest) +
+                   " recovery attempts (the front was stuck at " +
+                   std::to_string(smallestStuckFront) + " faces before and not below since)";
+          break;
+        }
         if (recoveries >= maxRecoveries)
         {
           reason =
@@ -208,9 +254,17 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
           break;
         }
         level = 0;
+        std::fill(lastPassStart.begin(), lastPassStart.end(), -1);
       }
       successesSinceFill = 0;
-      pushAllEdges();
+      const int tetsNow = static_cast<int>(State.tets.size());
+      if (lastPassStart[level] < 0)
+        pushAllEdges();
+      else
+        pushEdgesAroundTetsFrom(lastPassStart[level]);
+      lastPassStart[level] = tetsNow;
+      if (Queue.empty())
+        pushAllEdges(); // nothing changed since: retry everything (the level changes next time)
       continue;
     }
     const QueueEntry entry = Queue.top();

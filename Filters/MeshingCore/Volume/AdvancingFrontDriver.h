@@ -40,6 +40,8 @@ private:
   void pushEdge(int u, int v);
   void pushAllEdges();
   void pushEdgesOfTetsFrom(int firstTet);
+  /// The front edges of all front faces at the nodes of the live tets from `firstTet` on.
+  void pushEdgesAroundTetsFrom(int firstTet);
   bool entryIsCurrent(const QueueEntry& entry) const;
   void reportProgress();
 

@@ -31,9 +31,16 @@ bool passesEdgeDistanceCheck(const MeshState& state,
       const int x = f[i], y = f[(i + 1) % 3];
       if (x > y)
         continue; // each front edge is in a face as x->y with x < y too
+      const Eigen::Vector3d lo = P[x].cwiseMin(P[y]), hi = P[x].cwiseMax(P[y]);
       for (const auto& [u, v] : edges)
       {
         if (x == u || x == v || y == u || y == v)
+          continue;
+        // Boxes apart by more than minDistance along an axis: the segments are too (exactly the
+        // same answer as the distance, much cheaper).
+        const Eigen::Vector3d gapBelow = P[u].cwiseMin(P[v]) - hi;
+        const Eigen::Vector3d gapAbove = lo - P[u].cwiseMax(P[v]);
+        if (gapBelow.maxCoeff() > minDistance || gapAbove.maxCoeff() > minDistance)
           continue;
         if (segmentSegmentDistance(P[u], P[v], P[x], P[y]) < minDistance)
           return false;

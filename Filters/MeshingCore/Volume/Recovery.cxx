@@ -97,9 +97,15 @@ bool Recovery::recover(bool stalled)
     changed = (++step, closeSmallComponents()) || (++step, rebuildAroundSmallestComponent()) ||
               (++step, connectFacesToNearbyNodes()) || (++step, removeElementsNearStuckPlace());
   else
-    changed = (++step, closeSmallComponents()) || (++step, connectFacesToNearbyNodes()) ||
+  {
+    // Both the Steiner points and the joins: closing a component and then removing rings around
+    // the next one replays the same states.
+    step = 2;
+    const bool closed = closeSmallComponents();
+    changed = (connectFacesToNearbyNodes() || closed) ||
               (++step, rebuildAroundSmallestComponent()) ||
               (++step, removeElementsNearStuckPlace());
+  }
   if (std::getenv("AFM_VOLUME_TRACE"))
     std::fprintf(stderr,
                  "recovery%s: step %d, front %d -> %d faces, %d tets\n",

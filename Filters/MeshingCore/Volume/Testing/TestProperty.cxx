@@ -42,10 +42,10 @@ constexpr double budgetSeconds = 20;
 // regression and fails the test, and a listed case that succeeds is reported so that the list
 // shrinks. A hang, a crash or an invalid mesh fails the test for every case, listed or not.
 const std::set<std::string> knownFailures = {
-  // thin stretched tori (tube about two elements across, triangles stretched 3:1 along the
-  // tube): the stuck section of the tube has no kernel point and re-advancing replays it
+  // thin stretched torus (tube about two elements across, triangles stretched 3:1 along the
+  // tube): the stuck section of the tube has no kernel point; joins, ring removals and
+  // re-advancing do not get its front below ~112 faces
   "torus:42",
-  "torus:43",
 };
 
 const char* statusName(Status s)
