@@ -72,7 +72,7 @@ int vtkIGESBRepReader::RequestData(vtkInformation*,
     ++this->NumberOfFileReads;
     if (!loaded.ok)
     {
-      vtkErrorMacro(<< "Cannot read '" << fileName << "': " << loaded.error);
+      vtkErrorMacro(<< "Cannot read " << loaded.error); // the error starts with the file name
       return 0;
     }
     for (const std::string& warning : loaded.warnings)
