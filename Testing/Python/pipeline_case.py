@@ -119,4 +119,21 @@ if report is not None:
           "volume rel. diff %.2g" % (name, report["tets"], report["order"], q["S_mean"], q["S_min"],
                                      100 * q["S_frac_ge_0.8"], q["dihedral_min_deg"],
                                      report["volume_rel_diff"]))
+if mesh.GetCellType(0) == 24:  # 10-node: none inverted anywhere (exact det J bounds)
+    c.check(T.field(mesh, "InvalidCurvedElements") == 0, "%s: inverted 10-node elements" % name)
+    c.check(mesh.GetCellData().GetArray("ScaledJacobian").GetRange()[0] > 0,
+            "%s: a 10-node element with scaled Jacobian <= 0" % name)
+
+# Optimization (on by default) never lowers the worst S of the advancing front's mesh, and it
+# raises the mean; the surface nodes staying put is the boundary = surface check above.
+plain = AdvancingFrontTetrahedralize(Input=surface, Optimize=0)  # noqa: F821
+plain.UpdatePipeline()
+unoptimized = simple.servermanager.Fetch(plain)
+for key in ("MinNormalizedRadiusRatio", "MeanNormalizedRadiusRatio"):
+    print("%s: %s without optimization %.4f, with %.4f" % (name, key, T.field(unoptimized, key),
+                                                          T.field(mesh, key)))
+c.check(T.field(mesh, "MinNormalizedRadiusRatio") >= T.field(unoptimized, "MinNormalizedRadiusRatio"),
+        "%s: optimization lowered the worst S" % name)
+c.check(T.field(mesh, "MeanNormalizedRadiusRatio") > T.field(unoptimized, "MeanNormalizedRadiusRatio"),
+        "%s: optimization did not raise the mean S" % name)
 c.close()
