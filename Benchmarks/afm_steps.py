@@ -54,6 +54,32 @@ def arrays(mesh, corners):
     return points, conn[offsets[:-1][keep, None] + np.arange(corners)]
 
 
+def surface_forced(mesh, surface):
+    """Tets whose shape the surface mesh forces (all four nodes on the fixed surface: no node of
+    theirs may move), their count and worst S with the worst surface triangle among their faces
+    (2r/R), and the worst S of all other tets."""
+    from paraview.vtk.util.numpy_support import vtk_to_numpy
+    _, tets = arrays(mesh, 4)
+    s = vtk_to_numpy(mesh.GetCellData().GetArray("NormalizedRadiusRatio"))[:len(tets)]
+    on_surface = vtk_to_numpy(mesh.GetPointData().GetArray("InputPointId")) >= 0
+    forced = on_surface[tets].all(axis=1)
+    out = {"forced_tets": int(forced.sum()),
+           "min_s_unforced": float(s[~forced].min()) if (~forced).any() else None}
+    if forced.any():
+        worst = int(np.flatnonzero(forced)[np.argmin(s[forced])])
+        out["min_s_forced"] = float(s[worst])
+        # The worst input triangle among the worst forced tet's faces that lie on the surface.
+        input_ids = vtk_to_numpy(mesh.GetPointData().GetArray("InputPointId"))
+        ratio = vtk_to_numpy(surface.GetCellData().GetArray("NormalizedRadiusRatio"))
+        _, triangles = arrays(surface, 3)
+        index = {tuple(sorted(t)): k for k, t in enumerate(triangles.tolist())}
+        corners = [int(input_ids[n]) for n in tets[worst]]
+        faces = [tuple(sorted(corners[:i] + corners[i + 1:])) for i in range(4)]
+        found = [ratio[index[f]] for f in faces if f in index]
+        out["worst_forced_triangle"] = float(min(found)) if found else None
+    return out
+
+
 def write_surface_files(prefix, points, triangles):
     """The same triangles as ASCII STL in full precision (gmsh) and TetGen .smesh."""
     with open(prefix + ".stl", "w") as f:
@@ -138,7 +164,9 @@ def pipeline(simple, args):
     if errors.messages:
         result["error"] = "; ".join(errors.messages)
         return result
-    fd = simple.servermanager.Fetch(tets).GetFieldData()
+    data = simple.servermanager.Fetch(tets)
+    result.update(surface_forced(data, surf_data))
+    fd = data.GetFieldData()
     for key, name in (("front_seconds", "SecondsAdvancingFront"),
                       ("optimization_seconds", "SecondsOptimization")):
         if fd.GetArray(name):

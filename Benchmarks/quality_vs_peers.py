@@ -47,6 +47,22 @@ def measured(tool, mesh, seconds, note="", surface=None):
             "histogram": q["histogram_0.1"]}
 
 
+def forced_note(result):
+    """The tets the surface forces (all nodes on it), reported apart as the targets ask."""
+    if "forced_tets" not in result:
+        return ""
+    note = "%d tets forced by the surface (all nodes on it)" % result["forced_tets"]
+    if result.get("min_s_forced") is not None:
+        note += ", worst S %.3f" % result["min_s_forced"]
+        if result.get("worst_forced_triangle") is not None:
+            note += " on a surface triangle of 2r/R %.3f" % result["worst_forced_triangle"]
+        else:
+            note += " (no face of it on the surface: it bridges surface nodes)"
+    if result.get("min_s_unforced") is not None:
+        note += "; min S of the other tets %.3f" % result["min_s_unforced"]
+    return note
+
+
 def ours(model, workdir, timeout):
     out = os.path.join(workdir, model + "_ours.vtu")
     run = bl.run(["pvpython", STEPS, "pipeline", os.path.join(bl.DATA, model + ".igs"),
@@ -61,9 +77,9 @@ def ours(model, workdir, timeout):
     # the conforming tet mesh, so the exact boundary = surface check applies to one solid only.
     single = bl.model_info(model)["original"]["solids"] == 1
     row = measured("ours", out, result["surface_seconds"] + result["volume_seconds"],
-                   "h=%.3g (default), %d triangles; advancing front %.2f s, optimization %.2f s"
+                   "h=%.3g (default), %d triangles; advancing front %.2f s, optimization %.2f s; %s"
                    % (result["element_size"], result["triangles"], result.get("front_seconds", 0),
-                      result.get("optimization_seconds", 0)),
+                      result.get("optimization_seconds", 0), forced_note(result)),
                    surface=out[:-4] + "_surface.vtu" if single else None)
     return row, result["element_size"]
 
