@@ -20,7 +20,7 @@ parser.add_argument("--connect", type=int, default=0, help="port of a pvserver o
 args = parser.parse_args()
 
 if args.connect:
-    connection = simple.Connect("localhost", args.connect, timeout=60)
+    connection = simple.Connect("127.0.0.1", args.connect, timeout=60)
     if connection is None or not connection.IsRemote():
         raise SystemExit("could not connect to pvserver on localhost:%d" % args.connect)
     # The proxy definitions come with the server's plugin: nothing is loaded in this process.

@@ -42,7 +42,7 @@ env.pop("DISPLAY", None)  # the server renders nothing; it must not need an X di
 
 def free_port():
     s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    s.bind(("localhost", 0))
+    s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()
     return port
