@@ -205,12 +205,12 @@ void buildDisplayBlocks(const TopoDS_Shape& shape,
   output->GetMetaData(2u)->Set(vtkCompositeDataSet::NAME(), "Edges");
 }
 
-void addShapeFieldData(const TopoDS_Shape& shape,
+void addShapeFieldData(const std::string& shapeText,
                        const BRepSummary& summary,
                        const std::string& fileName,
                        vtkFieldData* fd)
 {
-  addString(fd, "BRep", shapeToText(shape));
+  addString(fd, "BRep", shapeText);
   addString(fd, "FileName", fileName);
   addInt(fd, "NumberOfSolids", summary.solids);
   addInt(fd, "NumberOfShells", summary.shells);

@@ -19,8 +19,8 @@ void buildDisplayBlocks(const TopoDS_Shape& shape,
                         vtkMultiBlockDataSet* output,
                         const std::function<void(double)>& progress);
 
-// Adds the exact shape ("BRep") and its summary arrays to field data.
-void addShapeFieldData(const TopoDS_Shape& shape,
+// Adds the exact shape ("BRep", given as its BRepTools text) and its summary arrays to field data.
+void addShapeFieldData(const std::string& shapeText,
                        const BRepSummary& summary,
                        const std::string& fileName,
                        vtkFieldData* fieldData);

@@ -93,7 +93,7 @@ int vtkIGESBRepReader::RequestData(vtkInformation*,
     {
       return 1; // nothing cached: the next update reads the file again
     }
-    afm::addShapeFieldData(loaded.shape, loaded.summary, fileName, blocks->GetFieldData());
+    afm::addShapeFieldData(loaded.shapeText, loaded.summary, fileName, blocks->GetFieldData());
     this->Cached = blocks;
     this->CachedKey = key;
   }

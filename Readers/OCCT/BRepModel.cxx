@@ -980,11 +980,11 @@ bool loadInWorker(const std::string& fileName,
     s.unit = in.next();
     s.fileUnit = in.next();
     s.sewingToleranceUsed = in.real();
-    const std::string text = in.next();
+    result.shapeText = in.next();
     if (result.ok)
     {
       std::string error;
-      if (!shapeFromText(text, result.shape, error))
+      if (!shapeFromText(result.shapeText, result.shape, error))
       {
         result.ok = false;
         result.error = "the worker's shape could not be read back: " + error;
@@ -1008,6 +1008,7 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
     result.ok = false;
     result.error = (fileName.empty() ? std::string("(no file name)") : fileName) + ": " + why;
     result.shape.Nullify();
+    result.shapeText.clear();
     return result;
   };
   if (fileName.empty())
@@ -1028,6 +1029,12 @@ BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& 
   if (!options.isolate || !loadInWorker(fileName, options, result))
   {
     result = loadHere(fileName, options);
+    std::string error;
+    if (result.ok && !shapeToText(result.shape, result.shapeText, error))
+    {
+      result.ok = false;
+      result.error = error;
+    }
   }
   if (!result.ok)
   {

@@ -63,7 +63,8 @@ struct BRepLoadResult
   // Set when !ok: "<file name>: what is wrong", e.g. "a.igs: OCCT crashed while healing: ...".
   std::string error;
   std::vector<std::string> warnings;
-  TopoDS_Shape shape; // compound of solids, then open shells / loose faces
+  TopoDS_Shape shape;    // compound of solids, then open shells / loose faces
+  std::string shapeText; // when ok: `shape` as BRepTools text (what shapeToText gives)
   BRepSummary summary;
 };
 
