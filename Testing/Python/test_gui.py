@@ -2,9 +2,7 @@
 screenshot; the test checks the image shows a coloured model, not a blank view."""
 import os
 import shutil
-import subprocess
 import sys
-import tempfile
 
 import afm_testing as T
 
@@ -16,8 +14,7 @@ os.makedirs(out_dir, exist_ok=True)
 shot = os.path.join(out_dir, "gui_connecting_rod.png")
 if os.path.exists(shot):
     os.remove(shot)
-env = dict(os.environ)
-env["PV_PLUGIN_PATH"] = os.path.dirname(T.plugin_path())
+env = {}
 env["AFM_GUI_MODEL"] = os.path.join(T.DATA_DIR, "connecting_rod.igs")
 env["AFM_GUI_SCREENSHOT"] = shot
 errors = os.path.join(out_dir, "gui_errors.txt")
@@ -25,19 +22,16 @@ if os.path.exists(errors):
     os.remove(errors)
 env["AFM_GUI_ERRORS"] = errors
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gui_open_model.py")
-# --dr and private settings: the "Welcome to ParaView" dialog stays closed (see
-# test_gui_quality.py: modal under Xvfb, it would wait forever).
-env["XDG_CONFIG_HOME"] = tempfile.mkdtemp(prefix="afm_gui_settings_")
-cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "paraview", "--dr",
-       "--script=" + script, "--exit"]
-proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                      timeout=300, text=True)
-print(proc.stdout[-4000:])
+returncode, log = T.run_gui_script(script, env, timeout=300)
+print(log[-4000:])
+if returncode is None:
+    print("the GUI did not finish in 300 s")
+    sys.exit(1)
 if os.path.exists(errors):
     print("the GUI script failed:\n" + open(errors).read())
     sys.exit(1)
 if not os.path.exists(shot):
-    print("no screenshot written (paraview exit code %d)" % proc.returncode)
+    print("no screenshot written (paraview exit code %d)" % returncode)
     sys.exit(1)
 
 from paraview.vtk.vtkIOImage import vtkPNGReader
@@ -54,5 +48,5 @@ print("screenshot %s: %.1f%% of pixels differ from the background, %d colours" %
 c = T.Checker()
 c.check(differs > 0.05, "the model covers only %.2f%% of the image" % (100 * differs))
 c.check(colours > 20, "only %d colours: the FaceId colour map is not shown" % colours)
-c.check("Traceback" not in proc.stdout and "ERR|" not in proc.stdout, "errors in the GUI log")
+c.check("Traceback" not in log and "ERR|" not in log, "errors in the GUI log")
 c.close()

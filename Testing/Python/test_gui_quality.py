@@ -10,10 +10,7 @@ to Documentation/images/quality_clip.png and quality_histogram.png."""
 import json
 import os
 import shutil
-import signal
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
@@ -35,29 +32,15 @@ for f in (clip_shot, chart_shot, info_file, errors):
     if os.path.exists(f):
         os.remove(f)
 
-env = dict(os.environ)
-env["PV_PLUGIN_PATH"] = os.path.dirname(T.plugin_path())
+env = {}
 env["AFM_GUI_MODEL"] = os.path.join(T.DATA_DIR, MODEL)
 env["AFM_GUI_CLIP_SHOT"] = clip_shot
 env["AFM_GUI_HISTOGRAM_SHOT"] = chart_shot
 env["AFM_GUI_INFO"] = info_file
 env["AFM_GUI_ERRORS"] = errors
-# A private settings directory and --dr (no registry): the user's settings do not change the
-# images, and the "Welcome to ParaView" dialog, which a nested event loop (creating a layout)
-# otherwise opens modally under Xvfb and which waits forever, stays closed.
-env["XDG_CONFIG_HOME"] = tempfile.mkdtemp(prefix="afm_gui_settings_")
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gui_quality_views.py")
-cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "paraview", "--dr",
-       "--script=" + script, "--exit"]
-# start_new_session: xvfb-run, Xvfb and paraview form one process group, ended together if
-# the GUI hangs (a modal dialog under Xvfb waits forever).
-proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                        start_new_session=True)
-try:
-    log, _ = proc.communicate(timeout=240)
-except subprocess.TimeoutExpired:
-    os.killpg(proc.pid, signal.SIGKILL)
-    log, _ = proc.communicate()
+returncode, log = T.run_gui_script(script, env, timeout=240)
+if returncode is None:
     print(log[-4000:])
     print("the GUI did not finish in 240 s")
     sys.exit(1)
@@ -67,7 +50,7 @@ if os.path.exists(errors):
     sys.exit(1)
 for f in (clip_shot, chart_shot, info_file):
     if not os.path.exists(f):
-        print("%s not written (paraview exit code %d)" % (f, proc.returncode))
+        print("%s not written (paraview exit code %d)" % (f, returncode))
         sys.exit(1)
 with open(info_file) as f:
     info = json.load(f)
