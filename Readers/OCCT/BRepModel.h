@@ -37,7 +37,7 @@ struct BRepLoadOptions
   // Load in a forked worker process and take the shape back as BRep text, so that what OCCT
   // does wrong on a malformed file (heap corruption, an abort, a hang in a stage that cannot be
   // interrupted) ends the worker, not the caller: the load fails with "OCCT crashed while
-  // transferring ..." or "timed out ...". Without it (or if fork() fails) crashes that raise a
+  // transferring ..." or "timed out ..." (the worker is killed 30 s after the budget). Without it (or if fork() fails) crashes that raise a
   // signal are still caught in-process (OCCTGuard.h), but memory corruption is not.
   bool isolate = true;
 };
