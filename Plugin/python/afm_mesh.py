@@ -15,6 +15,8 @@ import os
 import sys
 import time
 
+EXODUS_EXTENSIONS = (".e", ".exo", ".ex2", ".g", ".gen")
+
 
 def parse_args(argv):
     p = argparse.ArgumentParser(prog="afm-mesh", description=__doc__.split("\n\n")[0],
@@ -76,17 +78,20 @@ class Progress:
     def __init__(self, proxy, label):
         from paraview.vtk.vtkCommonCore import vtkCommand
         self.label = label
-        self.tty = sys.stderr.isatty()
+        # pvpython replaces sys.stderr by a capture object that is never a terminal: write to the
+        # process's own standard error.
+        self.stream = sys.__stderr__ if os.isatty(2) else None
         proxy.GetClientSideObject().AddObserver(vtkCommand.ProgressEvent, self.update)
 
     def update(self, algorithm, event):
-        if self.tty:
-            sys.stderr.write("\r%-28s %3d%%" % (self.label, int(100 * algorithm.GetProgress())))
-            sys.stderr.flush()
+        if self.stream:
+            self.stream.write("\r%-28s %3d%%" % (self.label, int(100 * algorithm.GetProgress())))
+            self.stream.flush()
 
     def done(self):
-        if self.tty:
-            sys.stderr.write("\r%-28s done\n" % self.label)
+        if self.stream:
+            self.stream.write("\r%-28s done\n" % self.label)
+            self.stream.flush()
 
 
 def field(data, name):
@@ -189,7 +194,7 @@ def main(argv):
     tets = AdvancingFrontTetrahedralize(Input=surface, GrowthRate=args.growth_rate,  # noqa: F821
                                         Optimize=0 if args.no_optimize else 1)
     tet_messages = MessageCollector(tets)
-    t_volume = run_stage(tets, "advancing front", tet_messages)
+    t_volume = run_stage(tets, "volume mesh", tet_messages)
     if tet_messages.errors:
         return fail(tet_messages, "tetrahedralization failed")
     mesh = simple.servermanager.Fetch(tets)
@@ -205,7 +210,15 @@ def main(argv):
         # the expat of an up-to-date bookworm (2.5.0-1+deb12u5).
         options = {"DataMode": "Binary"} if ext in (".vtu", ".vtm") else {}
         try:
-            simple.SaveData(partial, proxy=simple.OutputPort(tets, 0), **options)
+            if ext.lower() in EXODUS_EXTENSIONS:
+                # ParaView 5.11's writer factory does not offer its ExodusIIWriter for these
+                # extensions ("No matching writer found"); the writer proxy itself works.
+                writer = simple.servermanager.writers.ExodusIIWriter(Input=simple.OutputPort(tets, 0),
+                                                                     FileName=partial)
+                writer.UpdatePipeline()
+                simple.Delete(writer)
+            else:
+                simple.SaveData(partial, proxy=simple.OutputPort(tets, 0), **options)
         except Exception as error:  # noqa: BLE001 (report whatever the writer raised)
             if os.path.exists(partial):
                 os.remove(partial)

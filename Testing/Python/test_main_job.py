@@ -3,6 +3,7 @@ mesh (checked by meshcheck.py) and prints the B-Rep summary and quality report; 
 makes it exit non-zero with a message naming the file and writes nothing."""
 import json
 import os
+import re
 import subprocess
 import tempfile
 
@@ -25,6 +26,50 @@ c.check(os.path.exists(out), "no mesh written")
 report = T.meshcheck(out)
 if report is not None:
     c.check(report["ok"], "written mesh fails meshcheck: %s" % json.dumps(report)[:1500])
+
+# Exodus (ParaView's writer factory does not offer it by extension; afm-mesh must).
+exo = os.path.join(tmp, "box_with_hole.exo")
+p = subprocess.run([exe, model, "-o", exo], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                   text=True, timeout=600)
+c.check(p.returncode == 0 and os.path.exists(exo), "Exodus: exit %d, stderr %r" % (p.returncode, p.stderr[-300:]))
+if os.path.exists(exo):
+    from paraview import simple
+    vtu = simple.servermanager.Fetch(simple.XMLUnstructuredGridReader(FileName=out))
+    blocks = simple.servermanager.Fetch(simple.ExodusIIReader(FileName=exo))
+    it = blocks.NewIterator()
+    it.InitTraversal()
+    grid = it.GetCurrentDataObject()
+    c.check(grid.GetNumberOfCells() == vtu.GetNumberOfCells() and
+            grid.GetNumberOfPoints() == vtu.GetNumberOfPoints() and
+            grid.GetCellType(0) == vtu.GetCellType(0) == 24,
+            "Exodus file: %d cells, %d points, type %d; .vtu: %d cells, %d points" %
+            (grid.GetNumberOfCells(), grid.GetNumberOfPoints(), grid.GetCellType(0),
+             vtu.GetNumberOfCells(), vtu.GetNumberOfPoints()))
+    c.check(grid.GetCellData().GetArray("NormalizedRadiusRatio") is not None,
+            "Exodus file lacks NormalizedRadiusRatio")
+
+# On a terminal each stage shows its progress on one line (pvpython's sys.stderr is never a
+# terminal, so this needs the process's own standard error).
+import pty
+master, slave = pty.openpty()
+p = subprocess.Popen([exe, model, "--order", "1", "-o", os.path.join(tmp, "tty.vtu")],
+                     stdout=slave, stderr=slave)
+os.close(slave)
+shown = b""
+while True:
+    try:
+        chunk = os.read(master, 65536)
+    except OSError:  # the terminal closes when the process ends
+        break
+    if not chunk:
+        break
+    shown += chunk
+p.wait(timeout=600)
+shown = shown.decode(errors="replace")
+for stage in ("reading", "surface mesh", "volume mesh"):
+    steps = re.findall(r"\r%s +(\d+)%%" % stage, shown)
+    c.check(len(steps) >= 3 and steps[-1] == "100" and ("\r%-28s done" % stage) in shown,
+            "no progress shown for %s on a terminal: %r" % (stage, shown[:500]))
 
 p = subprocess.run([exe, "--help"], stdout=subprocess.PIPE, text=True, timeout=300)
 for option in ("--output", "--element-size", "--order", "--sewing-tolerance", "--unit", "--no-optimize",
