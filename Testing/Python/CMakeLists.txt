@@ -4,7 +4,8 @@ set(AFM_TEST_ENV
   "AFM_PLUGIN=${AFM_PLUGIN_FILE}"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "AFM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Output"
-  "AFM_MESH_EXE=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/afm-mesh")
+  "AFM_MESH_EXE=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/afm-mesh"
+  "AFM_GENERATE_MODELS=$<TARGET_FILE:afm_generate_models>")
 
 function(afm_add_python_test name)
   cmake_parse_arguments(T "" "TIMEOUT;LABEL" "COMMAND" ${ARGN})

@@ -2,6 +2,7 @@
 hierarchy, the read-once cache, and clean errors on bad files followed by a good read."""
 import os
 import shutil
+import subprocess
 import tempfile
 
 from paraview import simple
@@ -78,6 +79,31 @@ for ext in (".igs", ".IGS", ".iges"):
     c.check(r is not None and r.GetXMLName() == "AFMIGESBRepReader",
             "OpenDataFile(%s) gave %s" % (ext, r and r.GetXMLName()))
     if r is not None:
+        simple.Delete(r)
+
+# STEP (written by the Data generator) and BRep (the reader's own BRep field data) files open
+# with our reader too, and give the same solid as the IGES file.
+cube_faces = [m for m in T.data_models() if m["name"] == "cube"][0]["original"]["faces"]
+subprocess.run([os.environ["AFM_GENERATE_MODELS"], "--step", tmp], check=True,
+               stdout=subprocess.DEVNULL, timeout=300)
+r = IGESBRepReader(FileName=cube)  # noqa: F821
+r.UpdatePipeline()
+with open(os.path.join(tmp, "cube.brep"), "w") as f:
+    f.write(T.field(simple.servermanager.Fetch(r), "BRep"))
+simple.Delete(r)
+for name, written in (("cube.step", "cube.step"), ("cube.stp", "cube.step"), ("cube.STEP", "cube.step"),
+                      ("cube.brep", "cube.brep"), ("cube.BREP", "cube.brep")):
+    path = os.path.join(tmp, name)
+    if name != written:
+        shutil.copy(os.path.join(tmp, written), path)
+    r = simple.OpenDataFile(path)
+    c.check(r is not None and r.GetXMLName() == "AFMIGESBRepReader",
+            "OpenDataFile(%s) gave %s" % (name, r and r.GetXMLName()))
+    if r is not None:
+        d = simple.servermanager.Fetch(r)
+        c.check(T.field(d, "NumberOfSolids") == 1 and T.field(d, "NumberOfFaces") == cube_faces,
+                "%s: %s solids, %s faces" % (name, T.field(d, "NumberOfSolids"),
+                                             T.field(d, "NumberOfFaces")))
         simple.Delete(r)
 
 # Read once: updates that change nothing reuse the read; a changed option re-reads.
