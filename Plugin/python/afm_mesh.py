@@ -30,8 +30,12 @@ def parse_args(argv):
                    help="smallest size curvature refinement may ask for; 0 = element size / 100")
     p.add_argument("--curvature-elements", type=float, default=12.0,
                    help="elements per full turn of curvature (0 = off)")
-    p.add_argument("--growth-rate", type=float, default=1.3,
-                   help="largest ratio of neighbouring element sizes")
+    p.add_argument("--growth-rate", type=float, default=None,
+                   help="largest ratio of neighbouring triangle sizes on the surface (default: the "
+                   "B-Rep Surface Mesh filter's, 1.3)")
+    p.add_argument("--volume-growth-rate", type=float, default=None,
+                   help="largest ratio of neighbouring tetrahedron sizes inside (default: the "
+                   "Advancing Front Tetrahedralize filter's, 1.2)")
     p.add_argument("--order", type=int, choices=(1, 2), default=2,
                    help="1: 4-node tetrahedra, 2: 10-node tetrahedra with curved boundary mid-nodes")
     p.add_argument("--no-optimize", action="store_true",
@@ -185,14 +189,17 @@ def main(argv):
     surface = BRepSurfaceMesh(Input=reader, Order=args.order,  # noqa: F821
                               ElementSize=args.element_size,
                               MinElementSize=args.min_element_size,
-                              CurvatureElements=args.curvature_elements,
-                              GrowthRate=args.growth_rate)
+                              CurvatureElements=args.curvature_elements)
+    if args.growth_rate is not None:
+        surface.GrowthRate = args.growth_rate
     surface_messages = MessageCollector(surface)
     t_surface = run_stage(surface, "surface mesh", surface_messages)
     if surface_messages.errors:
         return fail(surface_messages, "surface meshing failed")
-    tets = AdvancingFrontTetrahedralize(Input=surface, GrowthRate=args.growth_rate,  # noqa: F821
+    tets = AdvancingFrontTetrahedralize(Input=surface,  # noqa: F821
                                         Optimize=0 if args.no_optimize else 1)
+    if args.volume_growth_rate is not None:
+        tets.GrowthRate = args.volume_growth_rate
     tet_messages = MessageCollector(tets)
     t_volume = run_stage(tets, "volume mesh", tet_messages)
     if tet_messages.errors:

@@ -27,13 +27,24 @@ report = T.meshcheck(out)
 if report is not None:
     c.check(report["ok"], "written mesh fails meshcheck: %s" % json.dumps(report)[:1500])
 
+# The command's defaults are the filters' defaults: the same mesh as the pipeline built here.
+from paraview import simple
+T.load_plugin(globals())
+reader = IGESBRepReader(FileName=model)  # noqa: F821
+pipeline = simple.servermanager.Fetch(AdvancingFrontTetrahedralize(Input=BRepSurfaceMesh(Input=reader)))  # noqa: F821
+written = simple.servermanager.Fetch(simple.XMLUnstructuredGridReader(FileName=out))
+c.check(written.GetNumberOfCells() == pipeline.GetNumberOfCells() and
+        written.GetNumberOfPoints() == pipeline.GetNumberOfPoints(),
+        "afm-mesh wrote %d tets, %d nodes; the filters' defaults give %d, %d" %
+        (written.GetNumberOfCells(), written.GetNumberOfPoints(), pipeline.GetNumberOfCells(),
+         pipeline.GetNumberOfPoints()))
+
 # Exodus (ParaView's writer factory does not offer it by extension; afm-mesh must).
 exo = os.path.join(tmp, "box_with_hole.exo")
 p = subprocess.run([exe, model, "-o", exo], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                    text=True, timeout=600)
 c.check(p.returncode == 0 and os.path.exists(exo), "Exodus: exit %d, stderr %r" % (p.returncode, p.stderr[-300:]))
 if os.path.exists(exo):
-    from paraview import simple
     vtu = simple.servermanager.Fetch(simple.XMLUnstructuredGridReader(FileName=out))
     blocks = simple.servermanager.Fetch(simple.ExodusIIReader(FileName=exo))
     it = blocks.NewIterator()
@@ -73,7 +84,7 @@ for stage in ("reading", "surface mesh", "volume mesh"):
 
 p = subprocess.run([exe, "--help"], stdout=subprocess.PIPE, text=True, timeout=300)
 for option in ("--output", "--element-size", "--order", "--sewing-tolerance", "--unit", "--no-optimize",
-               "--curvature-elements", "--growth-rate"):
+               "--curvature-elements", "--growth-rate", "--volume-growth-rate"):
     c.check(option in p.stdout, "--help does not document %s" % option)
 
 bad = os.path.join(T.DATA_DIR, "no_such_model.igs")
