@@ -72,7 +72,22 @@ void meshOne(const SurfaceTriangulation& surface,
       optimization.progress = [&progress, frontShare](double f)
       { progress.store(frontShare + (1 - frontShare) * f); };
       const auto optimizationStart = std::chrono::steady_clock::now();
-      optimizeTetMesh(out.result.points, out.result.tets, out.origin, fixed, optimization);
+      const TetOptimizationReport report =
+        optimizeTetMesh(out.result.points, out.result.tets, out.origin, fixed, optimization);
+      // The optimizer may remove (and insert) nodes: pointsBefore follows the output numbering,
+      // NaN for an inserted node (it compares unequal to any position, so it counts as moved).
+      std::vector<Eigen::Vector3d> before(out.result.points.size(),
+                                          Eigen::Vector3d::Constant(std::nan("")));
+      for (std::size_t i = 0; i < before.size(); ++i)
+      {
+        const int from = report.nodeOrigin[i];
+        if (from >= 0)
+        {
+          before[i] = out.pointsBefore[static_cast<std::size_t>(from)];
+        }
+      }
+      out.pointsBefore.swap(before);
+      out.nodeOrigin = report.nodeOrigin;
       out.optimizationSeconds = secondsSince(optimizationStart);
       out.optimized = true;
     }

@@ -28,8 +28,13 @@ struct MeshedSolid
 {
   TetrahedralizeResult result;
   bool optimized = false;
-  std::vector<int> origin;                   // when optimized: the AF tet of each tet, -1 if new
-  std::vector<Eigen::Vector3d> pointsBefore; // when optimized: the nodes before smoothing
+  std::vector<int> origin; // when optimized: the AF tet of each tet, -1 if new
+  // When optimized: the position before optimization of each output node (NaN for a node the
+  // optimizer inserted), and nodeOrigin its index in the advancing-front mesh (-1 if inserted).
+  // The optimizer removes nodes (edge collapse), so the output numbering differs after the
+  // fixed surface nodes, which come first and keep their indices.
+  std::vector<Eigen::Vector3d> pointsBefore;
+  std::vector<int> nodeOrigin;
   double frontSeconds = 0, optimizationSeconds = 0; // wall time of the two steps
 };
 

@@ -146,7 +146,8 @@ void TetMeshOutput::addSolid(const SolidSurface& solid,
     for (int k = 0; k < 4; ++k)
     {
       const int n = result.tets[t][k];
-      moved = moved || result.points[n] != pointsBefore[n];
+      // NaN (an inserted node) compares unequal: moved.
+      moved = moved || !(result.points[n] == pointsBefore[n]);
     }
     this->TetOptimized.push_back(moved ? 1 : 0);
     this->TetSolid.push_back(solid.solidId);

@@ -26,7 +26,10 @@ public:
   void addSolid(const SolidSurface& solid, const TetrahedralizeResult& result);
 
   // The same after optimization: origin[t] is the advancing-front tet that tet t comes from (-1
-  // for tets made by a swap), pointsBefore the node positions before smoothing.
+  // for tets made by a swap or a collapse), pointsBefore[n] the position of output node n before
+  // optimization (in the output numbering: see MeshedSolid::pointsBefore; NaN for a node the
+  // optimizer inserted, which counts as moved). A tet is flagged optimized when it is new or one
+  // of its nodes moved.
   void addSolid(const SolidSurface& solid,
                 const TetrahedralizeResult& result,
                 const std::vector<int>& origin,

@@ -1,8 +1,9 @@
-# afm_optimization: quality smoothing and 2-3 / 3-2 swaps of tetrahedral meshes.
+# afm_optimization: quality smoothing, 2-3 / 3-2 swaps and node collapse of tetrahedral meshes.
 add_library(afm_optimization
   TetAdjacency.cxx
   QualitySmoothing.cxx
   EdgeFaceSwaps.cxx
+  NodeCollapse.cxx
   TetMeshOptimizer.cxx)
 target_include_directories(afm_optimization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(afm_optimization PUBLIC afm_geometry Eigen3::Eigen Threads::Threads)

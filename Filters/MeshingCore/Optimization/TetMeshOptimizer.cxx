@@ -1,6 +1,7 @@
 #include "TetMeshOptimizer.h"
 
 #include "EdgeFaceSwaps.h"
+#include "NodeCollapse.h"
 #include "Quality.h"
 #include "QualitySmoothing.h"
 
@@ -65,6 +66,10 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
   // same mesh as visiting them.
   const std::size_t n = points.size();
   std::vector<char> smoothActive(n, 1), swapActive(n, 1), changed(n, 0);
+  // A collapse of node a depends only on a's star: tried when a node of it moved or its tets
+  // changed. `removed` marks the nodes collapsed away (no tet uses them any more).
+  constexpr int kMaxCollapseSweeps = 4;
+  std::vector<char> collapseActive(n, 1), removed(n, 0);
   double mean = report.meanSBefore;
   const auto aborted = [&options]() { return options.abortRequested && options.abortRequested(); };
   for (int pass = 0; pass < options.passes && !aborted(); ++pass)
@@ -79,7 +84,27 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     // Next smoothing: the nodes whose star moved, and (below) those of new tets.
     smoothActive = changed;
     for (std::size_t i = 0; i < n; ++i)
+    {
       swapActive[i] = static_cast<char>(swapActive[i] | changed[i]);
+      collapseActive[i] = static_cast<char>(collapseActive[i] | changed[i]);
+    }
+    for (int sweep = 0; options.collapses && sweep < kMaxCollapseSweeps && !aborted(); ++sweep)
+    {
+      const int collapsed = collapseNodesSweep(
+        points, tets, origin, fixed, removed, &collapseActive, options.collapseQualityCutoff);
+      report.collapses += collapsed;
+      changes += collapsed;
+      // collapseActive now holds the nodes of the new tets: their stars changed.
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        smoothActive[i] = static_cast<char>(smoothActive[i] | collapseActive[i]);
+        swapActive[i] = static_cast<char>(swapActive[i] | collapseActive[i]);
+      }
+      if (collapsed == 0)
+        break;
+    }
+    report.collapseSeconds += since(start);
+    start = std::chrono::steady_clock::now();
     for (int sweep = 0; options.swaps && sweep < kMaxSwapSweeps && !aborted(); ++sweep)
     {
       SwapCounts c = swapTetMeshSweep(
@@ -89,7 +114,10 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
       changes += swaps;
       // swapActive now holds the nodes of the new tets.
       for (std::size_t i = 0; i < n; ++i)
+      {
         smoothActive[i] = static_cast<char>(smoothActive[i] | swapActive[i]);
+        collapseActive[i] = static_cast<char>(collapseActive[i] | swapActive[i]);
+      }
       if (swaps == 0)
         break;
     }
@@ -106,7 +134,11 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     if (gain < options.minMeanGain)
       break;
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (removed[i])
+      moved[i] = false;
   report.nodesMoved = static_cast<int>(std::count(moved.begin(), moved.end(), true));
+  report.nodeOrigin = compactNodes(points, tets, removed);
   qualityStats(points, tets, report.minSAfter, report.meanSAfter);
   return report;
 }

@@ -1,5 +1,6 @@
-// Quality optimization of a tetrahedral mesh: smoothing of free nodes, 2-3 / 3-2 swaps and
-// removal of interior edges with 4..6 tets, all driven by S = 3r/R of the elements they touch.
+// Quality optimization of a tetrahedral mesh: smoothing of free nodes, 2-3 / 3-2 swaps, removal
+// of interior edges with 4..6 tets and removal of free interior nodes by edge collapse, all driven
+// by S = 3r/R of the elements they touch.
 #pragma once
 
 #include <Eigen/Dense>
@@ -32,6 +33,12 @@ struct TetOptimizationOptions
   int smoothingIterations = 3; ///< gradient steps on sum(log S) per node and sweep
   /// Only tets with S below this look for a swap.
   double swapQualityCutoff = 0.8;
+  /// Enable node removal by edge collapse (free interior nodes merged into a neighbour when that
+  /// raises the worst S of their star); removed nodes are compacted away, see nodeOrigin.
+  bool collapses = true;
+  /// Only nodes whose star has a tet with S below this try a collapse (0.7 and 0.6 gave the
+  /// same mean S but a lower worst S on forging_die, 0.432-0.434 instead of 0.437).
+  double collapseQualityCutoff = 0.8;
   /// Polled between sweeps; true stops early (the mesh is valid after every sweep).
   std::function<bool()> abortRequested;
   /// Called after each pass with the fraction of `passes` done.
@@ -43,19 +50,27 @@ struct TetOptimizationReport
   double minSBefore = 0, minSAfter = 0, meanSBefore = 0, meanSAfter = 0;
   int nodesMoved = 0;                           ///< distinct nodes whose position changed
   int swaps = 0;                                ///< 2-3, 3-2 swaps and edge removals performed
+  int collapses = 0;                            ///< nodes removed by edge collapse
   int passes = 0;                               ///< passes run
   std::vector<double> passMeanS;                ///< mean S after each pass
   double smoothingSeconds = 0, swapSeconds = 0; ///< wall time of the two kinds of step
+  double collapseSeconds = 0;                   ///< wall time of the collapse sweeps
+  /// For each output node, its index in the input `points` (ascending: surviving nodes keep
+  /// their order, so the nodes before the first removed one, e.g. fixed nodes the caller put
+  /// first, keep their indices); -1 would mark an inserted node (none are inserted today).
+  std::vector<int> nodeOrigin;
 };
 
 /// Improves `tets` (4-node, positively oriented) in place. Only nodes with fixed[i] == false
-/// move; swaps replace tets and update `origin` (the input tet a tet comes from, -1 for tets made
-/// by a swap). Every boundary face (a face used by one tet) keeps its three nodes; the mesh-wide
-/// minimum S never drops (a swap always raises the worst S of the tets it replaces; a smoothing
-/// move never takes a tet below the mesh's worst S at the start of its sweep, nor the node's
-/// worst S below min(where it was, smoothingRelaxedFloor)), and every tet stays positively
-/// oriented (exact orient3d). Deterministic, and the same for every thread count. A free node on
-/// the boundary would move off the surface: the caller fixes every node that must stay where it is.
+/// move or are removed (collapses: `points` then loses them, the tets are renumbered, and the
+/// report's nodeOrigin gives each output node's input index); swaps and collapses replace tets
+/// and update `origin` (the input tet a tet comes from, -1 for tets made by a swap or collapse).
+/// Every boundary face (a face used by one tet) keeps its three nodes; the mesh-wide minimum S
+/// never drops (a swap always raises the worst S of the tets it replaces; a smoothing move never
+/// takes a tet below the mesh's worst S at the start of its sweep, nor the node's worst S below
+/// min(where it was, smoothingRelaxedFloor)), and every tet stays positively oriented (exact
+/// orient3d). Deterministic, and the same for every thread count. A free node on the boundary would
+/// move off the surface: the caller fixes every node that must stay where it is.
 TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
                                       std::vector<std::array<int, 4>>& tets,
                                       std::vector<int>& origin,

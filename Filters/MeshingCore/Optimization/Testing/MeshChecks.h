@@ -73,6 +73,32 @@ inline bool facesUsedAtMostTwice(const Tets& tets)
   return true;
 }
 
+/// True when `nodeOrigin` (TetOptimizationReport::nodeOrigin of an optimization that removes
+/// but does not insert nodes) maps `outputSize` nodes to strictly ascending input indices below
+/// `inputSize`.
+inline bool nodeOriginAscending(const std::vector<int>& nodeOrigin,
+                                std::size_t inputSize,
+                                std::size_t outputSize)
+{
+  if (nodeOrigin.size() != outputSize)
+    return false;
+  for (std::size_t i = 0; i < nodeOrigin.size(); ++i)
+    if (nodeOrigin[i] < 0 || static_cast<std::size_t>(nodeOrigin[i]) >= inputSize ||
+        (i > 0 && nodeOrigin[i] <= nodeOrigin[i - 1]))
+      return false;
+  return true;
+}
+
+/// The tets with their nodes renumbered to the input's through nodeOrigin.
+inline Tets inInputNumbering(const Tets& tets, const std::vector<int>& nodeOrigin)
+{
+  Tets out = tets;
+  for (auto& t : out)
+    for (int& v : t)
+      v = nodeOrigin[static_cast<std::size_t>(v)];
+  return out;
+}
+
 inline double totalVolume(const Points& p, const Tets& tets)
 {
   double v = 0;

@@ -1,7 +1,8 @@
 // Benchmark of the optimization (not a test): advancing-front meshes of the synthetic surfaces,
 // surface nodes fixed, quality before and after and the time of both steps.
 // Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]; one summary line per
-// surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS override options.
+// surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS, AFM_COLLAPSES
+// (0/1) and AFM_COLLAPSE_CUTOFF override options.
 #include "MeshChecks.h"
 #include "SyntheticSurfaces.h"
 #include "TetMeshOptimizer.h"
@@ -107,14 +108,16 @@ void run(const std::string& name,
   const Stats after = stats(mesh.points, mesh.tets);
   printRow("after", mesh.tets.size(), after, optTime);
   std::fprintf(stderr,
-               "%-24s minS %.3f mean %.4f >=0.8 %5.1f%% dihedral %5.2f  passes %d  CPU AF %.3f "
-               "opt %.3f  wall AF %.3f opt %.3f\n",
+               "%-24s tets %6zu minS %.3f mean %.4f >=0.8 %5.1f%% dihedral %5.2f  passes %d  "
+               "collapses %d  CPU AF %.3f opt %.3f  wall AF %.3f opt %.3f\n",
                name.c_str(),
+               mesh.tets.size(),
                after.minS,
                after.meanS,
                100 * after.fractionAbove08,
                after.minDihedral,
                r.passes,
+               r.collapses,
                afCpu,
                optCpu,
                afTime,
@@ -198,13 +201,15 @@ void run(const std::string& name,
                     sum[f] / count[f],
                     100.0 * below[f] / count[f]);
   }
-  std::printf("  passes %d, nodes moved %d, swaps %d, smoothing %.3f s, swaps %.3f s, CPU %.3f s, "
-              "valid %d\n",
+  std::printf("  passes %d, nodes moved %d, swaps %d, collapses %d, smoothing %.3f s, swaps %.3f "
+              "s, collapses %.3f s, CPU %.3f s, valid %d\n",
               r.passes,
               r.nodesMoved,
               r.swaps,
+              r.collapses,
               r.smoothingSeconds,
               r.swapSeconds,
+              r.collapseSeconds,
               optCpu,
               allPositive(mesh.points, mesh.tets) ? 1 : 0);
 }
@@ -224,6 +229,10 @@ int main(int argc, char** argv)
     options.minMeanGain = std::atof(gain);
   if (const char* iterations = std::getenv("AFM_SMOOTHING_ITERATIONS"))
     options.smoothingIterations = std::atoi(iterations);
+  if (const char* collapses = std::getenv("AFM_COLLAPSES"))
+    options.collapses = std::atoi(collapses) != 0;
+  if (const char* cutoff = std::getenv("AFM_COLLAPSE_CUTOFF"))
+    options.collapseQualityCutoff = std::atof(cutoff);
   const std::string filter = argc > 3 ? argv[3] : "";
   auto want = [&](const char* name) { return filter.empty() || filter == name; };
   if (want("icosphere"))

@@ -57,15 +57,21 @@ void expectValidOptimization(const AfMesh& before,
 {
   EXPECT_TRUE(allPositive(after.points, after.tets));
   EXPECT_TRUE(facesUsedAtMostTwice(after.tets));
+  // Collapses remove free nodes: the surviving ones keep their order, so the surface nodes (the
+  // first ones, all fixed) keep their indices and positions.
+  ASSERT_TRUE(nodeOriginAscending(r.nodeOrigin, before.points.size(), after.points.size()));
+  EXPECT_EQ(before.points.size() - after.points.size(), static_cast<std::size_t>(r.collapses));
+  int movedFixed = 0;
+  for (std::size_t i = 0; i < before.surface.points.size(); ++i)
+    if (r.nodeOrigin[i] != static_cast<int>(i) || before.points[i] != after.points[i])
+      ++movedFixed;
+  EXPECT_EQ(movedFixed, 0);
   // The boundary is exactly the input surface, before and after.
   EXPECT_EQ(boundaryFaces(before.tets), sortedTriangles(before.surface));
   EXPECT_EQ(boundaryFaces(after.tets), sortedTriangles(before.surface));
-  ASSERT_EQ(after.points.size(), before.points.size());
-  int movedFixed = 0;
-  for (std::size_t i = 0; i < before.points.size(); ++i)
-    if (before.fixed[i] && before.points[i] != after.points[i])
-      ++movedFixed;
-  EXPECT_EQ(movedFixed, 0);
+  for (std::size_t i = 0; i < after.points.size(); ++i)
+    EXPECT_FALSE(r.nodeOrigin[i] < static_cast<int>(before.surface.points.size()) &&
+                 r.nodeOrigin[i] != static_cast<int>(i));
   const double v0 = totalVolume(before.points, before.tets);
   EXPECT_NEAR(totalVolume(after.points, after.tets), v0, 1e-12 * v0);
   EXPECT_NEAR(v0, enclosedVolume(before.surface), 1e-9 * v0);
@@ -75,7 +81,8 @@ void expectValidOptimization(const AfMesh& before,
   EXPECT_GT(s1.meanS, s0.meanS);
   EXPECT_DOUBLE_EQ(r.minSAfter, s1.minS);
   std::printf("  before: minS %.3f mean %.4f >=0.8 %.1f%% min dihedral %.1f\n"
-              "  after:  minS %.3f mean %.4f >=0.8 %.1f%% min dihedral %.1f (%d passes)\n",
+              "  after:  minS %.3f mean %.4f >=0.8 %.1f%% min dihedral %.1f (%d passes, %d "
+              "collapses)\n",
               s0.minS,
               s0.meanS,
               100 * s0.fractionAbove08,
@@ -84,7 +91,8 @@ void expectValidOptimization(const AfMesh& before,
               s1.meanS,
               100 * s1.fractionAbove08,
               s1.minDihedral,
-              r.passes);
+              r.passes,
+              r.collapses);
 }
 
 Stats optimizeAndCheck(const SurfaceTriangulation& surface)
@@ -142,21 +150,69 @@ TEST(OptimizeSyntheticSurfaces, CubeWithPoorTriangles)
 
 TEST(OptimizeSyntheticSurfaces, SameResultForAnyThreadCount)
 {
+  // Bitwise the same mesh and node mapping for 1, 2 and 3 threads, nodes removed on the way.
   const AfMesh before = mesh(icosphere(3));
   std::vector<AfMesh> runs;
-  for (int threads : { 1, 2 })
+  std::vector<TetOptimizationReport> reports;
+  for (int threads : { 1, 2, 3 })
   {
     AfMesh m = before;
     TetOptimizationOptions o;
     o.threads = threads;
     o.minNodesPerThread = 1; // every colour split between the threads
-    optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
+    reports.push_back(optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o));
+    if (threads == 1)
+      expectValidOptimization(before, m, reports.back());
     runs.push_back(m);
   }
-  EXPECT_EQ(std::memcmp(runs[0].points.data(),
-                        runs[1].points.data(),
-                        runs[0].points.size() * sizeof(Eigen::Vector3d)),
-            0);
-  EXPECT_EQ(runs[0].tets, runs[1].tets);
-  EXPECT_EQ(runs[0].origin, runs[1].origin);
+  EXPECT_GT(reports[0].collapses, 0);
+  for (std::size_t k = 1; k < runs.size(); ++k)
+  {
+    ASSERT_EQ(runs[0].points.size(), runs[k].points.size());
+    EXPECT_EQ(std::memcmp(runs[0].points.data(),
+                          runs[k].points.data(),
+                          runs[0].points.size() * sizeof(Eigen::Vector3d)),
+              0);
+    EXPECT_EQ(runs[0].tets, runs[k].tets);
+    EXPECT_EQ(runs[0].origin, runs[k].origin);
+    EXPECT_EQ(reports[0].nodeOrigin, reports[k].nodeOrigin);
+  }
+}
+
+TEST(OptimizeSyntheticSurfaces, CollapsesKeepTheContract)
+{
+  // With and without collapses on advancing-front meshes: both valid; nodeOrigin maps every
+  // output node to the input node at the same position (unmoved) or a free one; the collapses
+  // remove free nodes only.
+  for (const SurfaceTriangulation& surface : { torus(2.0, 0.7, 32, 12), boxWithHoles(3) })
+  {
+    const AfMesh before = mesh(surface);
+    AfMesh with = before, without = before;
+    TetOptimizationOptions o;
+    const TetOptimizationReport r =
+      optimizeTetMesh(with.points, with.tets, with.origin, with.fixed, o);
+    o.collapses = false;
+    const TetOptimizationReport r0 =
+      optimizeTetMesh(without.points, without.tets, without.origin, without.fixed, o);
+    expectValidOptimization(before, with, r);
+    expectValidOptimization(before, without, r0);
+    EXPECT_EQ(r0.collapses, 0);
+    EXPECT_EQ(without.points.size(), before.points.size());
+    EXPECT_GT(r.collapses, 0);
+    for (std::size_t i = 0; i < with.points.size(); ++i)
+    {
+      const std::size_t from = static_cast<std::size_t>(r.nodeOrigin[i]);
+      EXPECT_TRUE(!before.fixed[from] || with.points[i] == before.points[from]);
+    }
+    // Tets that kept their origin are that input tet, renumbered.
+    const Tets inInput = inInputNumbering(with.tets, r.nodeOrigin);
+    for (std::size_t t = 0; t < with.tets.size(); ++t)
+      if (with.origin[t] >= 0)
+      {
+        auto a = inInput[t], b = before.tets[static_cast<std::size_t>(with.origin[t])];
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        EXPECT_EQ(a, b);
+      }
+  }
 }

@@ -1,5 +1,6 @@
 #include "EdgeFaceSwaps.h"
 #include "MeshChecks.h"
+#include "NodeCollapse.h"
 #include "QualitySmoothing.h"
 #include "TetMeshOptimizer.h"
 
@@ -12,6 +13,7 @@
 
 using namespace afm;
 using namespace afm::testing;
+using Tet = std::array<int, 4>;
 
 namespace
 {
@@ -228,19 +230,29 @@ void print(const char* name, const Stats& s)
               s.minDihedral);
 }
 
-// Every invariant the optimizer promises, checked against the input mesh.
+// Every invariant the optimizer promises, checked against the input mesh: nodes may have been
+// removed (collapses), so the output is compared through the report's nodeOrigin.
 void expectInvariants(const Mesh& before, const Mesh& after, const TetOptimizationReport& r)
 {
   EXPECT_TRUE(allPositive(after.points, after.tets));
-  EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(after.tets));
-  ASSERT_EQ(before.points.size(), after.points.size());
-  for (std::size_t i = 0; i < before.points.size(); ++i)
+  EXPECT_TRUE(facesUsedAtMostTwice(after.tets));
+  ASSERT_TRUE(nodeOriginAscending(r.nodeOrigin, before.points.size(), after.points.size()));
+  EXPECT_EQ(before.points.size() - after.points.size(), static_cast<std::size_t>(r.collapses));
+  const Tets inInput = inInputNumbering(after.tets, r.nodeOrigin);
+  EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(inInput));
+  // Every fixed node is still there, where it was.
+  std::size_t fixedAfter = 0;
+  for (std::size_t i = 0; i < after.points.size(); ++i)
   {
-    if (before.fixed[i])
+    const std::size_t from = static_cast<std::size_t>(r.nodeOrigin[i]);
+    if (before.fixed[from])
     {
-      EXPECT_TRUE(before.points[i] == after.points[i]) << "fixed node " << i << " moved";
+      ++fixedAfter;
+      EXPECT_TRUE(before.points[from] == after.points[i]) << "fixed node " << from << " moved";
     }
   }
+  EXPECT_EQ(fixedAfter,
+            static_cast<std::size_t>(std::count(before.fixed.begin(), before.fixed.end(), true)));
   double v0 = totalVolume(before.points, before.tets);
   EXPECT_NEAR(totalVolume(after.points, after.tets), v0, 1e-12 * v0);
   ASSERT_EQ(after.origin.size(), after.tets.size());
@@ -253,12 +265,12 @@ void expectInvariants(const Mesh& before, const Mesh& after, const TetOptimizati
       ++created;
       continue;
     }
-    auto a = after.tets[t], b = before.tets[static_cast<std::size_t>(o)];
+    auto a = inInput[t], b = before.tets[static_cast<std::size_t>(o)];
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
     EXPECT_EQ(a, b) << "tet " << t << " does not match its origin " << o;
   }
-  EXPECT_EQ(created > 0, r.swaps > 0);
+  EXPECT_EQ(created > 0, r.swaps + r.collapses > 0);
   Stats s0 = stats(before.points, before.tets), s1 = stats(after.points, after.tets);
   EXPECT_DOUBLE_EQ(r.minSBefore, s0.minS);
   EXPECT_DOUBLE_EQ(r.minSAfter, s1.minS);
@@ -289,6 +301,7 @@ TEST(TetMeshOptimizer, SmoothingAloneImproves)
   Mesh m = before;
   TetOptimizationOptions o;
   o.swaps = false;
+  o.collapses = false;
   TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
   print("smoothing only after", stats(m.points, m.tets));
   expectInvariants(before, m, r);
@@ -372,14 +385,15 @@ TEST(TetMeshOptimizer, Deterministic)
 {
   const Mesh before = jitteredGrid(6, 0.2, 9);
   Mesh a = before, b = before;
-  optimizeTetMesh(a.points, a.tets, a.origin, a.fixed);
-  optimizeTetMesh(b.points, b.tets, b.origin, b.fixed);
+  const TetOptimizationReport ra = optimizeTetMesh(a.points, a.tets, a.origin, a.fixed);
+  const TetOptimizationReport rb = optimizeTetMesh(b.points, b.tets, b.origin, b.fixed);
   ASSERT_EQ(a.points.size(), b.points.size());
   for (std::size_t i = 0; i < a.points.size(); ++i)
     for (int d = 0; d < 3; ++d)
       EXPECT_EQ(std::memcmp(&a.points[i][d], &b.points[i][d], sizeof(double)), 0);
   EXPECT_EQ(a.tets, b.tets);
   EXPECT_EQ(a.origin, b.origin);
+  EXPECT_EQ(ra.nodeOrigin, rb.nodeOrigin);
 }
 
 TEST(TetMeshOptimizer, ActiveNodeSweepsMatchFullSweeps)
@@ -418,6 +432,7 @@ TEST(TetMeshOptimizer, SameResultForAnyThreadCount)
   const Mesh before = jitteredBcc(8, 0.25, 23);
   ASSERT_TRUE(allPositive(before.points, before.tets));
   std::vector<Mesh> runs;
+  std::vector<TetOptimizationReport> reports;
   for (int threads : { 1, 2, 3 })
   {
     Mesh m = before;
@@ -428,6 +443,7 @@ TEST(TetMeshOptimizer, SameResultForAnyThreadCount)
     if (threads == 1)
       expectInvariants(before, m, r);
     runs.push_back(m);
+    reports.push_back(r);
   }
   for (std::size_t k = 1; k < runs.size(); ++k)
   {
@@ -438,11 +454,9 @@ TEST(TetMeshOptimizer, SameResultForAnyThreadCount)
               0);
     EXPECT_EQ(runs[0].tets, runs[k].tets);
     EXPECT_EQ(runs[0].origin, runs[k].origin);
+    EXPECT_EQ(reports[0].nodeOrigin, reports[k].nodeOrigin);
   }
-  EXPECT_NE(std::memcmp(before.points.data(),
-                        runs[0].points.data(),
-                        before.points.size() * sizeof(Eigen::Vector3d)),
-            0);
+  EXPECT_GT(reports[0].nodesMoved, 0);
 }
 
 TEST(TetMeshOptimizer, ActiveSmoothingMatchesFullSmoothing)
@@ -575,6 +589,7 @@ TEST(TetMeshOptimizer, LogPhaseRaisesTheMean)
     Mesh m = before;
     TetOptimizationOptions o;
     o.swaps = false;
+    o.collapses = false;
     o.smoothObjective = withLog != 0;
     o.passes = 20;
     TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
@@ -610,4 +625,232 @@ TEST(TetMeshOptimizer, PassesStopWhenTheMeanStopsRising)
               o.minMeanGain);
   EXPECT_LT(r.passMeanS.back() - r.passMeanS[r.passMeanS.size() - 2], o.minMeanGain);
   EXPECT_DOUBLE_EQ(r.passMeanS.back(), r.meanSAfter);
+}
+
+namespace
+{
+// A regular tetrahedron (fixed) with node `inner` inside it, its four tets around the inner
+// node. With `innerFirst` the inner node is node 0 (so removing it renumbers the others).
+Mesh splitRegularTet(const Eigen::Vector3d& inner, bool innerFirst)
+{
+  Mesh m;
+  const Points corners = { { 1, 1, 1 }, { 1, -1, -1 }, { -1, 1, -1 }, { -1, -1, 1 } };
+  const int c = innerFirst ? 1 : 0, v = innerFirst ? 0 : 4;
+  if (innerFirst)
+    m.points.push_back(inner);
+  m.points.insert(m.points.end(), corners.begin(), corners.end());
+  if (!innerFirst)
+    m.points.push_back(inner);
+  m.fixed.assign(5, true);
+  m.fixed[static_cast<std::size_t>(v)] = false;
+  Tet outer{ c, c + 1, c + 2, c + 3 };
+  if (orient3d(m.points[static_cast<std::size_t>(c)],
+               m.points[static_cast<std::size_t>(c + 1)],
+               m.points[static_cast<std::size_t>(c + 2)],
+               m.points[static_cast<std::size_t>(c + 3)]) < 0)
+    std::swap(outer[0], outer[1]);
+  for (int k = 0; k < 4; ++k)
+  {
+    Tet t = outer;
+    t[static_cast<std::size_t>(k)] = v; // same orientation as the outer tet
+    m.tets.push_back(t);
+    m.origin.push_back(k);
+  }
+  return m;
+}
+} // namespace
+
+TEST(NodeCollapse, CentroidOfRegularTetIsRemoved)
+{
+  // The centroid is the best place for the inner node (smoothing cannot raise the worst S of its
+  // four tets, S 0.36): only removing it gives the regular tet back (S 1).
+  for (bool innerFirst : { false, true })
+  {
+    const Mesh before = splitRegularTet({ 0, 0, 0 }, innerFirst);
+    ASSERT_TRUE(allPositive(before.points, before.tets));
+    Mesh m = before;
+    TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+    EXPECT_EQ(r.collapses, 1);
+    ASSERT_EQ(m.tets.size(), 1u);
+    ASSERT_EQ(m.points.size(), 4u);
+    EXPECT_EQ(r.nodeOrigin,
+              innerFirst ? (std::vector<int>{ 1, 2, 3, 4 }) : (std::vector<int>{ 0, 1, 2, 3 }));
+    EXPECT_EQ(m.origin, std::vector<int>{ -1 });
+    EXPECT_LT(r.minSBefore, 0.5);
+    EXPECT_NEAR(r.minSAfter, 1.0, 1e-12);
+    expectInvariants(before, m, r);
+    // Off by default: the node stays.
+    Mesh off = before;
+    TetOptimizationOptions o;
+    o.collapses = false;
+    TetOptimizationReport r2 = optimizeTetMesh(off.points, off.tets, off.origin, off.fixed, o);
+    EXPECT_EQ(r2.collapses, 0);
+    EXPECT_EQ(off.points.size(), 5u);
+    EXPECT_EQ(off.tets.size(), 4u);
+  }
+}
+
+TEST(NodeCollapse, FixedAndBoundaryNodesStay)
+{
+  // The same node fixed: never removed.
+  {
+    Mesh m = splitRegularTet({ 0, 0, 0 }, false);
+    m.fixed[4] = true;
+    const Tets tets = m.tets;
+    std::vector<char> removed(m.points.size(), 0);
+    EXPECT_EQ(collapseNodesSweep(m.points, m.tets, m.origin, m.fixed, removed), 0);
+    EXPECT_EQ(m.tets, tets);
+  }
+  // A free node at the centre of a boundary face (three tets): merging it into a corner would
+  // give the regular tet, but its boundary faces would lose it.
+  {
+    Mesh m;
+    m.points = { { 1, 1, 1 }, { 1, -1, -1 }, { -1, 1, -1 }, { -1, -1, 1 } };
+    m.points.push_back((m.points[0] + m.points[1] + m.points[2]) / 3);
+    m.fixed = { true, true, true, true, false };
+    for (Tet t : { Tet{ 4, 1, 2, 3 }, Tet{ 0, 4, 2, 3 }, Tet{ 0, 1, 4, 3 } })
+    {
+      if (orient3d(m.points[static_cast<std::size_t>(t[0])],
+                   m.points[static_cast<std::size_t>(t[1])],
+                   m.points[static_cast<std::size_t>(t[2])],
+                   m.points[static_cast<std::size_t>(t[3])]) < 0)
+        std::swap(t[0], t[1]);
+      m.tets.push_back(t);
+      m.origin.push_back(static_cast<int>(m.origin.size()));
+    }
+    ASSERT_TRUE(allPositive(m.points, m.tets));
+    const Tets tets = m.tets;
+    std::vector<char> removed(m.points.size(), 0);
+    EXPECT_EQ(collapseNodesSweep(m.points, m.tets, m.origin, m.fixed, removed), 0);
+    EXPECT_EQ(m.tets, tets);
+    EXPECT_EQ(removed, std::vector<char>(5, 0));
+  }
+}
+
+namespace
+{
+// Splits tet t of m at its centroid into four (a new free node appended).
+void splitAtCentroid(Mesh& m, std::size_t t)
+{
+  const Tet old = m.tets[t];
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int v : old)
+    c += m.points[static_cast<std::size_t>(v)];
+  const int v = static_cast<int>(m.points.size());
+  m.points.push_back(c / 4);
+  m.fixed.push_back(false);
+  for (int k = 0; k < 4; ++k)
+  {
+    Tet n = old;
+    n[static_cast<std::size_t>(k)] = v;
+    if (k == 0)
+      m.tets[t] = n;
+    else
+    {
+      m.tets.push_back(n);
+      m.origin.push_back(static_cast<int>(m.origin.size()));
+    }
+  }
+}
+} // namespace
+
+TEST(NodeCollapse, InsertedNodesAreRemovedInAMesh)
+{
+  // Nodes inserted at the centroids of interior tets of a BCC mesh (their tets S 0.36): collapse
+  // sweeps remove a node wherever that raises the worst S of its star, keep the mesh valid and
+  // conforming, and the worst S of the mesh rises.
+  const Mesh unsplit = jitteredBcc(5, 0.1, 51);
+  Mesh before = unsplit;
+  int splits = 0;
+  for (std::size_t t = 0; t < before.tets.size() && splits < 6; t += 37)
+  {
+    bool interior = true;
+    for (int v : before.tets[t])
+      interior = interior && !before.fixed[static_cast<std::size_t>(v)];
+    if (interior)
+    {
+      splitAtCentroid(before, t);
+      ++splits;
+    }
+  }
+  ASSERT_EQ(splits, 6);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
+  const Stats s0 = stats(before.points, before.tets);
+  Mesh m = before;
+  std::vector<char> removed(m.points.size(), 0);
+  int total = 0;
+  for (int sweep = 0; sweep < 10; ++sweep)
+  {
+    const int k = collapseNodesSweep(m.points, m.tets, m.origin, m.fixed, removed, nullptr, 0.8);
+    total += k;
+    if (k == 0)
+      break;
+  }
+  std::printf("collapses %d (%d nodes inserted), min S %.3f (%.3f unsplit) -> %.3f\n",
+              total,
+              splits,
+              s0.minS,
+              stats(unsplit.points, unsplit.tets).minS,
+              stats(m.points, m.tets).minS);
+  // A node of a split tet goes, not always the inserted one: merging a corner into it can do
+  // as well.
+  EXPECT_GE(total, splits);
+  EXPECT_EQ(static_cast<int>(std::count(removed.begin(), removed.end(), 1)), total);
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    EXPECT_FALSE(removed[v] && m.fixed[v]);
+  EXPECT_TRUE(allPositive(m.points, m.tets));
+  EXPECT_TRUE(facesUsedAtMostTwice(m.tets));
+  EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(m.tets));
+  const double v0 = totalVolume(before.points, before.tets);
+  EXPECT_NEAR(totalVolume(m.points, m.tets), v0, 1e-12 * v0);
+  for (const Tet& t : m.tets)
+    for (int v : t)
+      EXPECT_FALSE(removed[static_cast<std::size_t>(v)]);
+  const Stats s1 = stats(m.points, m.tets);
+  EXPECT_GT(s1.minS, s0.minS);
+  // Compaction: surviving nodes in order, tets renumbered, same geometry.
+  Mesh c = m;
+  const std::vector<int> nodeOrigin = compactNodes(c.points, c.tets, removed);
+  ASSERT_TRUE(nodeOriginAscending(nodeOrigin, m.points.size(), c.points.size()));
+  EXPECT_EQ(c.points.size() + static_cast<std::size_t>(total), m.points.size());
+  EXPECT_EQ(inInputNumbering(c.tets, nodeOrigin), m.tets);
+  for (std::size_t i = 0; i < c.points.size(); ++i)
+    EXPECT_TRUE(c.points[i] == m.points[static_cast<std::size_t>(nodeOrigin[i])]);
+
+  // The whole optimizer on it: every invariant, the inserted nodes gone.
+  Mesh o = before;
+  TetOptimizationReport r = optimizeTetMesh(o.points, o.tets, o.origin, o.fixed);
+  expectInvariants(before, o, r);
+  EXPECT_GE(r.collapses, splits);
+  EXPECT_GT(r.minSAfter, 0.5);
+}
+
+TEST(NodeCollapse, ActiveSweepsMatchFullSweeps)
+{
+  // With the points unchanged, a sweep that tries only the nodes of the tets the last sweep made
+  // finds exactly the collapses a full sweep finds.
+  const Mesh before = jitteredBcc(6, 0.35, 53);
+  Mesh full = before, partial = before;
+  std::vector<char> removedFull(before.points.size(), 0), removedPartial = removedFull;
+  std::vector<char> active(before.points.size(), 1);
+  int total = 0, sweepsWithCollapses = 0;
+  for (int sweep = 0; sweep < 20; ++sweep)
+  {
+    const int a = collapseNodesSweep(
+      full.points, full.tets, full.origin, full.fixed, removedFull, nullptr, 1.0);
+    const int b = collapseNodesSweep(
+      partial.points, partial.tets, partial.origin, partial.fixed, removedPartial, &active, 1.0);
+    EXPECT_EQ(a, b);
+    ASSERT_EQ(full.tets, partial.tets) << "sweep " << sweep;
+    total += a;
+    if (a == 0)
+      break;
+    ++sweepsWithCollapses;
+  }
+  std::printf("collapses %d in %d sweeps\n", total, sweepsWithCollapses);
+  EXPECT_GT(total, 0);
+  EXPECT_GE(sweepsWithCollapses, 2);
+  EXPECT_EQ(removedFull, removedPartial);
+  EXPECT_TRUE(allPositive(partial.points, partial.tets));
+  EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(partial.tets));
 }
