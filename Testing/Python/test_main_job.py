@@ -3,6 +3,7 @@ mesh (checked by meshcheck.py) and prints the B-Rep summary and quality report; 
 makes it exit non-zero with a message naming the file and writes nothing."""
 import json
 import os
+import pty
 import re
 import subprocess
 import tempfile
@@ -61,26 +62,30 @@ if os.path.exists(exo):
 
 # On a terminal each stage shows its progress on one line (pvpython's sys.stderr is never a
 # terminal, so this needs the process's own standard error).
-import pty
-master, slave = pty.openpty()
-p = subprocess.Popen([exe, model, "--order", "1", "-o", os.path.join(tmp, "tty.vtu")],
-                     stdout=slave, stderr=slave)
-os.close(slave)
-shown = b""
-while True:
-    try:
-        chunk = os.read(master, 65536)
-    except OSError:  # the terminal closes when the process ends
-        break
-    if not chunk:
-        break
-    shown += chunk
-p.wait(timeout=600)
-shown = shown.decode(errors="replace")
-for stage in ("reading", "surface mesh", "volume mesh"):
-    steps = re.findall(r"\r%s +(\d+)%%" % stage, shown)
-    c.check(len(steps) >= 3 and steps[-1] == "100" and ("\r%-28s done" % stage) in shown,
-            "no progress shown for %s on a terminal: %r" % (stage, shown[:500]))
+try:
+    master, slave = pty.openpty()
+except OSError as error:  # e.g. a chroot without /dev/pts
+    master = None
+    print("no pseudo-terminal (%s): the progress display is not checked" % error)
+if master is not None:
+    p = subprocess.Popen([exe, model, "--order", "1", "-o", os.path.join(tmp, "tty.vtu")],
+                         stdout=slave, stderr=slave)
+    os.close(slave)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:  # the terminal closes when the process ends
+            break
+        if not chunk:
+            break
+        shown += chunk
+    p.wait(timeout=600)
+    shown = shown.decode(errors="replace")
+    for stage in ("reading", "surface mesh", "volume mesh"):
+        steps = re.findall(r"\r%s +(\d+)%%" % stage, shown)
+        c.check(len(steps) >= 3 and steps[-1] == "100" and ("\r%-28s done" % stage) in shown,
+                "no progress shown for %s on a terminal: %r" % (stage, shown[:500]))
 
 p = subprocess.run([exe, "--help"], stdout=subprocess.PIPE, text=True, timeout=300)
 for option in ("--output", "--element-size", "--order", "--sewing-tolerance", "--unit", "--no-optimize",

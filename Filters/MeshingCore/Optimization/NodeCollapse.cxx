@@ -5,6 +5,7 @@
 #include "TetAdjacency.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 
 namespace afm
@@ -27,6 +28,8 @@ struct Collapser
   std::vector<int> neighbours;                // reused per candidate
   std::vector<std::array<int, 2>> faceBuffer; // reused per candidate
   std::vector<Tet> trial;                     // reused per neighbour
+  double meshMean = 0, meshFraction = 0;
+  int mode = std::getenv("AFM_CMODE") ? std::atoi(std::getenv("AFM_CMODE")) : 1;
 
   const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
   const int* begin(int v) const
@@ -86,14 +89,20 @@ struct Collapser
     std::sort(neighbours.begin(), neighbours.end());
     neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
     int oldBelow = 0;
+    double oldSum = 0;
     for (const int* it = begin(a); it != end(a); ++it)
+    {
       oldBelow += tetS[static_cast<std::size_t>(*it)] < kGood ? 1 : 0;
+      oldSum += tetS[static_cast<std::size_t>(*it)];
+    }
+    const int oldCount = static_cast<int>(end(a) - begin(a));
     double best = bound;
     for (int b : neighbours)
     {
       trial.clear();
       double newMin = 1;
       int newBelow = 0;
+      double newSum = 0;
       for (const int* it = begin(a); it != end(a) && newMin > best; ++it)
       {
         Tet t = tets[static_cast<std::size_t>(*it)];
@@ -103,6 +112,7 @@ struct Collapser
         const double q = quality(t);
         newMin = std::min(newMin, q);
         newBelow += q < kGood ? 1 : 0;
+        newSum += q;
         trial.push_back(t);
       }
       if (!(newMin > best))
@@ -110,8 +120,15 @@ struct Collapser
       // Also no more tets below kGood than a's star had (without it, collapses that raise the
       // worst S trade good tets for fair ones: mean S -0.014 and 7% fewer tets >= 0.8 on
       // cubeWithPoorTriangles).
-      if (newBelow > oldBelow)
+      if ((mode & 1) && newBelow > oldBelow)
         continue;
+      if (mode & 8)
+      {
+        const int k = oldCount - static_cast<int>(trial.size());
+        const int dAbove = (static_cast<int>(trial.size()) - newBelow) - (oldCount - oldBelow);
+        if (newSum - oldSum < -k * meshMean || dAbove < -k * meshFraction)
+          continue;
+      }
       // S > 0 in floating point does not prove the orientation.
       if (!std::all_of(trial.begin(), trial.end(), [&](const Tet& t) { return positive(t); }))
         continue;
@@ -138,6 +155,18 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
   for (const Tet& t : tets)
     c.tetS.push_back(c.quality(t));
   c.touched.assign(tets.size(), 0);
+  for (double q : c.tetS)
+  {
+    c.meshMean += q;
+    c.meshFraction += q < kGood ? 0 : 1;
+  }
+  if (!tets.empty())
+  {
+    c.meshMean /= static_cast<double>(tets.size());
+    c.meshFraction /= static_cast<double>(tets.size());
+  }
+  if (std::getenv("AFM_CCUT"))
+    qualityCutoff = std::atof(std::getenv("AFM_CCUT"));
 
   // Candidates: free nodes with a tet below the cutoff, worst star first.
   std::vector<std::pair<double, int>> order;
