@@ -34,6 +34,8 @@ afm_add_python_test(tetrahedralize.memory LABEL tetrahedralize
   COMMAND /usr/bin/python3 ${here}/test_memory_limit.py ${AFM_PVPYTHON})
 afm_add_python_test(example.mesh_part LABEL pipeline
   COMMAND /usr/bin/python3 ${here}/test_example.py ${AFM_PVPYTHON})
+afm_add_python_test(plugin.proxies LABEL pipeline
+  COMMAND ${AFM_PVPYTHON} ${here}/test_plugin_proxies.py)
 afm_add_python_test(main.job LABEL reader
   COMMAND ${AFM_PVPYTHON} ${here}/test_main_job.py)
 
