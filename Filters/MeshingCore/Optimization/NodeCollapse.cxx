@@ -5,7 +5,6 @@
 #include "TetAdjacency.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <limits>
 
 namespace afm
@@ -28,8 +27,7 @@ struct Collapser
   std::vector<int> neighbours;                // reused per candidate
   std::vector<std::array<int, 2>> faceBuffer; // reused per candidate
   std::vector<Tet> trial;                     // reused per neighbour
-  double meshMean = 0, meshFraction = 0;
-  int mode = std::getenv("AFM_CMODE") ? std::atoi(std::getenv("AFM_CMODE")) : 1;
+  double meshMean = 1, meshFraction = 1;      // the reference mean S and fraction >= kGood
 
   const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
   const int* begin(int v) const
@@ -76,9 +74,9 @@ struct Collapser
   }
 
   // The best collapse of a: the neighbour b whose new tets (a's star without the tets of edge ab,
-  // a replaced by b) are all positive, have the highest worst S above `bound` and no more tets
-  // below kGood than the star. Returns that worst S (`bound` when none beats it); the new tets go
-  // to `out`.
+  // a replaced by b) are all positive, have the highest worst S above `bound`, and do not lower
+  // the mesh's mean S or fraction >= kGood (to first order). Returns that worst S (`bound` when
+  // none beats it); the new tets go to `out`.
   double bestCollapse(int a, double bound, std::vector<Tet>& out)
   {
     neighbours.clear();
@@ -117,18 +115,13 @@ struct Collapser
       }
       if (!(newMin > best))
         continue;
-      // Also no more tets below kGood than a's star had (without it, collapses that raise the
-      // worst S trade good tets for fair ones: mean S -0.014 and 7% fewer tets >= 0.8 on
-      // cubeWithPoorTriangles).
-      if ((mode & 1) && newBelow > oldBelow)
+      // The collapse removes k tets: to first order it lowers neither a mesh's mean S nor its
+      // fraction of tets >= kGood, when those are the references, if the sum of S and the number
+      // of tets >= kGood of the star drop by at most k times them.
+      const int k = oldCount - static_cast<int>(trial.size());
+      const int aboveChange = (static_cast<int>(trial.size()) - newBelow) - (oldCount - oldBelow);
+      if (newSum - oldSum < -k * meshMean || aboveChange < -k * meshFraction)
         continue;
-      if (mode & 8)
-      {
-        const int k = oldCount - static_cast<int>(trial.size());
-        const int dAbove = (static_cast<int>(trial.size()) - newBelow) - (oldCount - oldBelow);
-        if (newSum - oldSum < -k * meshMean || dAbove < -k * meshFraction)
-          continue;
-      }
       // S > 0 in floating point does not prove the orientation.
       if (!std::all_of(trial.begin(), trial.end(), [&](const Tet& t) { return positive(t); }))
         continue;
@@ -147,7 +140,9 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
                        const std::vector<bool>& fixed,
                        std::vector<char>& removed,
                        std::vector<char>* activeNodes,
-                       double qualityCutoff)
+                       double qualityCutoff,
+                       double referenceMeanS,
+                       double referenceFraction)
 {
   Collapser c{ points, tets, buildNodeTets(static_cast<int>(points.size()), tets), {}, {}, {},
                {},     {} };
@@ -155,18 +150,8 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
   for (const Tet& t : tets)
     c.tetS.push_back(c.quality(t));
   c.touched.assign(tets.size(), 0);
-  for (double q : c.tetS)
-  {
-    c.meshMean += q;
-    c.meshFraction += q < kGood ? 0 : 1;
-  }
-  if (!tets.empty())
-  {
-    c.meshMean /= static_cast<double>(tets.size());
-    c.meshFraction /= static_cast<double>(tets.size());
-  }
-  if (std::getenv("AFM_CCUT"))
-    qualityCutoff = std::atof(std::getenv("AFM_CCUT"));
+  c.meshMean = referenceMeanS;
+  c.meshFraction = referenceFraction;
 
   // Candidates: free nodes with a tet below the cutoff, worst star first.
   std::vector<std::pair<double, int>> order;

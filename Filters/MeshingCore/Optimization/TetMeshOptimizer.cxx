@@ -49,6 +49,18 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
 {
   TetOptimizationReport report;
   qualityStats(points, tets, report.minSBefore, report.meanSBefore);
+  // Collapses keep, to first order, the input mesh's mean S and fraction of tets >= 0.8 from
+  // dropping (fixed references: whether a node collapses then depends only on its star).
+  double fractionBefore = 0;
+  for (const auto& t : tets)
+    fractionBefore += normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
+                                            points[static_cast<std::size_t>(t[1])],
+                                            points[static_cast<std::size_t>(t[2])],
+                                            points[static_cast<std::size_t>(t[3])]) < 0.8
+                        ? 0
+                        : 1;
+  if (!tets.empty())
+    fractionBefore /= static_cast<double>(tets.size());
   std::vector<bool> moved(points.size(), false);
   SmoothingSweepOptions smoothing;
   smoothing.smoothObjective = options.smoothObjective;
@@ -90,8 +102,15 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     }
     for (int sweep = 0; options.collapses && sweep < kMaxCollapseSweeps && !aborted(); ++sweep)
     {
-      const int collapsed = collapseNodesSweep(
-        points, tets, origin, fixed, removed, &collapseActive, options.collapseQualityCutoff);
+      const int collapsed = collapseNodesSweep(points,
+                                               tets,
+                                               origin,
+                                               fixed,
+                                               removed,
+                                               &collapseActive,
+                                               options.collapseQualityCutoff,
+                                               report.meanSBefore,
+                                               fractionBefore);
       report.collapses += collapsed;
       changes += collapsed;
       // collapseActive now holds the nodes of the new tets: their stars changed.

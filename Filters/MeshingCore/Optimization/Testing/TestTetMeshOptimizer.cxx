@@ -690,6 +690,25 @@ TEST(NodeCollapse, CentroidOfRegularTetIsRemoved)
   }
 }
 
+TEST(NodeCollapse, ReferencesBoundTheLoss)
+{
+  // Four tets of S s each become one of S 1: the sum of S drops by 4s - 1 for 3 tets fewer,
+  // allowed when 3 * referenceMeanS is at least that.
+  const Mesh start = splitRegularTet({ 0, 0, 0 }, false);
+  const double s = stats(start.points, start.tets).minS;
+  const double loss = 4 * s - 1;
+  ASSERT_GT(loss, 0.05);
+  for (double delta : { 0.01, -0.01 })
+  {
+    Mesh m = start;
+    std::vector<char> removed(m.points.size(), 0);
+    const int k = collapseNodesSweep(
+      m.points, m.tets, m.origin, m.fixed, removed, nullptr, 1.0, loss / 3 + delta, 0);
+    EXPECT_EQ(k, delta > 0 ? 1 : 0) << "reference " << loss / 3 + delta;
+    EXPECT_EQ(m.tets.size(), delta > 0 ? 1u : 4u);
+  }
+}
+
 TEST(NodeCollapse, FixedAndBoundaryNodesStay)
 {
   // The same node fixed: never removed.
