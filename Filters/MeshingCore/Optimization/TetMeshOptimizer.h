@@ -33,11 +33,13 @@ struct TetOptimizationOptions
   int smoothingIterations = 3; ///< gradient steps on sum(log S) per node and sweep
   /// Only tets with S below this look for a swap.
   double swapQualityCutoff = 0.8;
-  /// Enable node removal by edge collapse (free interior nodes merged into a neighbour when that
-  /// raises the worst S of their star); removed nodes are compacted away, see nodeOrigin.
+  /// Enable node removal by edge collapse: a free interior node is merged into a neighbour when
+  /// that raises the worst S of its star and, to first order, lowers neither the input mesh's
+  /// mean S nor its fraction of tets >= 0.8 (NodeCollapse.h); removed nodes are compacted away,
+  /// see TetOptimizationReport::nodeOrigin.
   bool collapses = true;
-  /// Only nodes whose star has a tet with S below this try a collapse (0.7 and 0.6 gave the
-  /// same mean S but a lower worst S on forging_die, 0.432-0.434 instead of 0.437).
+  /// Only nodes whose star has a tet with S below this try a collapse (0.5-0.7: fewer
+  /// candidates, no better; 0.9-1: the same quality for 10-25% more time, see README.md).
   double collapseQualityCutoff = 0.8;
   /// Polled between sweeps; true stops early (the mesh is valid after every sweep).
   std::function<bool()> abortRequested;
