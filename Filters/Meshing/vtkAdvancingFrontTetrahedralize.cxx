@@ -93,6 +93,11 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
     {
       failures += "solid " + std::to_string(solid.solidId) + ": " + meshed.result.message + "\n";
     }
+    else if (!meshed.result.warning.empty())
+    {
+      vtkWarningWithObjectMacro(self,
+                                << "solid " << solid.solidId << ": " << meshed.result.warning);
+    }
     if (meshed.optimized)
     {
       mesh.addSolid(solid, meshed.result, meshed.origin, meshed.pointsBefore);

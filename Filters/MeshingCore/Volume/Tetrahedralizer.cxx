@@ -5,6 +5,9 @@
 #include "SurfaceValidation.h"
 #include "VolumeSizeField.h"
 
+#include <algorithm>
+#include <sstream>
+
 namespace afm
 {
 
@@ -63,6 +66,43 @@ void collectResult(const MeshState& state, int inputPointCount, TetrahedralizeRe
     result.remainingFront.push_back({ map(face[0]), map(face[1]), map(face[2]) });
   }
 }
+
+// The size field decides where the front puts its new nodes, so another field is another path
+// through the same region: a front stuck in a thin or steeply graded region usually gets through
+// with faster grading (fewer, larger interior elements), and in thin tubes with interior
+// elements no larger than the surface's. Measured on the property test's failures from three
+// seeds: 6 of 8 mesh with the first fallback, the other 2 with the second.
+struct FallbackSizing
+{
+  double growthRate;
+  double elementSize;
+  std::string description;
+};
+
+std::vector<FallbackSizing> fallbackSizings(const SurfaceTriangulation& surface,
+                                            const ValidatedSurface& valid,
+                                            const TetrahedralizeOptions& options)
+{
+  std::vector<FallbackSizing> attempts{ { options.growthRate, options.elementSize, "" } };
+  if (!options.fallbackSizings)
+    return attempts;
+  const double fasterGrowth = std::max(1.4, options.growthRate + 0.2);
+  std::ostringstream growth;
+  growth << "with growth rate " << fasterGrowth;
+  attempts.push_back({ fasterGrowth, options.elementSize, growth.str() });
+  double edgeSum = 0;
+  for (const auto& t : valid.triangles)
+    for (int i = 0; i < 3; ++i)
+      edgeSum += (surface.points[t[i]] - surface.points[t[(i + 1) % 3]]).norm();
+  const double cap = 0.75 * edgeSum / (3.0 * static_cast<double>(valid.triangles.size()));
+  if (options.elementSize <= 0 || cap < options.elementSize)
+  {
+    std::ostringstream size;
+    size << "with interior elements no larger than " << cap << " (3/4 of the mean surface edge)";
+    attempts.push_back({ options.growthRate, cap, size.str() });
+  }
+  return attempts;
+}
 } // namespace
 
 TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
@@ -84,19 +124,52 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
     return result;
   }
   const ValidatedSurface& valid = *validation.surface;
-  const VolumeSizeField sizes(
-    surface.points, valid.triangles, options.elementSize, options.growthRate);
-  MeshState state(surface.points);
-  for (const auto& t : valid.triangles)
-    state.front.addFace(t);
-  AdvancingFrontDriver driver(state, sizes, options, valid.enclosedVolume);
-  result.status = driver.run();
-  result.message = result.status == TetrahedralizeResult::Status::Success
-                     ? std::to_string(state.liveTetCount()) + " tetrahedra"
-                     : driver.message();
-  collectResult(state, static_cast<int>(surface.points.size()), result);
-  if (result.status == TetrahedralizeResult::Status::Success)
-    result.remainingFront.clear();
+
+  // Progress over the attempts never goes back.
+  double reported = 0;
+  TetrahedralizeOptions attemptOptions = options;
+  if (options.progress)
+    attemptOptions.progress = [&reported, &options](double f)
+    {
+      reported = std::max(reported, f);
+      options.progress(reported);
+    };
+  const std::vector<FallbackSizing> attempts = fallbackSizings(surface, valid, options);
+  std::string firstFailure, retries;
+  for (std::size_t a = 0; a < attempts.size(); ++a)
+  {
+    attemptOptions.growthRate = attempts[a].growthRate;
+    attemptOptions.elementSize = attempts[a].elementSize;
+    result = TetrahedralizeResult();
+    const VolumeSizeField sizes(
+      surface.points, valid.triangles, attemptOptions.elementSize, attemptOptions.growthRate);
+    MeshState state(surface.points);
+    for (const auto& t : valid.triangles)
+      state.front.addFace(t);
+    AdvancingFrontDriver driver(state, sizes, attemptOptions, valid.enclosedVolume);
+    result.status = driver.run();
+    const bool success = result.status == TetrahedralizeResult::Status::Success;
+    result.message =
+      success ? std::to_string(state.liveTetCount()) + " tetrahedra" : driver.message();
+    collectResult(state, static_cast<int>(surface.points.size()), result);
+    if (success)
+    {
+      result.remainingFront.clear();
+      if (a > 0)
+        result.warning = "the advancing front got stuck with the requested sizing (" +
+                         firstFailure + "); meshed " + attempts[a].description + " instead";
+      return result;
+    }
+    if (result.status != TetrahedralizeResult::Status::Failed)
+      return result; // aborted: no retry
+    if (a == 0)
+      firstFailure = result.message;
+    else
+    {
+      retries += "; retried " + attempts[a].description + ": " + result.message;
+      result.message = firstFailure + retries;
+    }
+  }
   return result;
 }
 

@@ -40,6 +40,7 @@ struct TetrahedralizeOptions
   double growthRate = 1.2;              // largest ratio of neighbouring sizes into the interior
   std::function<void(double)> progress; // fraction 0..1, may be empty
   std::function<bool()> abortRequested; // polled; true => stop with status Aborted
+  bool fallbackSizings = true;          // retry a stuck front with other sizings (see below)
 };
 
 struct TetrahedralizeResult
@@ -51,13 +52,19 @@ struct TetrahedralizeResult
     Failed,
     Aborted
   } status = Status::Failed;
-  std::string message;                  // human readable; for errors names ids and coordinates
+  std::string message; // human readable; for errors names ids and coordinates
+  // Non-empty when the requested sizing got stuck and a fallback sizing made the mesh (which).
+  std::string warning;
   std::vector<Eigen::Vector3d> points;  // input points first, same indices, then new nodes
   std::vector<std::array<int, 4>> tets; // positively oriented: (p1-p0).((p2-p0)x(p3-p0)) > 0
   std::vector<Operator> tetOperator;    // which operator made each tet
   std::vector<std::array<int, 3>> remainingFront; // on failure, what was left
 };
 
+/// Validates the surface and fills it with tetrahedra. When the front gets stuck with the
+/// requested sizing, the advancing front runs again from the start with fallback sizings
+/// (faster grading, then interior elements no larger than the surface's) before it gives up;
+/// `warning` then says which one made the mesh, and a failure's message lists every attempt.
 TetrahedralizeResult tetrahedralize(const SurfaceTriangulation&, const TetrahedralizeOptions&);
 
 } // namespace afm

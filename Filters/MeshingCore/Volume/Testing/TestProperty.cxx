@@ -10,6 +10,8 @@
 //   AFM_PROPERTY_DUMP=directory     writes the input and mesh of every case that is not a Success
 //   AFM_PROPERTY_CASES=N            runs only the first N cases of each family (for slow builds,
 //                                   e.g. with sanitizers); the default runs all 500
+//   AFM_PROPERTY_SEED=S             draws the cases from seed S instead of the fixed one (to look
+//                                   for new failures; the known failures apply to the fixed seed)
 #include "LegacyVtkWriter.h"
 #include "MeshValidation.h"
 #include "RandomSurfaces.h"
@@ -41,12 +43,10 @@ constexpr double budgetSeconds = 20;
 // yet (see the README of Volume/). They are reported on every run; any other case that fails is a
 // regression and fails the test, and a listed case that succeeds is reported so that the list
 // shrinks. A hang, a crash or an invalid mesh fails the test for every case, listed or not.
-const std::set<std::string> knownFailures = {
-  // thin stretched torus (tube about two elements across, triangles stretched 3:1 along the
-  // tube): the stuck section of the tube has no kernel point; joins, ring removals and
-  // re-advancing do not get its front below ~112 faces
-  "torus:42",
-};
+// Cases of the fixed seed that end in Failed (with a clear message); none at present. (torus:42,
+// a thin stretched torus whose front gets stuck with the default sizing, meshes with the
+// fallback sizing: see FallbackSizingMeshesAStuckTorus.)
+const std::set<std::string> knownFailures = {};
 
 const char* statusName(Status s)
 {
@@ -165,6 +165,11 @@ TEST(RandomSurfaces, FiveHundredCases)
     onlyFamily = s.substr(0, colon);
     onlyIndex = colon == std::string::npos ? -1 : std::atoi(s.c_str() + colon + 1);
   }
+  std::uint64_t seed = propertySeed;
+  if (const char* s = std::getenv("AFM_PROPERTY_SEED"))
+    seed = std::strtoull(s, nullptr, 10);
+  const std::set<std::string> known =
+    seed == propertySeed ? knownFailures : std::set<std::string>{};
   int casesPerFamily = -1; // all
   if (const char* n = std::getenv("AFM_PROPERTY_CASES"))
     casesPerFamily = std::max(0, std::atoi(n));
@@ -183,7 +188,7 @@ TEST(RandomSurfaces, FiveHundredCases)
         continue;
       if (casesPerFamily >= 0 && i >= casesPerFamily)
         break;
-      const RandomCase c = randomCase(family.name, i, propertySeed);
+      const RandomCase c = randomCase(family.name, i, seed);
       const std::string name = c.family + ":" + std::to_string(i) + " (" + c.description + ", " +
                                std::to_string(c.surface.triangles.size()) + " triangles)";
       // The generators' own contract: a valid closed surface whose reference orientation needs
@@ -220,12 +225,12 @@ TEST(RandomSurfaces, FiveHundredCases)
       if (o.status == Status::Failed)
       {
         // A valid closed surface that could not be meshed: a robustness defect.
-        if (knownFailures.count(id))
+        if (known.count(id))
           std::cout << "known robustness defect, " << name << ": " << o.message << "\n";
         else
           ADD_FAILURE() << name << " Failed (not a known failure): " << o.message;
       }
-      else if (knownFailures.count(id))
+      else if (known.count(id))
         std::cout << "listed as a known failure but now " << statusName(o.status) << ": " << id
                   << " (remove it from knownFailures)\n";
     }
@@ -234,7 +239,7 @@ TEST(RandomSurfaces, FiveHundredCases)
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
 
-  std::cout << "\nProperty test, seed " << propertySeed << ": " << total << " cases in "
+  std::cout << "\nProperty test, seed " << seed << ": " << total << " cases in "
             << std::setprecision(3) << seconds << " s wall clock, " << cpuSeconds
             << " s CPU (generation and checks included)\n";
   std::cout << std::left << std::setw(12) << "family" << std::right << std::setw(6) << "cases"
@@ -356,4 +361,26 @@ TEST(RandomSurfaces, GeneratorsAreDeterministic)
         EXPECT_EQ(a.surface.points[p], b.surface.points[p]);
       EXPECT_EQ(a.surface.triangles, b.surface.triangles);
     }
+}
+
+// A thin stretched torus (tube about two elements across) on which the front gets stuck with the
+// default sizing: the fallback with interior elements no larger than the surface's meshes it,
+// and says so.
+TEST(RandomSurfaces, FallbackSizingMeshesAStuckTorus)
+{
+  const RandomCase c = randomCase("torus", 42, propertySeed);
+  TetrahedralizeOptions requestedOnly;
+  requestedOnly.fallbackSizings = false;
+  const TetrahedralizeResult stuck = tetrahedralize(c.surface, requestedOnly);
+  ASSERT_EQ(stuck.status, Status::Failed) << "the case no longer needs a fallback: pick another";
+  EXPECT_TRUE(stuck.warning.empty());
+
+  const TetrahedralizeResult result = tetrahedralize(c.surface, TetrahedralizeOptions());
+  ASSERT_EQ(result.status, Status::Success) << result.message;
+  EXPECT_NE(result.warning.find("got stuck with the requested sizing"), std::string::npos)
+    << result.warning;
+  EXPECT_NE(result.warning.find("interior elements no larger than"), std::string::npos)
+    << result.warning;
+  const MeshReport report = checkMesh(c.reference, result);
+  EXPECT_TRUE(report.valid()) << report.summary();
 }
