@@ -190,10 +190,12 @@
         default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Improve the mesh after the advancing front: quality-driven smoothing of
-          interior nodes (a node moves only if the worst S around it improves) and 2-3 / 3-2
-          swaps. Surface nodes and faces never change, so the mesh keeps conforming to the input.
-          The cell array Optimized marks the elements it changed; elements made by a swap have
-          the Operator named "Swap".</Documentation>
+          interior nodes (a node moves only if the worst S around it improves), 2-3 / 3-2 swaps
+          and edge removal, and removal of interior nodes whose elements are poor (edge
+          collapse, only when the worst S there improves). Surface nodes and faces never change,
+          so the mesh keeps conforming to the input. The cell array Optimized marks the elements
+          it changed; elements made by a swap or a node removal have the Operator named
+          "Swap".</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OptimizationPasses" command="SetOptimizationPasses"
         number_of_elements="1" default_values="3" panel_visibility="advanced">

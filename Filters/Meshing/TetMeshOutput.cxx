@@ -91,7 +91,8 @@ vtkIdType TetMeshOutput::midNode(vtkIdType a, vtkIdType b)
   return mid;
 }
 
-// The Operator value of tets made by an optimization swap: one past the core's operators.
+// The Operator value of tets made by the optimizer (a swap or a node removal): one past the
+// core's operators. Named "Swap" in OperatorNames.
 constexpr int SwapOperator = operatorCount;
 
 void TetMeshOutput::addSolid(const SolidSurface& solid, const TetrahedralizeResult& result)
