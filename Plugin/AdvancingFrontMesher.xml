@@ -106,8 +106,9 @@
       <DoubleVectorProperty name="ElementSize" command="SetElementSize" number_of_elements="1"
         default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Target (largest) edge length, in the model's unit. 0 chooses 1/20 of the
-          bounding-box diagonal.</Documentation>
+        <Documentation>Target (largest) edge length, in the input's length unit (the reader's
+          OutputUnit; by default the file's). 0 chooses 1/20 of the bounding-box
+          diagonal.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinElementSize" command="SetMinElementSize"
         number_of_elements="1" default_values="0" panel_visibility="advanced">

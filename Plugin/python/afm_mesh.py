@@ -25,7 +25,8 @@ def parse_args(argv):
     p.add_argument("-o", "--output", default="",
                    help="mesh file to write; the extension picks the format (.vtu, .vtk, .e, .exo)")
     p.add_argument("--element-size", type=float, default=0.0,
-                   help="target element size in the model's unit; 0 = 1/20 of the bounding-box diagonal")
+                   help="target element size in the output length unit (--unit; by default the "
+                   "file's); 0 = 1/20 of the bounding-box diagonal")
     p.add_argument("--min-element-size", type=float, default=0.0,
                    help="smallest size curvature refinement may ask for; 0 = element size / 100")
     p.add_argument("--curvature-elements", type=float, default=12.0,
