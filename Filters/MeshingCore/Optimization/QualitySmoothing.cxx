@@ -23,6 +23,8 @@ struct StarValue
 {
   double worst = 0;
   double logSum = -std::numeric_limits<double>::infinity();
+  double sum = 0; ///< sum of S
+  int good = 0;   ///< tets with S >= 0.8
   int worstTet = -1;
 };
 
@@ -63,6 +65,8 @@ struct Star
         r.worst = s;
         r.worstTet = *it;
       }
+      r.sum += s;
+      r.good += s >= 0.8 ? 1 : 0;
       product *= s;
       if (product < 1e-100)
       {
@@ -143,10 +147,13 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
   };
 
   // Phase 1, max-min: a candidate is taken when it strictly raises the worst S.
+  const StarValue startValue = bestValue;
   auto tryMaxMin = [&](const Eigen::Vector3d& q)
   {
     StarValue value = star.value(q);
-    if (value.worst > bestValue.worst + kMinGain)
+    if (value.worst > bestValue.worst + kMinGain &&
+        startValue.sum - value.sum <= options.maxMinSumLoss * (value.worst - startWorst) &&
+        (!options.maxMinKeepsGood || value.good >= startValue.good))
     {
       take(q, value);
       return true;
@@ -156,7 +163,8 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
 
   // Phase 1 only below the relaxed floor: above it, the log phase may trade worst S down to the
   // floor, and a max-min step every sweep would undo that every sweep.
-  const bool maxMin = !options.smoothObjective || startWorst < options.relaxedFloor;
+  const bool maxMin = startWorst < options.maxMinBelow &&
+                      (!options.smoothObjective || startWorst < options.relaxedFloor);
   // Laplacian line search: the full step first, shorter ones if it does not help.
   for (double t : { 1.0, 0.5, 0.25, 0.1 })
     if (maxMin && tryMaxMin(start + t * (centroid - start)))

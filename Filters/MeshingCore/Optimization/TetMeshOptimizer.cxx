@@ -39,6 +39,71 @@ double since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double tetS(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& t)
+{
+  return normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
+                               points[static_cast<std::size_t>(t[1])],
+                               points[static_cast<std::size_t>(t[2])],
+                               points[static_cast<std::size_t>(t[3])]);
+}
+
+// The worst-elements phase (after the passes): max-min sweeps on the free nodes of the tets below
+// the cutoff, repeated while the minimum S over the tets with a free node rises. A move strictly
+// raises its node's worst S (so no tet goes below the mesh's minimum), lowers the star's sum of S
+// by at most `worstElementSumLoss` times that rise and keeps its count of tets >= 0.8.
+template<class Aborted>
+void improveWorstElements(std::vector<Eigen::Vector3d>& points,
+                          const std::vector<std::array<int, 4>>& tets,
+                          const std::vector<bool>& fixed,
+                          std::vector<bool>& moved,
+                          SmoothingSweepOptions smoothing,
+                          const TetOptimizationOptions& options,
+                          TetOptimizationReport& report,
+                          const Aborted& aborted)
+{
+  const double cutoff = options.worstElementCutoff;
+  smoothing.smoothObjective = false;
+  smoothing.maxMinBelow = cutoff;
+  smoothing.maxMinSumLoss = options.worstElementSumLoss;
+  smoothing.maxMinKeepsGood = true;
+  const std::size_t n = points.size();
+  // A node whose star did not change since it was last tried would not move: after the first
+  // sweep, only the nodes of poor tets that a move touched are tried.
+  std::vector<char> active(n), changed(n, 1);
+  // The minimum S over the tets smoothing can change (with a free node): a tet of four fixed
+  // nodes, often the mesh's worst, would otherwise stop the phase at once.
+  double movableMin = -std::numeric_limits<double>::infinity();
+  for (int sweep = 0; sweep < options.worstElementSweeps && !aborted(); ++sweep)
+  {
+    std::fill(active.begin(), active.end(), 0);
+    bool any = false;
+    double newMin = std::numeric_limits<double>::infinity();
+    for (const auto& t : tets)
+    {
+      if (fixed[static_cast<std::size_t>(t[0])] && fixed[static_cast<std::size_t>(t[1])] &&
+          fixed[static_cast<std::size_t>(t[2])] && fixed[static_cast<std::size_t>(t[3])])
+        continue;
+      const double s = tetS(points, t);
+      newMin = std::min(newMin, s);
+      if (s < cutoff)
+        for (int v : t)
+          if (changed[static_cast<std::size_t>(v)] && !fixed[static_cast<std::size_t>(v)])
+          {
+            active[static_cast<std::size_t>(v)] = 1;
+            any = true;
+          }
+    }
+    // The first sweep always runs; a later one only when the one before raised the minimum.
+    if (!any || !(newMin > movableMin))
+      break;
+    movableMin = newMin;
+    std::fill(changed.begin(), changed.end(), 0);
+    ++report.worstElementSweeps;
+    if (smoothTetMeshSweep(points, tets, fixed, moved, smoothing, &active, &changed) == 0)
+      break;
+  }
+}
+
 } // namespace
 
 TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
@@ -152,6 +217,12 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
       options.progress(static_cast<double>(pass + 1) / options.passes);
     if (gain < options.minMeanGain)
       break;
+  }
+  if (options.worstElementSweeps > 0 && !aborted())
+  {
+    const auto start = std::chrono::steady_clock::now();
+    improveWorstElements(points, tets, fixed, moved, smoothing, options, report, aborted);
+    report.worstElementSeconds = since(start);
   }
   for (std::size_t i = 0; i < n; ++i)
     if (removed[i])

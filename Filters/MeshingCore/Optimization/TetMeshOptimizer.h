@@ -41,6 +41,17 @@ struct TetOptimizationOptions
   /// Only nodes whose star has a tet with S below this try a collapse (0.5-0.7: fewer
   /// candidates, no better; 0.9-1: the same quality for 10-25% more time, see README.md).
   double collapseQualityCutoff = 0.8;
+  /// After the passes, a "worst elements" phase raises the minimum S: up to this many smoothing
+  /// sweeps, max-min only, on the free nodes of the tets with S below worstElementCutoff, while
+  /// the minimum S over the tets with a free node rises (README.md). A move there strictly raises
+  /// its node's worst S, lowers the sum of S of its tets by at most worstElementSumLoss times that
+  /// rise and keeps their count with S >= 0.8. 0: off.
+  int worstElementSweeps = 5;
+  /// 0.5: min S raised on fewer meshes; 0.7: mean S -0.0003..-0.0008 on CAD models.
+  double worstElementCutoff = 0.6;
+  /// Infinity lets the max-min moves trade the mean (mean S 0.809 -> 0.808 on a mesh whose
+  /// worst tets are forced by the surface); 4 leaves forging_die's minimum at 0.498.
+  double worstElementSumLoss = 8;
   /// Polled between sweeps; true stops early (the mesh is valid after every sweep).
   std::function<bool()> abortRequested;
   /// Called after each pass with the fraction of `passes` done.
@@ -57,6 +68,8 @@ struct TetOptimizationReport
   std::vector<double> passMeanS;                ///< mean S after each pass
   double smoothingSeconds = 0, swapSeconds = 0; ///< wall time of the two kinds of step
   double collapseSeconds = 0;                   ///< wall time of the collapse sweeps
+  int worstElementSweeps = 0;     ///< smoothing sweeps run by the worst-elements phase
+  double worstElementSeconds = 0; ///< wall time of the worst-elements phase
   /// For each output node, its index in the input `points` (ascending: surviving nodes keep
   /// their order, so the nodes before the first removed one, e.g. fixed nodes the caller put
   /// first, keep their indices); -1 would mark an inserted node (none are inserted today).
@@ -71,8 +84,10 @@ struct TetOptimizationReport
 /// never drops (a swap always raises the worst S of the tets it replaces; a smoothing move never
 /// takes a tet below the mesh's worst S at the start of its sweep, nor the node's worst S below
 /// min(where it was, smoothingRelaxedFloor)), and every tet stays positively oriented (exact
-/// orient3d). Deterministic, and the same for every thread count. A free node on the boundary would
-/// move off the surface: the caller fixes every node that must stay where it is.
+/// orient3d). After the passes, the worst-elements phase (worstElementSweeps) moves free nodes of
+/// the poorest tets only where their worst S strictly rises. Deterministic, and the same for every
+/// thread count. A free node on the boundary would move off the surface: the caller fixes every
+/// node that must stay where it is.
 TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
                                       std::vector<std::array<int, 4>>& tets,
                                       std::vector<int>& origin,

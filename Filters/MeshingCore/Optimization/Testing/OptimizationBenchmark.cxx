@@ -2,7 +2,8 @@
 // surface nodes fixed, quality before and after and the time of both steps.
 // Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]; one summary line per
 // surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS, AFM_COLLAPSES
-// (0/1) and AFM_COLLAPSE_CUTOFF override options.
+// (0/1), AFM_COLLAPSE_CUTOFF, AFM_WORST_SWEEPS (0: no worst-elements phase), AFM_WORST_CUTOFF and
+// AFM_WORST_SUM_LOSS override options.
 #include "MeshChecks.h"
 #include "SyntheticSurfaces.h"
 #include "TetMeshOptimizer.h"
@@ -109,7 +110,7 @@ void run(const std::string& name,
   printRow("after", mesh.tets.size(), after, optTime);
   std::fprintf(stderr,
                "%-24s tets %6zu minS %.3f mean %.4f >=0.8 %5.1f%% dihedral %5.2f  passes %d  "
-               "collapses %d  CPU AF %.3f opt %.3f  wall AF %.3f opt %.3f\n",
+               "collapses %d  worst sweeps %d  CPU AF %.3f opt %.3f  wall AF %.3f opt %.3f\n",
                name.c_str(),
                mesh.tets.size(),
                after.minS,
@@ -118,6 +119,7 @@ void run(const std::string& name,
                after.minDihedral,
                r.passes,
                r.collapses,
+               r.worstElementSweeps,
                afCpu,
                optCpu,
                afTime,
@@ -202,7 +204,7 @@ void run(const std::string& name,
                     100.0 * below[f] / count[f]);
   }
   std::printf("  passes %d, nodes moved %d, swaps %d, collapses %d, smoothing %.3f s, swaps %.3f "
-              "s, collapses %.3f s, CPU %.3f s, valid %d\n",
+              "s, collapses %.3f s, worst elements %.4f s (%d sweeps), CPU %.3f s, valid %d\n",
               r.passes,
               r.nodesMoved,
               r.swaps,
@@ -210,6 +212,8 @@ void run(const std::string& name,
               r.smoothingSeconds,
               r.swapSeconds,
               r.collapseSeconds,
+              r.worstElementSeconds,
+              r.worstElementSweeps,
               optCpu,
               allPositive(mesh.points, mesh.tets) ? 1 : 0);
 }
@@ -233,6 +237,12 @@ int main(int argc, char** argv)
     options.collapses = std::atoi(collapses) != 0;
   if (const char* cutoff = std::getenv("AFM_COLLAPSE_CUTOFF"))
     options.collapseQualityCutoff = std::atof(cutoff);
+  if (const char* sweeps = std::getenv("AFM_WORST_SWEEPS"))
+    options.worstElementSweeps = std::atoi(sweeps);
+  if (const char* cutoff = std::getenv("AFM_WORST_CUTOFF"))
+    options.worstElementCutoff = std::atof(cutoff);
+  if (const char* loss = std::getenv("AFM_WORST_SUM_LOSS"))
+    options.worstElementSumLoss = std::atof(loss);
   const std::string filter = argc > 3 ? argv[3] : "";
   auto want = [&](const char* name) { return filter.empty() || filter == name; };
   if (want("icosphere"))

@@ -216,3 +216,53 @@ TEST(OptimizeSyntheticSurfaces, CollapsesKeepTheContract)
       }
   }
 }
+
+TEST(OptimizeSyntheticSurfaces, WorstElementPhaseRaisesTheMinimum)
+{
+  // The worst-elements phase after the passes: with it, min S at least what it is without it on
+  // every surface, and higher on some; the mean S and the fraction >= 0.8 hold (to 2e-4 for the
+  // mean: its moves may trade a little of it); the contract holds, and 1 or 3 threads give
+  // bitwise the same mesh.
+  int raised = 0;
+  for (const SurfaceTriangulation& surface :
+       { torus(2.0, 0.7, 48, 24), boxWithHoles(3), thinPlate(), cubeWithPoorTriangles() })
+  {
+    const AfMesh before = mesh(surface);
+    AfMesh with = before, without = before, threaded = before;
+    TetOptimizationOptions o;
+    ASSERT_GT(o.worstElementSweeps, 0);
+    const TetOptimizationReport r =
+      optimizeTetMesh(with.points, with.tets, with.origin, with.fixed, o);
+    o.threads = 3;
+    o.minNodesPerThread = 1;
+    optimizeTetMesh(threaded.points, threaded.tets, threaded.origin, threaded.fixed, o);
+    o.threads = 1;
+    o.worstElementSweeps = 0;
+    const TetOptimizationReport r0 =
+      optimizeTetMesh(without.points, without.tets, without.origin, without.fixed, o);
+    expectValidOptimization(before, with, r);
+    EXPECT_EQ(r0.worstElementSweeps, 0);
+    EXPECT_GT(r.worstElementSweeps, 0);
+    const Stats s = stats(with.points, with.tets), s0 = stats(without.points, without.tets);
+    std::printf("  worst-elements phase: minS %.4f -> %.4f, mean %.5f -> %.5f, >=0.8 %.2f%% -> "
+                "%.2f%% (%d sweeps)\n",
+                s0.minS,
+                s.minS,
+                s0.meanS,
+                s.meanS,
+                100 * s0.fractionAbove08,
+                100 * s.fractionAbove08,
+                r.worstElementSweeps);
+    EXPECT_GE(s.minS, s0.minS);
+    EXPECT_GE(s.meanS, s0.meanS - 2e-4);
+    EXPECT_GE(s.fractionAbove08, s0.fractionAbove08);
+    raised += s.minS > s0.minS ? 1 : 0;
+    ASSERT_EQ(with.points.size(), threaded.points.size());
+    EXPECT_EQ(std::memcmp(with.points.data(),
+                          threaded.points.data(),
+                          with.points.size() * sizeof(Eigen::Vector3d)),
+              0);
+    EXPECT_EQ(with.tets, threaded.tets);
+  }
+  EXPECT_GE(raised, 2);
+}
