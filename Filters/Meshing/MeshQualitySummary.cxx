@@ -39,41 +39,27 @@ void MeshQualitySummary::addElement(double s, double minDihedralDegrees)
   ++this->bins[std::min(Bins - 1, std::max(0, static_cast<int>(s * Bins)))];
 }
 
-std::vector<double> MeshQualitySummary::sums() const
+std::vector<double> MeshQualitySummary::values(Reduction r) const
 {
-  std::vector<double> v{ this->elements,          this->sumS,
-                         this->goodElements,      this->invalidCurvedBefore,
-                         this->straightenedEdges, this->invalidCurvedAfter };
-  v.insert(v.end(), this->bins.begin(), this->bins.end());
+  std::vector<double> v;
+  forEachField(*this,
+               [&](const double& field, Reduction fieldReduction)
+               {
+                 if (fieldReduction == r)
+                   v.push_back(field);
+               });
   return v;
 }
 
-std::vector<double> MeshQualitySummary::minima() const
+void MeshQualitySummary::setValues(Reduction r, const std::vector<double>& values)
 {
-  return { this->minS, this->smallestDihedral };
-}
-
-std::vector<double> MeshQualitySummary::maxima() const
-{
-  return { this->seconds };
-}
-
-void MeshQualitySummary::setFrom(const std::vector<double>& sums,
-                                 const std::vector<double>& minima,
-                                 const std::vector<double>& maxima)
-{
-  this->elements = sums[0];
-  this->sumS = sums[1];
-  this->goodElements = sums[2];
-  this->invalidCurvedBefore = sums[3];
-  this->straightenedEdges = sums[4];
-  this->invalidCurvedAfter = sums[5];
-  this->frontSeconds = sums[6];
-  this->optimizationSeconds = sums[7];
-  std::copy(sums.begin() + 8, sums.begin() + 8 + Bins, this->bins.begin());
-  this->minS = minima[0];
-  this->smallestDihedral = minima[1];
-  this->seconds = maxima[0];
+  size_t next = 0;
+  forEachField(*this,
+               [&](double& field, Reduction fieldReduction)
+               {
+                 if (fieldReduction == r)
+                   field = values.at(next++);
+               });
 }
 
 void MeshQualitySummary::writeFieldData(vtkFieldData* fd, bool quadratic) const

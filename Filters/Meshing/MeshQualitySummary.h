@@ -28,13 +28,37 @@ struct MeshQualitySummary
 
   void addElement(double s, double minDihedralDegrees);
 
-  // Flattened for a reduction: entries summed, then entries combined by minimum, then maximum.
-  std::vector<double> sums() const;
-  std::vector<double> minima() const;
-  std::vector<double> maxima() const;
-  void setFrom(const std::vector<double>& sums,
-               const std::vector<double>& minima,
-               const std::vector<double>& maxima);
+  // How pieces combine a field: counts and times add up, minima and the slowest wall time not.
+  enum class Reduction
+  {
+    Sum,
+    Min,
+    Max
+  };
+  // Calls f(field, reduction) for every field, always in the same order: the one list that
+  // values() and setValues() share.
+  template<class Summary, class F>
+  static void forEachField(Summary& s, F f)
+  {
+    for (auto* sum : { &s.elements,
+                       &s.sumS,
+                       &s.goodElements,
+                       &s.invalidCurvedBefore,
+                       &s.straightenedEdges,
+                       &s.invalidCurvedAfter,
+                       &s.frontSeconds,
+                       &s.optimizationSeconds })
+      f(*sum, Reduction::Sum);
+    for (auto& bin : s.bins)
+      f(bin, Reduction::Sum);
+    f(s.minS, Reduction::Min);
+    f(s.smallestDihedral, Reduction::Min);
+    f(s.seconds, Reduction::Max);
+  }
+
+  // The fields combined by `r`, flattened for a reduction over ranks, and put back.
+  std::vector<double> values(Reduction r) const;
+  void setValues(Reduction r, const std::vector<double>& values);
 
   // Field arrays NumberOfElements, Min/MeanNormalizedRadiusRatio,
   // FractionNormalizedRadiusRatioAtLeast0.8, SmallestDihedralAngle, SecondsVolumeMeshing,

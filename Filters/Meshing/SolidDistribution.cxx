@@ -119,18 +119,15 @@ void combineSummary(vtkMultiProcessController* controller, MeshQualitySummary& s
   {
     return;
   }
-  std::vector<double> sums = summary.sums(), minima = summary.minima(), maxima = summary.maxima();
-  std::vector<double> allSums(sums.size()), allMinima(minima.size()), allMaxima(maxima.size());
-  controller->AllReduce(
-    sums.data(), allSums.data(), static_cast<vtkIdType>(sums.size()), vtkCommunicator::SUM_OP);
-  controller->AllReduce(minima.data(),
-                        allMinima.data(),
-                        static_cast<vtkIdType>(minima.size()),
-                        vtkCommunicator::MIN_OP);
-  controller->AllReduce(maxima.data(),
-                        allMaxima.data(),
-                        static_cast<vtkIdType>(maxima.size()),
-                        vtkCommunicator::MAX_OP);
-  summary.setFrom(allSums, allMinima, allMaxima);
+  using R = MeshQualitySummary::Reduction;
+  const std::pair<R, int> reductions[] = { { R::Sum, vtkCommunicator::SUM_OP },
+                                           { R::Min, vtkCommunicator::MIN_OP },
+                                           { R::Max, vtkCommunicator::MAX_OP } };
+  for (const auto& [reduction, op] : reductions)
+  {
+    std::vector<double> local = summary.values(reduction), all(local.size());
+    controller->AllReduce(local.data(), all.data(), static_cast<vtkIdType>(local.size()), op);
+    summary.setValues(reduction, all);
+  }
 }
 }

@@ -31,6 +31,12 @@ print("RESULT " + json.dumps({
     "histogram_rows": histogram.GetNumberOfRows(),
     "histogram_count": sum(histogram.GetColumnByName("Count").GetValue(i)
                            for i in range(histogram.GetNumberOfRows())),
+    "histogram_counts": [histogram.GetColumnByName("Count").GetValue(i)
+                         for i in range(histogram.GetNumberOfRows())],
+    "fraction_good": T.field(mesh, "FractionNormalizedRadiusRatioAtLeast0.8"),
+    "smallest_dihedral": T.field(mesh, "SmallestDihedralAngle"),
+    "seconds_front": T.field(mesh, "SecondsAdvancingFront"),
+    "seconds_optimization": T.field(mesh, "SecondsOptimization"),
     "elements": T.field(mesh, "NumberOfElements"),
     "rank_elements_fields": [T.field(p, "NumberOfElements") for p in pieces],
     "surface_cells": surface.GetDataInformation().GetNumberOfCells(),

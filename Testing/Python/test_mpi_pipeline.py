@@ -34,11 +34,16 @@ for model, solids in (("box_with_hole.igs", 1), ("two_boxes.igs", 2)):
     if not (serial and parallel):
         continue
     c.check(parallel["ranks"] == 2, "ranks %s" % parallel["ranks"])
-    for key in ("cells", "fetched_cells", "surface_cells", "elements", "histogram_count"):
+    for key in ("cells", "fetched_cells", "surface_cells", "elements", "histogram_count",
+                "histogram_counts"):
         c.check(parallel[key] == serial[key],
                 "%s: %s: parallel %s, serial %s" % (model, key, parallel[key], serial[key]))
-    for key in ("mean_s", "min_s"):
+    for key in ("mean_s", "min_s", "fraction_good", "smallest_dihedral"):
         c.check(abs(parallel[key] - serial[key]) < 1e-12,
+                "%s: %s parallel %s, serial %s" % (model, key, parallel[key], serial[key]))
+    # Thread times are summed over the ranks' solids: there, and of the serial run's order.
+    for key in ("seconds_front", "seconds_optimization"):
+        c.check(parallel[key] is not None and 0 < parallel[key] < 10 * serial[key] + 1,
                 "%s: %s parallel %s, serial %s" % (model, key, parallel[key], serial[key]))
     c.check(parallel["histogram_rows"] == 10, "%s: histogram rows %s" % (model, parallel["histogram_rows"]))
     # The summary in every piece's field data is the whole mesh's.
