@@ -15,36 +15,38 @@ namespace afm
 namespace
 {
 
-void qualityStats(const std::vector<Eigen::Vector3d>& points,
-                  const std::vector<std::array<int, 4>>& tets,
-                  double& minS,
-                  double& meanS)
-{
-  minS = tets.empty() ? 0 : std::numeric_limits<double>::infinity();
-  double sum = 0;
-  for (const auto& t : tets)
-  {
-    double s = normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
-                                     points[static_cast<std::size_t>(t[1])],
-                                     points[static_cast<std::size_t>(t[2])],
-                                     points[static_cast<std::size_t>(t[3])]);
-    minS = std::min(minS, s);
-    sum += s;
-  }
-  meanS = tets.empty() ? 0 : sum / static_cast<double>(tets.size());
-}
-
-double since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 double tetS(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& t)
 {
   return normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
                                points[static_cast<std::size_t>(t[1])],
                                points[static_cast<std::size_t>(t[2])],
                                points[static_cast<std::size_t>(t[3])]);
+}
+
+// Minimum and mean S and, if asked, the fraction of tets with S >= 0.8, in one pass.
+void qualityStats(const std::vector<Eigen::Vector3d>& points,
+                  const std::vector<std::array<int, 4>>& tets,
+                  double& minS,
+                  double& meanS,
+                  double* fractionGood = nullptr)
+{
+  minS = tets.empty() ? 0 : std::numeric_limits<double>::infinity();
+  double sum = 0, good = 0;
+  for (const auto& t : tets)
+  {
+    const double s = tetS(points, t);
+    minS = std::min(minS, s);
+    sum += s;
+    good += s < 0.8 ? 0 : 1;
+  }
+  meanS = tets.empty() ? 0 : sum / static_cast<double>(tets.size());
+  if (fractionGood)
+    *fractionGood = tets.empty() ? 0 : good / static_cast<double>(tets.size());
+}
+
+double since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The worst-elements phase (after the passes): max-min sweeps on the free nodes of the tets below
@@ -113,19 +115,10 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
                                       const TetOptimizationOptions& options)
 {
   TetOptimizationReport report;
-  qualityStats(points, tets, report.minSBefore, report.meanSBefore);
   // Collapses keep, to first order, the input mesh's mean S and fraction of tets >= 0.8 from
   // dropping (fixed references: whether a node collapses then depends only on its star).
   double fractionBefore = 0;
-  for (const auto& t : tets)
-    fractionBefore += normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
-                                            points[static_cast<std::size_t>(t[1])],
-                                            points[static_cast<std::size_t>(t[2])],
-                                            points[static_cast<std::size_t>(t[3])]) < 0.8
-                        ? 0
-                        : 1;
-  if (!tets.empty())
-    fractionBefore /= static_cast<double>(tets.size());
+  qualityStats(points, tets, report.minSBefore, report.meanSBefore, &fractionBefore);
   std::vector<bool> moved(points.size(), false);
   SmoothingSweepOptions smoothing;
   smoothing.smoothObjective = options.smoothObjective;
