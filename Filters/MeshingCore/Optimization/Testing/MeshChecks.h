@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -71,6 +72,14 @@ inline bool facesUsedAtMostTwice(const Tets& tets)
         return false;
     }
   return true;
+}
+
+/// True when both point sets have the same size and the same bits (for the same-result-for-any-
+/// thread-count checks: equal values are not enough, the bits must match).
+inline bool bitwiseEqual(const Points& a, const Points& b)
+{
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Eigen::Vector3d)) == 0);
 }
 
 /// True when `nodeOrigin` (TetOptimizationReport::nodeOrigin of an optimization that removes

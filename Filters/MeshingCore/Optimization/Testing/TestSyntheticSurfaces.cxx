@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstring>
 #include <numeric>
 
 using namespace afm;
@@ -169,10 +168,7 @@ TEST(OptimizeSyntheticSurfaces, SameResultForAnyThreadCount)
   for (std::size_t k = 1; k < runs.size(); ++k)
   {
     ASSERT_EQ(runs[0].points.size(), runs[k].points.size());
-    EXPECT_EQ(std::memcmp(runs[0].points.data(),
-                          runs[k].points.data(),
-                          runs[0].points.size() * sizeof(Eigen::Vector3d)),
-              0);
+    EXPECT_TRUE(bitwiseEqual(runs[0].points, runs[k].points));
     EXPECT_EQ(runs[0].tets, runs[k].tets);
     EXPECT_EQ(runs[0].origin, runs[k].origin);
     EXPECT_EQ(reports[0].nodeOrigin, reports[k].nodeOrigin);
@@ -258,10 +254,7 @@ TEST(OptimizeSyntheticSurfaces, WorstElementPhaseRaisesTheMinimum)
     EXPECT_GE(s.fractionAbove08, s0.fractionAbove08);
     raised += s.minS > s0.minS ? 1 : 0;
     ASSERT_EQ(with.points.size(), threaded.points.size());
-    EXPECT_EQ(std::memcmp(with.points.data(),
-                          threaded.points.data(),
-                          with.points.size() * sizeof(Eigen::Vector3d)),
-              0);
+    EXPECT_TRUE(bitwiseEqual(with.points, threaded.points));
     EXPECT_EQ(with.tets, threaded.tets);
   }
   EXPECT_GE(raised, 2);

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 
 using namespace afm;
 using namespace afm::testing;
@@ -388,9 +387,7 @@ TEST(TetMeshOptimizer, Deterministic)
   const TetOptimizationReport ra = optimizeTetMesh(a.points, a.tets, a.origin, a.fixed);
   const TetOptimizationReport rb = optimizeTetMesh(b.points, b.tets, b.origin, b.fixed);
   ASSERT_EQ(a.points.size(), b.points.size());
-  for (std::size_t i = 0; i < a.points.size(); ++i)
-    for (int d = 0; d < 3; ++d)
-      EXPECT_EQ(std::memcmp(&a.points[i][d], &b.points[i][d], sizeof(double)), 0);
+  EXPECT_TRUE(bitwiseEqual(a.points, b.points));
   EXPECT_EQ(a.tets, b.tets);
   EXPECT_EQ(a.origin, b.origin);
   EXPECT_EQ(ra.nodeOrigin, rb.nodeOrigin);
@@ -448,10 +445,7 @@ TEST(TetMeshOptimizer, SameResultForAnyThreadCount)
   for (std::size_t k = 1; k < runs.size(); ++k)
   {
     ASSERT_EQ(runs[0].points.size(), runs[k].points.size());
-    EXPECT_EQ(std::memcmp(runs[0].points.data(),
-                          runs[k].points.data(),
-                          runs[0].points.size() * sizeof(Eigen::Vector3d)),
-              0);
+    EXPECT_TRUE(bitwiseEqual(runs[0].points, runs[k].points));
     EXPECT_EQ(runs[0].tets, runs[k].tets);
     EXPECT_EQ(runs[0].origin, runs[k].origin);
     EXPECT_EQ(reports[0].nodeOrigin, reports[k].nodeOrigin);
@@ -490,8 +484,7 @@ TEST(TetMeshOptimizer, ActiveSmoothingMatchesFullSmoothing)
     smoothTetMeshSweep(full, m.tets, m.fixed, movedFull);
     std::fill(changed.begin(), changed.end(), 0);
     smoothTetMeshSweep(m.points, m.tets, m.fixed, moved, {}, &active, &changed);
-    ASSERT_EQ(std::memcmp(full.data(), m.points.data(), full.size() * sizeof(Eigen::Vector3d)), 0)
-      << "sweep " << sweep;
+    ASSERT_TRUE(bitwiseEqual(full, m.points)) << "sweep " << sweep;
     for (std::size_t i = 0; i < active.size(); ++i)
       skipped += !m.fixed[i] && !active[i] ? 1 : 0;
   }
