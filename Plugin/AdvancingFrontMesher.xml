@@ -55,6 +55,16 @@
           bounding-box diagonal. It only affects what is drawn; the exact shape is kept in the
           "BRep" field data for the meshers.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="DisplayTessellation" command="SetDisplayTessellation"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Tessellate faces and edges for display (on by default). Each face and
+          edge is tessellated in a worker process with a time limit; one that fails or runs out
+          is drawn with a 10 times coarser deflection, then by its edges only, with a warning.
+          Off, the output keeps its blocks without triangles or lines and the exact shape in
+          field data, which is all the meshers need; changing it does not read the file
+          again.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfFileReads" command="GetNumberOfFileReads"
         information_only="1">
         <SimpleIntInformationHelper/>

@@ -1,18 +1,9 @@
 #include "BRepToPolyData.h"
 
-#include <BRepAdaptor_Curve.hxx>
-#include <BRepBndLib.hxx>
-#include <BRepMesh_IncrementalMesh.hxx>
-#include <BRep_Tool.hxx>
-#include <Bnd_Box.hxx>
-#include <GCPnts_TangentialDeflection.hxx>
-#include <Poly_Triangulation.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
-#include <TopLoc_Location.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
-#include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 
 #include "vtkCellArray.h"
@@ -27,7 +18,6 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
-#include <cmath>
 #include <string>
 
 namespace afm
@@ -43,33 +33,27 @@ vtkSmartPointer<vtkIntArray> constantIntArray(const char* name, vtkIdType n, int
   return array;
 }
 
-// The face's display triangulation, oriented by the face's orientation in the shell.
-vtkSmartPointer<vtkPolyData> facePolyData(const TopoDS_Face& face, int faceId, int solidId)
+// The face's display triangles, oriented by the face's orientation in its shell.
+vtkSmartPointer<vtkPolyData> facePolyData(const TopoDS_Face& face,
+                                          const DisplayFaceMesh* mesh,
+                                          int faceId,
+                                          int solidId)
 {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> triangles;
-  TopLoc_Location location;
-  const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
-  if (!triangulation.IsNull())
+  if (mesh)
   {
-    const gp_Trsf trsf = location.Transformation();
-    for (int i = 1; i <= triangulation->NbNodes(); ++i)
+    for (size_t i = 0; i + 2 < mesh->points.size(); i += 3)
     {
-      const gp_Pnt p = triangulation->Node(i).Transformed(trsf);
-      points->InsertNextPoint(p.X(), p.Y(), p.Z());
+      points->InsertNextPoint(mesh->points.data() + i);
     }
     const bool reversed = face.Orientation() == TopAbs_REVERSED;
-    for (int i = 1; i <= triangulation->NbTriangles(); ++i)
+    for (size_t i = 0; i + 2 < mesh->triangles.size(); i += 3)
     {
-      int n1, n2, n3;
-      triangulation->Triangle(i).Get(n1, n2, n3);
-      if (reversed)
-      {
-        std::swap(n2, n3);
-      }
-      const vtkIdType ids[3] = { n1 - 1, n2 - 1, n3 - 1 };
+      const int* t = mesh->triangles.data() + i;
+      const vtkIdType ids[3] = { t[0], reversed ? t[2] : t[1], reversed ? t[1] : t[2] };
       triangles->InsertNextCell(3, ids);
     }
   }
@@ -81,8 +65,7 @@ vtkSmartPointer<vtkPolyData> facePolyData(const TopoDS_Face& face, int faceId, i
   return poly;
 }
 
-vtkSmartPointer<vtkPolyData> edgesPolyData(const TopTools_IndexedMapOfShape& edges,
-                                           double deflection)
+vtkSmartPointer<vtkPolyData> edgesPolyData(const std::vector<DisplayEdgeLine>& edges)
 {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -90,26 +73,19 @@ vtkSmartPointer<vtkPolyData> edgesPolyData(const TopTools_IndexedMapOfShape& edg
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkIntArray> edgeIds;
   edgeIds->SetName("EdgeId");
-  for (int i = 1; i <= edges.Extent(); ++i)
+  for (size_t i = 0; i < edges.size(); ++i)
   {
-    const TopoDS_Edge& edge = TopoDS::Edge(edges(i));
-    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+    const std::vector<double>& p = edges[i].points;
+    if (p.size() < 6)
     {
       continue;
     }
-    BRepAdaptor_Curve curve(edge);
-    GCPnts_TangentialDeflection sampler(curve, 0.3, deflection, 2);
-    if (sampler.NbPoints() < 2)
+    lines->InsertNextCell(static_cast<vtkIdType>(p.size() / 3));
+    for (size_t k = 0; k + 2 < p.size(); k += 3)
     {
-      continue;
+      lines->InsertCellPoint(points->InsertNextPoint(p.data() + k));
     }
-    lines->InsertNextCell(sampler.NbPoints());
-    for (int k = 1; k <= sampler.NbPoints(); ++k)
-    {
-      const gp_Pnt p = sampler.Value(k);
-      lines->InsertCellPoint(points->InsertNextPoint(p.X(), p.Y(), p.Z()));
-    }
-    edgeIds->InsertNextValue(i - 1);
+    edgeIds->InsertNextValue(static_cast<int>(i));
   }
   poly->SetPoints(points);
   poly->SetLines(lines);
@@ -143,21 +119,36 @@ void addDoubles(vtkFieldData* fd, const char* name, const double* values, int n)
 }
 }
 
-void buildDisplayBlocks(const TopoDS_Shape& shape,
-                        double relativeDeflection,
-                        vtkMultiBlockDataSet* output,
-                        const std::function<void(double)>& progress)
+DisplayBlocksResult buildDisplayBlocks(const TopoDS_Shape& shape,
+                                       const DisplayBlocksOptions& options,
+                                       vtkMultiBlockDataSet* output)
 {
-  Bnd_Box box;
-  BRepBndLib::Add(shape, box, Standard_False);
-  const double diagonal = box.IsVoid() ? 1.0 : std::sqrt(box.SquareExtent());
-  const double deflection = relativeDeflection * diagonal;
-  BRepMesh_IncrementalMesh(shape, deflection, Standard_False, 0.35, Standard_False);
+  DisplayBlocksResult result;
+  DisplayTessellation display;
+  if (options.tessellate)
+  {
+    DisplayTessellationOptions tessellation;
+    tessellation.deflection = options.deflection;
+    tessellation.isolate = options.isolate;
+    tessellation.progress = [&](double f)
+    {
+      if (options.progress)
+        options.progress(0.9 * f);
+    };
+    tessellation.abortRequested = options.abortRequested;
+    display = tessellateForDisplay(shape, tessellation);
+    result.aborted = display.aborted;
+    result.warnings.insert(result.warnings.end(), display.warnings.begin(), display.warnings.end());
+  }
+  auto faceMesh = [&](int faceId) -> const DisplayFaceMesh*
+  {
+    return faceId >= 0 && faceId < static_cast<int>(display.faces.size()) ? &display.faces[faceId]
+                                                                          : nullptr;
+  };
 
-  TopTools_IndexedMapOfShape faces, solids, edges;
+  TopTools_IndexedMapOfShape faces, solids;
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
   TopExp::MapShapes(shape, TopAbs_SOLID, solids);
-  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
 
   vtkNew<vtkMultiBlockDataSet> solidsBlock;
   solidsBlock->SetNumberOfBlocks(solids.Extent());
@@ -171,16 +162,16 @@ void buildDisplayBlocks(const TopoDS_Shape& shape,
     {
       const TopoDS_Face& face = TopoDS::Face(solidFaces(f));
       const int faceId = faces.FindIndex(face) - 1;
-      solidBlock->SetBlock(f - 1, facePolyData(face, faceId, s - 1));
+      solidBlock->SetBlock(f - 1, facePolyData(face, faceMesh(faceId), faceId, s - 1));
       solidBlock->GetMetaData(f - 1)->Set(vtkCompositeDataSet::NAME(),
                                           ("Face " + std::to_string(faceId)).c_str());
     }
     solidsBlock->SetBlock(s - 1, solidBlock);
     solidsBlock->GetMetaData(s - 1)->Set(vtkCompositeDataSet::NAME(),
                                          ("Solid " + std::to_string(s - 1)).c_str());
-    if (progress)
+    if (options.progress)
     {
-      progress(0.8 * s / solids.Extent());
+      options.progress(0.9 + 0.1 * s / solids.Extent());
     }
   }
 
@@ -190,7 +181,7 @@ void buildDisplayBlocks(const TopoDS_Shape& shape,
   {
     const TopoDS_Face& face = TopoDS::Face(ex.Current());
     const int faceId = faces.FindIndex(face) - 1;
-    openBlock->SetBlock(openCount, facePolyData(face, faceId, -1));
+    openBlock->SetBlock(openCount, facePolyData(face, faceMesh(faceId), faceId, -1));
     openBlock->GetMetaData(openCount)->Set(vtkCompositeDataSet::NAME(),
                                            ("Face " + std::to_string(faceId)).c_str());
     ++openCount;
@@ -201,8 +192,9 @@ void buildDisplayBlocks(const TopoDS_Shape& shape,
   output->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "Solids");
   output->SetBlock(1, openBlock);
   output->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "Open Faces");
-  output->SetBlock(2, edgesPolyData(edges, deflection));
+  output->SetBlock(2, edgesPolyData(display.edges));
   output->GetMetaData(2u)->Set(vtkCompositeDataSet::NAME(), "Edges");
+  return result;
 }
 
 void addShapeFieldData(const std::string& shapeText,

@@ -4,20 +4,37 @@
 #define afm_BRepToPolyData_h
 
 #include "OCCT/BRepModel.h"
+#include "OCCT/DisplayTessellation.h"
 
 #include <functional>
+#include <string>
+#include <vector>
 
 class vtkFieldData;
 class vtkMultiBlockDataSet;
 
 namespace afm
 {
-// Fills `output` with "Solids" > "Solid i" > "Face k", "Open Faces" and "Edges" blocks.
-// `relativeDeflection` is the tessellation deflection relative to the bounding-box diagonal.
-void buildDisplayBlocks(const TopoDS_Shape& shape,
-                        double relativeDeflection,
-                        vtkMultiBlockDataSet* output,
-                        const std::function<void(double)>& progress);
+struct DisplayBlocksOptions
+{
+  bool tessellate = true; // false: the same blocks, without triangles or lines
+  double deflection = 0;  // absolute chordal deflection
+  bool isolate = true;    // tessellate in a worker process (DisplayTessellation.h)
+  std::function<void(double)> progress;
+  std::function<bool()> abortRequested;
+};
+
+struct DisplayBlocksResult
+{
+  bool aborted = false;
+  std::vector<std::string> warnings; // faces or edges drawn coarser or not at all, and why
+};
+
+// Fills `output` with "Solids" > "Solid i" > "Face k", "Open Faces" and "Edges" blocks; every
+// face block carries FaceId and SolidId even when it has no triangles.
+DisplayBlocksResult buildDisplayBlocks(const TopoDS_Shape& shape,
+                                       const DisplayBlocksOptions& options,
+                                       vtkMultiBlockDataSet* output);
 
 // Adds the exact shape ("BRep", given as its BRepTools text) and its summary arrays to field data.
 void addShapeFieldData(const std::string& shapeText,

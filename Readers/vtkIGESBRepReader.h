@@ -25,6 +25,7 @@
 #include "vtkMultiBlockDataSetAlgorithm.h"
 #include "vtkSmartPointer.h"
 
+#include <memory>
 #include <string>
 
 class AFMIOBREP_EXPORT vtkIGESBRepReader : public vtkMultiBlockDataSetAlgorithm
@@ -66,6 +67,13 @@ public:
   vtkSetClampMacro(DisplayDeflection, double, 1e-5, 0.1);
   vtkGetMacro(DisplayDeflection, double);
 
+  /// Tessellate faces and edges for display (on by default). Off, the output has the same
+  /// blocks without triangles or lines, and the exact shape in field data: for scripts that only
+  /// mesh or summarize the model. Changing it does not read the file again.
+  vtkSetMacro(DisplayTessellation, bool);
+  vtkGetMacro(DisplayTessellation, bool);
+  vtkBooleanMacro(DisplayTessellation, bool);
+
   /// How many times the file has been read (parsed, sewn, healed) by this reader; updates that
   /// change nothing that matters reuse the previous read.
   vtkGetMacro(NumberOfFileReads, int);
@@ -83,8 +91,10 @@ private:
   vtkIGESBRepReader(const vtkIGESBRepReader&) = delete;
   void operator=(const vtkIGESBRepReader&) = delete;
 
-  // Everything that decides what a read produces; equal keys mean the cache is valid.
-  std::string CacheKey() const;
+  // Everything that decides what a read produces; equal keys mean the loaded shape is valid.
+  std::string LoadKey() const;
+  // The same for the display blocks built from the loaded shape.
+  std::string DisplayKey() const;
 
   char* FileName = nullptr;
   int FileFormat = FORMAT_FROM_EXTENSION;
@@ -92,9 +102,13 @@ private:
   bool Heal = true;
   char* OutputUnit = nullptr;
   double DisplayDeflection = 1e-3;
+  bool DisplayTessellation = true;
 
   int NumberOfFileReads = 0;
-  std::string CachedKey;
+  struct LoadedShape; // the last read's exact shape (OCCT types stay in the .cxx)
+  std::unique_ptr<LoadedShape> Loaded;
+  std::string LoadedKey;
+  std::string CachedKey; // LoadedKey + DisplayKey of Cached
   vtkSmartPointer<vtkMultiBlockDataSet> Cached;
 };
 

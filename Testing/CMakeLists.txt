@@ -7,6 +7,13 @@ target_compile_options(TestBRepModel PRIVATE ${AFM_WARNING_FLAGS})
 add_test(NAME reader.core COMMAND TestBRepModel)
 set_tests_properties(reader.core PROPERTIES LABELS "reader")
 
+# The display tessellation in a worker process with time limits, and the worker itself.
+add_executable(TestDisplayTessellation Cxx/TestDisplayTessellation.cxx)
+target_link_libraries(TestDisplayTessellation PRIVATE afm_occt_brep TKPrim TKBO GTest::gtest_main)
+target_compile_options(TestDisplayTessellation PRIVATE ${AFM_WARNING_FLAGS})
+add_test(NAME reader.display COMMAND TestDisplayTessellation)
+set_tests_properties(reader.display PROPERTIES LABELS "reader" TIMEOUT 300)
+
 # The crash and time guards around OCCT.
 add_executable(TestOCCTGuard Cxx/TestOCCTGuard.cxx)
 target_link_libraries(TestOCCTGuard PRIVATE afm_occt_brep TKPrim GTest::gtest_main)

@@ -16,6 +16,8 @@ import sys
 import time
 
 EXODUS_EXTENSIONS = (".e", ".exo", ".ex2", ".g", ".gen")
+VTK_EXTENSIONS = (".vtu", ".vtk")
+OUTPUT_EXTENSIONS = VTK_EXTENSIONS + EXODUS_EXTENSIONS
 
 
 def parse_args(argv):
@@ -23,7 +25,8 @@ def parse_args(argv):
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("model", help="CAD file: .igs/.iges, .stp/.step or .brep")
     p.add_argument("-o", "--output", default="",
-                   help="mesh file to write; the extension picks the format (.vtu, .vtk, .e, .exo)")
+                   help="mesh file to write; the extension picks the format (%s)"
+                   % ", ".join(OUTPUT_EXTENSIONS))
     p.add_argument("--element-size", type=float, default=0.0,
                    help="target element size in the output length unit (--unit; by default the "
                    "file's); 0 = 1/20 of the bounding-box diagonal")
@@ -167,13 +170,23 @@ def print_quality(mesh, histogram, surface, seconds):
 
 def main(argv):
     args = parse_args(argv)
+    if args.output and os.path.splitext(args.output)[1].lower() not in OUTPUT_EXTENSIONS:
+        print("afm-mesh: cannot write %s: '%s' is not an output format afm-mesh writes; use one of %s"
+              % (args.output, os.path.splitext(args.output)[1] or "(no extension)",
+                 ", ".join(OUTPUT_EXTENSIONS)), file=sys.stderr)
+        return 2
+    if not os.path.isfile(args.model):
+        print("afm-mesh: %s: the file does not exist or is not a file" % args.model, file=sys.stderr)
+        return 2
     from paraview import simple
     if not args.plugin or not os.path.exists(args.plugin):
         print("afm-mesh: plugin not found (give --plugin or set AFM_PLUGIN)", file=sys.stderr)
         return 2
     simple.LoadPlugin(args.plugin, ns=globals())
+    # Nothing is drawn here: no display tessellation (the meshers use the exact shape).
     reader = IGESBRepReader(FileName=os.path.abspath(args.model),  # noqa: F821 (from the plugin)
-                            SewingTolerance=args.sewing_tolerance, OutputUnit=args.unit)
+                            SewingTolerance=args.sewing_tolerance, OutputUnit=args.unit,
+                            DisplayTessellation=0)
     messages = MessageCollector(reader)
     run_stage(reader, "reading", messages)
     data = simple.servermanager.Fetch(reader)
@@ -216,7 +229,7 @@ def main(argv):
         partial = base + ".partial" + ext
         # VTK XML files get inline base64 data: VTK 9.2 cannot read raw appended data back with
         # the expat of an up-to-date bookworm (2.5.0-1+deb12u5).
-        options = {"DataMode": "Binary"} if ext in (".vtu", ".vtm") else {}
+        options = {"DataMode": "Binary"} if ext.lower() == ".vtu" else {}
         try:
             if ext.lower() in EXODUS_EXTENSIONS:
                 # ParaView 5.11's writer factory does not offer its ExodusIIWriter for these

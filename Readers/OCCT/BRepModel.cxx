@@ -1,6 +1,7 @@
 #include "BRepModel.h"
 
 #include "AssemblyGlue.h"
+#include "IsolatedWorker.h"
 #include "OCCTGuard.h"
 #include "OCCTMessages.h"
 
@@ -38,22 +39,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace afm
 {
@@ -715,31 +707,7 @@ BRepLoadResult loadHere(const std::string& fileName, const BRepLoadOptions& opti
   return result;
 }
 
-// The worker process: it loads the file and sends its progress, stages and result through a
-// pipe as records of one type byte, an 8-byte length and the payload.
-void putBytes(int fd, const void* data, size_t size)
-{
-  const char* p = static_cast<const char*>(data);
-  while (size > 0)
-  {
-    const ssize_t n = ::write(fd, p, size);
-    if (n < 0 && errno == EINTR)
-      continue;
-    if (n <= 0)
-      _exit(3); // the caller has gone
-    p += n;
-    size -= static_cast<size_t>(n);
-  }
-}
-
-void putRecord(int fd, char type, const std::string& payload)
-{
-  const uint64_t size = payload.size();
-  putBytes(fd, &type, 1);
-  putBytes(fd, &size, sizeof size);
-  putBytes(fd, payload.data(), payload.size());
-}
-
+// The worker process sends its progress, stages and result as records (IsolatedWorker.h).
 void putField(std::string& out, const std::string& field)
 {
   out += std::to_string(field.size());
@@ -802,22 +770,13 @@ private:
   size_t Pos = 0;
 };
 
-[[noreturn]] void runWorker(int fd, const std::string& fileName, const BRepLoadOptions& options)
+void loadInWorkerProcess(WorkerChannel& channel,
+                         const std::string& fileName,
+                         const BRepLoadOptions& options)
 {
-  // Die with the caller; keep the caller's signal handlers out of the worker's crashes.
-  prctl(PR_SET_PDEATHSIG, SIGKILL);
-  // OCCT's IGES parser prints with printf; the caller's console is not the worker's to use.
-  const int devNull = ::open("/dev/null", O_WRONLY);
-  if (devNull >= 0)
-  {
-    ::dup2(devNull, STDOUT_FILENO);
-    ::close(devNull);
-  }
-  for (const int sig : { SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGSYS })
-    signal(sig, SIG_DFL);
-  setOCCTStageListener([fd](const char* stage) { putRecord(fd, 'S', stage); });
+  setOCCTStageListener([&channel](const char* stage) { channel.put('S', stage); });
   BRepLoadOptions here = options;
-  here.progress = [fd](double f) { putRecord(fd, 'P', exactText(f)); };
+  here.progress = [&channel](double f) { channel.put('P', exactText(f)); };
   BRepLoadResult result = loadHere(fileName, here);
   std::string text, error;
   if (result.ok && !shapeToText(result.shape, text, error))
@@ -825,30 +784,7 @@ private:
     result.ok = false;
     result.error = error;
   }
-  putRecord(fd, 'R', encodeResult(result, text));
-  ::close(fd);
-  _exit(0);
-}
-
-std::string signalName(int sig)
-{
-  switch (sig)
-  {
-    case SIGSEGV:
-      return "access violation (SIGSEGV)";
-    case SIGBUS:
-      return "bus error (SIGBUS)";
-    case SIGILL:
-      return "illegal instruction (SIGILL)";
-    case SIGFPE:
-      return "arithmetic exception (SIGFPE)";
-    case SIGABRT:
-      return "abort (SIGABRT, e.g. heap corruption detected by the C library)";
-    case SIGKILL:
-      return "killed (SIGKILL, e.g. out of memory)";
-    default:
-      return std::string("signal ") + std::to_string(sig);
-  }
+  channel.put('R', encodeResult(result, text));
 }
 
 // Loads in a forked worker. Returns false (and leaves `result` alone) if no worker could be
@@ -857,95 +793,32 @@ bool loadInWorker(const std::string& fileName,
                   const BRepLoadOptions& options,
                   BRepLoadResult& result)
 {
-  int fds[2];
-  if (::pipe(fds) != 0)
-    return false;
-  // Buffered output would otherwise be written twice, once by the worker.
-  std::fflush(nullptr);
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = ::fork();
-  if (pid < 0)
-  {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return false;
-  }
-  if (pid == 0)
-  {
-    ::close(fds[0]);
-    runWorker(fds[1], fileName, options);
-  }
-  ::close(fds[1]);
-  const int fd = fds[0];
-
+  std::string stage = "starting", payload;
+  bool haveResult = false;
+  WorkerLimits limits;
   // The worker stops its interruptible stages itself at the budget; this is for the others.
-  const double grace = 30;
-  const auto end = std::chrono::steady_clock::now() +
-                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                     std::chrono::duration<double>(options.timeBudgetSeconds + grace));
-  std::string buffer, stage = "starting", payload;
-  bool haveResult = false, timedOut = false;
-  char chunk[65536];
-  while (true)
-  {
-    int waitMs = -1;
-    if (options.timeBudgetSeconds > 0)
-    {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        end - std::chrono::steady_clock::now());
-      if (left.count() <= 0)
-      {
-        timedOut = true;
-        break;
-      }
-      waitMs = static_cast<int>(std::min<long long>(left.count(), 1000));
-    }
-    pollfd p{ fd, POLLIN, 0 };
-    const int ready = ::poll(&p, 1, waitMs);
-    if (ready < 0 && errno != EINTR)
-      break;
-    if (ready <= 0)
-      continue;
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR)
-      continue;
-    if (n <= 0)
-      break; // end of file: the worker finished or died
-    buffer.append(chunk, static_cast<size_t>(n));
-    // Hand over every complete record.
-    size_t pos = 0;
-    while (buffer.size() - pos >= 9)
-    {
-      uint64_t size = 0;
-      std::memcpy(&size, buffer.data() + pos + 1, sizeof size);
-      if (buffer.size() - pos - 9 < size)
-        break;
-      const char type = buffer[pos];
-      std::string body = buffer.substr(pos + 9, size);
-      pos += 9 + size;
-      if (type == 'S')
-        stage = body;
-      else if (type == 'P' && options.progress)
-        options.progress(std::strtod(body.c_str(), nullptr));
-      else if (type == 'R')
-      {
-        payload = std::move(body);
-        haveResult = true;
-      }
-    }
-    buffer.erase(0, pos);
-  }
-  if (timedOut)
-    ::kill(pid, SIGKILL);
-  ::close(fd);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
-  {
-  }
+  if (options.timeBudgetSeconds > 0)
+    limits.totalSeconds = options.timeBudgetSeconds + 30;
+  const WorkerOutcome outcome =
+    runInWorker([&](WorkerChannel& channel) { loadInWorkerProcess(channel, fileName, options); },
+                [&](char type, std::string& body)
+                {
+                  if (type == 'S')
+                    stage = body;
+                  else if (type == 'P' && options.progress)
+                    options.progress(std::strtod(body.c_str(), nullptr));
+                  else if (type == 'R')
+                  {
+                    payload = std::move(body);
+                    haveResult = true;
+                  }
+                },
+                limits);
+  if (!outcome.started)
+    return false;
 
   result = BRepLoadResult();
-  if (timedOut)
+  if (outcome.timedOut)
   {
     std::ostringstream out;
     out << "timed out after " << options.timeBudgetSeconds << " s while " << stage
@@ -955,12 +828,12 @@ bool loadInWorker(const std::string& fileName,
   }
   if (!haveResult)
   {
-    if (WIFSIGNALED(status))
-      result.error = "OCCT crashed while " + stage + ": " + signalName(WTERMSIG(status)) +
+    if (outcome.signal != 0)
+      result.error = "OCCT crashed while " + stage + ": " + signalName(outcome.signal) +
                      " in the reader's worker process";
     else
-      result.error = "the reader's worker process stopped while " + stage + " (exit status " +
-                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+      result.error = "the reader's worker process stopped while " + stage + " (" +
+                     outcome.endDescription() + ")";
     return true;
   }
   try

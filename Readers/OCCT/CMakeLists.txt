@@ -1,6 +1,7 @@
 # OCCT 7.6's imported targets carry no include directories: add them here.
 add_library(afm_occt_brep STATIC
-  BRepModel.cxx AssemblyGlue.cxx OCCTGuard.cxx OCCTMessages.cxx)
+  BRepModel.cxx AssemblyGlue.cxx DisplayTessellation.cxx IsolatedWorker.cxx OCCTGuard.cxx
+  OCCTMessages.cxx)
 set_target_properties(afm_occt_brep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(afm_occt_brep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(afm_occt_brep SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})

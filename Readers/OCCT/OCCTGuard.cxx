@@ -6,6 +6,7 @@
 #include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 
+#include <algorithm>
 #include <atomic>
 #include <cfenv>
 #include <cmath>
@@ -332,6 +333,14 @@ OCCTDeadline::OCCTDeadline(double seconds)
 bool OCCTDeadline::expired() const
 {
   return Seconds > 0 && std::chrono::steady_clock::now() >= End;
+}
+
+double OCCTDeadline::secondsLeft() const
+{
+  if (Seconds <= 0)
+    return 0;
+  return std::max(0.0,
+                  std::chrono::duration<double>(End - std::chrono::steady_clock::now()).count());
 }
 
 Message_ProgressRange OCCTDeadline::range()

@@ -46,6 +46,7 @@ public:
   OCCTDeadline(const OCCTDeadline&) = delete;
   OCCTDeadline& operator=(const OCCTDeadline&) = delete;
   bool expired() const;
+  double secondsLeft() const; // 0 when expired or when there is no deadline
   double seconds() const { return Seconds; }
   // A fresh progress range whose UserBreak() becomes true at the deadline; valid while this
   // object lives.

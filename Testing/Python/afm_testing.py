@@ -73,14 +73,20 @@ def run_gui_script(script, extra_env, timeout):
         return None, log
 
 
-MESHCHECK = os.path.join(SOURCE_DIR, "..", "shared", "tools", "meshcheck.py")
+MESHCHECK = os.environ.get("AFM_MESHCHECK",
+                           os.path.join(SOURCE_DIR, "..", "shared", "tools", "meshcheck.py"))
+# Set when a test wanted meshcheck.py and it was absent: Checker.close() then reports a skip
+# (ctest SKIP_RETURN_CODE) instead of a pass, once every other check has passed.
+meshcheck_missing = False
 
 
 def meshcheck(mesh, surface=None, array="NormalizedRadiusRatio"):
     """The independent checker's JSON report on `mesh`, or None when meshcheck.py is absent."""
     import subprocess
+    global meshcheck_missing
     if not os.path.exists(MESHCHECK):
-        print("meshcheck.py not present: independent checks skipped")
+        print("meshcheck.py not present (%s): independent checks skipped" % MESHCHECK)
+        meshcheck_missing = True
         return None
     cmd = ["/usr/bin/python3", MESHCHECK, mesh]
     if surface:
@@ -115,5 +121,9 @@ class Checker:
         if self.failures:
             print("%d check(s) failed" % len(self.failures))
             sys.exit(1)
+        if meshcheck_missing:
+            print("SKIPPED: the other checks passed, but meshcheck.py was not there to check the "
+                  "mesh independently")
+            sys.exit(SKIP)
         print("all checks passed")
         sys.exit(0)

@@ -98,4 +98,14 @@ p = subprocess.run([exe, bad, "-o", bad_out], stdout=subprocess.PIPE, stderr=sub
                    text=True, timeout=300)
 c.check(p.returncode != 0 and bad in p.stderr, "bad file: exit %d, stderr %r" % (p.returncode, p.stderr[-300:]))
 c.check(not os.path.exists(bad_out), "a mesh was written for a bad file")
+
+# An output format afm-mesh does not write: a clear error listing the ones it does, at once
+# (before any meshing), nothing written.
+inp = os.path.join(tmp, "mesh.inp")
+p = subprocess.run([exe, model, "-o", inp], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                   text=True, timeout=300)
+c.check(p.returncode == 2 and "'.inp' is not an output format" in p.stderr and ".vtu" in p.stderr
+        and ".exo" in p.stderr and "Traceback" not in p.stderr,
+        "unknown extension: exit %d, stderr %r" % (p.returncode, p.stderr[-400:]))
+c.check(not os.path.exists(inp) and "volume mesh" not in p.stdout, "meshed or wrote for .inp")
 c.close()

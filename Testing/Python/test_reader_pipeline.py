@@ -124,6 +124,29 @@ r.SewingTolerance = 1e-4
 r.UpdatePipeline()
 c.check(file_reads(r) == 2, "reads after an option change: %d" % file_reads(r))
 
+# DisplayTessellation off: the same blocks with no triangles or lines and the same exact shape
+# (what afm-mesh and the meshers need); switching it does not read the file again.
+d = simple.servermanager.Fetch(r)
+shape = T.field(d, "BRep")
+drawn = sum(d.GetBlock(0).GetBlock(0).GetBlock(k).GetNumberOfCells()
+            for k in range(d.GetBlock(0).GetBlock(0).GetNumberOfBlocks()))
+c.check(drawn > 0, "the display tessellation drew no triangles")
+reads = file_reads(r)
+r.DisplayTessellation = 0
+r.UpdatePipeline()
+d = simple.servermanager.Fetch(r)
+faces = d.GetBlock(0).GetBlock(0)
+c.check(faces.GetNumberOfBlocks() == cube_faces and all(
+    faces.GetBlock(k).GetNumberOfCells() == 0 and faces.GetBlock(k).GetCellData().GetArray("FaceId")
+    for k in range(cube_faces)), "DisplayTessellation 0: face blocks not empty or missing")
+c.check(d.GetBlock(2).GetNumberOfCells() == 0, "DisplayTessellation 0: edges drawn")
+c.check(T.field(d, "BRep") == shape and T.field(d, "NumberOfSolids") == 1,
+        "DisplayTessellation 0: the exact shape changed")
+c.check(file_reads(r) == reads, "DisplayTessellation re-read the file")
+r.DisplayTessellation = 1
+r.UpdatePipeline()
+c.check(file_reads(r) == reads, "DisplayTessellation re-read the file")
+
 # Output unit conversion.
 r.OutputUnit = "M"
 r.UpdatePipeline()
