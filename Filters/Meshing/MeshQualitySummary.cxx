@@ -78,6 +78,7 @@ void MeshQualitySummary::writeFieldData(vtkFieldData* fd, bool quadratic) const
   {
     addValue(fd, "InvalidCurvedElementsBeforeRepair", this->invalidCurvedBefore);
     addValue(fd, "StraightenedBoundaryEdges", this->straightenedEdges);
+    addValue(fd, "StraightSidedElements", this->straightenedElements);
     addValue(fd, "InvalidCurvedElements", this->invalidCurvedAfter);
   }
 }

@@ -21,7 +21,8 @@ struct MeshQualitySummary
   double smallestDihedral = 180; // degrees
   double goodElements = 0;       // S >= 0.8
   std::array<double, Bins> bins{};
-  double invalidCurvedBefore = 0, straightenedEdges = 0, invalidCurvedAfter = 0;
+  double invalidCurvedBefore = 0, straightenedEdges = 0, straightenedElements = 0,
+         invalidCurvedAfter = 0;
   double seconds = 0; // wall time of the volume step (the slowest piece's when combined)
   // Thread time of the advancing front and of the optimization, summed over solids and pieces.
   double frontSeconds = 0, optimizationSeconds = 0;
@@ -45,6 +46,7 @@ struct MeshQualitySummary
                        &s.goodElements,
                        &s.invalidCurvedBefore,
                        &s.straightenedEdges,
+                       &s.straightenedElements,
                        &s.invalidCurvedAfter,
                        &s.frontSeconds,
                        &s.optimizationSeconds })

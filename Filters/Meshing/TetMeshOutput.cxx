@@ -181,6 +181,7 @@ void TetMeshOutput::repairCurvedElements()
   const CurvedRepairReport report = repairCurvedTets(this->Points, tets, fixed, true);
   this->InvalidCurvedBefore = report.invalidBefore;
   this->StraightenedEdges = report.straightenedEdges;
+  this->StraightenedElements = report.straightenedElements;
   this->InvalidCurvedAfter = report.invalidAfter;
 }
 
@@ -299,6 +300,7 @@ MeshQualitySummary TetMeshOutput::finish(vtkUnstructuredGrid* output)
   fd->AddArray(names);
   summary.invalidCurvedBefore = this->InvalidCurvedBefore;
   summary.straightenedEdges = this->StraightenedEdges;
+  summary.straightenedElements = this->StraightenedElements;
   summary.invalidCurvedAfter = this->InvalidCurvedAfter;
   return summary;
 }

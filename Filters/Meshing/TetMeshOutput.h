@@ -44,6 +44,7 @@ public:
   // those still inverted after it (valid after finish()).
   int InvalidCurvedBefore = 0;
   int StraightenedEdges = 0;
+  int StraightenedElements = 0; // made straight-sided as the repair's last resort
   int InvalidCurvedAfter = 0;
 
 private:

@@ -118,7 +118,19 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
     vtkWarningWithObjectMacro(
       self,
       << mesh.StraightenedEdges
-      << " curved boundary edge(s) had to be straightened to keep 10-node elements valid");
+      << " curved boundary edge(s) had to be straightened to keep 10-node elements valid"
+      << (mesh.StraightenedElements > 0
+            ? "; " + std::to_string(mesh.StraightenedElements) +
+                " element(s) were made straight-sided (field StraightSidedElements)"
+            : std::string()));
+  }
+  else if (mesh.StraightenedElements > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self,
+      << mesh.StraightenedElements
+      << " 10-node element(s) were straightened (all mid-nodes "
+         "at edge midpoints, field StraightSidedElements) to keep them valid");
   }
   if (mesh.InvalidCurvedAfter > 0)
   {

@@ -29,6 +29,8 @@
 //     to its straight midpoint, the free nodes around it are reset to their input and step 2 is
 //     re-run there; kept only if fewer elements are invalid (or the element improved and nothing
 //     valid broke). This also removes boundary mid-nodes that are simply wrong.
+//  4. Straight-sided elements (the guarantee, with straightening): whatever is still invalid gets
+//     all its mid-nodes at their straight midpoints, spreading to the elements that breaks.
 // Mid-nodes shared by two different edges (or used as a corner) are broken input: never moved, and
 // their elements are left invalid rather than distorting the mesh around them.
 // Deterministic: every loop runs in index order, all work is bounded.
@@ -316,6 +318,42 @@ public:
     return false;
   }
 
+  // The guarantee: an element still invalid has all six mid-nodes put at their edges' straight
+  // midpoints, and so does every element this makes invalid, until none is left. A straight-sided
+  // element is valid whenever its corner tetrahedron is positive, and corners never move here, so
+  // this ends after each element at most once. Returns how many elements were made straight;
+  // adds the boundary mid-nodes it moved to `straightenedEdges`.
+  int straightenElements(int& straightenedEdges)
+  {
+    std::vector<int> queue;
+    for (int t = 0; t < int(tets_.size()); ++t)
+      if (!isValidElement(gather(t)))
+        queue.push_back(t);
+    std::vector<char> done(tets_.size(), 0);
+    int count = 0;
+    for (size_t next = 0; next < queue.size(); ++next)
+    {
+      const int t = queue[next];
+      if (done[t] || hasBrokenNode(t) || isValidElement(gather(t)))
+        continue;
+      done[t] = 1;
+      ++count;
+      for (int k = 4; k < 10; ++k)
+      {
+        const int m = tets_[t][k];
+        const Vector3d mid = straightMidpoint(m);
+        if (points_[m] == mid)
+          continue;
+        straightenedEdges += fixed_[m] ? 1 : 0;
+        points_[m] = mid;
+        for (int s : nodeTets_[m])
+          if (!done[s])
+            queue.push_back(s);
+      }
+    }
+    return count;
+  }
+
   // Fresh verdicts with the full subdivision budget (the search uses a smaller one).
   int finalInvalidCount() const
   {
@@ -568,9 +606,12 @@ CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
   report.repairedByInteriorMoves = report.invalidBefore - repairer.invalidCount();
 
   if (allowStraightening)
+  {
     for (int t : repairer.invalidTets())
       while (!repairer.valid(t) && !repairer.hasBrokenNode(t) && repairer.straightenOne(t))
         ++report.straightenedEdges;
+    report.straightenedElements = repairer.straightenElements(report.straightenedEdges);
+  }
   report.invalidAfter = repairer.finalInvalidCount();
   return report;
 }

@@ -17,14 +17,17 @@ struct CurvedRepairReport
   int invalidBefore = 0;
   int repairedByInteriorMoves = 0; // invalid before, valid before any straightening happened
   int straightenedEdges = 0;       // boundary mid-nodes moved to their edge's straight midpoint
+  int straightenedElements = 0;    // elements made straight-sided (all six mid-nodes) at the end
   int invalidAfter = 0;
 };
 
 /// points: all mesh nodes (moved in place); tets: 10-node connectivity (VTK order, a mid-node is
 /// shared by every tet around its edge); fixed[i]: node i may not move (corner nodes on the
 /// boundary, boundary mid-nodes on the CAD geometry). allowStraightening: as the last resort a
-/// fixed mid-node may be moved to its edge's straight midpoint (counted). No element that is valid
-/// everywhere on input is invalid on output; the result is deterministic.
+/// fixed mid-node may be moved to its edge's straight midpoint (counted), and what is still invalid
+/// after that is made straight-sided (counted), so that with it no element whose corner
+/// tetrahedron is positive stays invalid (only elements with broken mid-nodes can). No element that
+/// is valid everywhere on input is invalid on output; the result is deterministic.
 CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
                                     const std::vector<std::array<int, 10>>& tets,
                                     const std::vector<bool>& fixed,

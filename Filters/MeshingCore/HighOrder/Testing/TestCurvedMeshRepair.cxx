@@ -203,3 +203,41 @@ TEST(CurvedMeshRepair, MidNodeSharedByTwoEdgesIsNeverMoved)
   EXPECT_EQ(mesh.points[9], shared);
   EXPECT_EQ(report.straightenedEdges, 0);
 }
+
+TEST(CurvedMeshRepair, WhatNothingElseFixesIsMadeStraightSided)
+{
+  // A free mid-node three edge lengths outside its tet, beyond the reach of interior moves (half
+  // the mean edge length); every other mid-node fixed and straight, so nothing can make up for
+  // it and no curved boundary mid-node is there to straighten. The element is made
+  // straight-sided; its valid neighbour, which shares that edge, stays valid.
+  CurvedMesh mesh;
+  mesh.points = {
+    Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1), Vector3d(1, 1, 1)
+  };
+  mesh.fixed.assign(5, true);
+  auto midNode = [&](int a, int b, const Vector3d& offset)
+  {
+    mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]) + offset);
+    mesh.fixed.push_back(offset == Vector3d::Zero());
+    return int(mesh.points.size()) - 1;
+  };
+  const int m01 = midNode(0, 1, Vector3d::Zero()), m12 = midNode(1, 2, Vector3d::Zero());
+  const int m20 = midNode(2, 0, Vector3d::Zero()), m03 = midNode(0, 3, Vector3d::Zero());
+  const int m13 = midNode(1, 3, Vector3d(-3, -3, 0)), m23 = midNode(2, 3, Vector3d::Zero());
+  const int m14 = midNode(1, 4, Vector3d::Zero()), m24 = midNode(2, 4, Vector3d::Zero());
+  const int m34 = midNode(3, 4, Vector3d::Zero());
+  mesh.tets = { { 0, 1, 2, 3, m01, m12, m20, m03, m13, m23 },
+                { 1, 2, 3, 4, m12, m23, m13, m14, m24, m34 } };
+  ASSERT_FALSE(afm::isValidEverywhere(nodesOf(mesh, 0)));
+
+  CurvedMesh moved = mesh;
+  const afm::CurvedRepairReport refused = repairAndCheck(moved, false);
+  EXPECT_EQ(refused.invalidAfter, refused.invalidBefore); // interior moves alone cannot
+  EXPECT_EQ(refused.straightenedElements, 0);
+
+  const afm::CurvedRepairReport report = repairAndCheck(mesh);
+  EXPECT_EQ(report.invalidAfter, 0);
+  EXPECT_GE(report.straightenedElements, 1);
+  EXPECT_EQ(report.straightenedEdges, 0); // no boundary (fixed) mid-node was moved
+  EXPECT_LT((mesh.points[m13] - Vector3d(0.5, 0, 0.5)).norm(), 1e-15);
+}
