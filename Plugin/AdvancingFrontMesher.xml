@@ -138,6 +138,16 @@
         <DoubleRangeDomain name="range" min="1.01" max="10"/>
         <Documentation>Largest ratio between the sizes of neighbouring elements.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ElementsAcrossThickness" command="SetElementsAcrossThickness"
+        number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="20"/>
+        <Documentation>Proximity sizing: where a solid's wall (the distance across the material,
+          measured along the inward normal of the surface) is thinner than this many elements of
+          the size the other settings give, elements there are made thickness / this long, so the
+          wall gets this many elements across; the faces are then meshed a second time. Where that
+          would be below MinElementSize the wall is left as it is and a warning names the solid,
+          its thickness and the sizes that would mesh it well. 0 turns it off.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Meshing"/>
       </Hints>

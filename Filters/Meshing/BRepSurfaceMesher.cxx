@@ -4,6 +4,7 @@
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "MidsideNode.h"
+#include "WallThickness.h"
 
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepBndLib.hxx>
@@ -81,6 +82,8 @@ public:
 
 private:
   void buildSizeField();
+  bool addWallSizes();
+  bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
   bool meshFace(int faceIndex, FaceTriangles& out, std::string& error);
   void assembleSolids(const std::vector<FaceTriangles>& faces);
@@ -91,6 +94,7 @@ private:
   const BRepSurfaceMeshOptions& Options;
   TopTools_IndexedMapOfShape Faces, Edges, Vertices, Solids;
   std::unique_ptr<GradedSizeField> Size;
+  double MinSize = 0;
   std::vector<EdgeMesh> EdgeMeshes;
   BRepSurfaceMeshResult Result;
 };
@@ -107,6 +111,7 @@ void SurfaceMesher::buildSizeField()
   p.curvatureElements = Options.curvatureElements;
   p.growthRate = Options.growthRate;
   Result.elementSize = p.elementSize;
+  MinSize = p.minElementSize;
   Size = std::make_unique<GradedSizeField>(p);
 
   if (p.curvatureElements > 0)
@@ -406,13 +411,64 @@ void SurfaceMesher::assembleSolids(const std::vector<FaceTriangles>& faces)
   }
 }
 
-BRepSurfaceMeshResult SurfaceMesher::run()
+// Proximity sizing: where a solid's wall is thinner than elementsAcrossThickness elements of the
+// current size, the size there becomes thickness / elementsAcrossThickness; where that is below
+// the minimum size, nothing changes and a warning names the solid. True if any size was added.
+bool SurfaceMesher::addWallSizes()
 {
-  TopExp::MapShapes(Shape, TopAbs_FACE, Faces);
-  TopExp::MapShapes(Shape, TopAbs_EDGE, Edges);
-  TopExp::MapShapes(Shape, TopAbs_VERTEX, Vertices);
-  TopExp::MapShapes(Shape, TopAbs_SOLID, Solids);
-  buildSizeField();
+  const double layers = Options.elementsAcrossThickness;
+  bool added = false;
+  for (int s = 0; s < Solids.Extent(); ++s)
+  {
+    std::vector<std::array<int, 3>> triangles;
+    for (const SurfaceMeshTriangle& t : Result.triangles)
+      if (t.solidId == s)
+        triangles.push_back({ t.nodes[0], t.nodes[1], t.nodes[2] });
+    const NodeList& points = Result.points;
+    const std::vector<double> thickness = wallThicknessAtNodes(
+      points, triangles, [&](int n) { return layers * Size->size(points[n]); });
+    double thinnest = NoWall;
+    Eigen::Vector3d where = Eigen::Vector3d::Zero();
+    for (size_t n = 0; n < thickness.size(); ++n)
+    {
+      if (thickness[n] == NoWall)
+        continue;
+      const double wanted = thickness[n] / layers;
+      if (wanted < MinSize)
+      {
+        // Elements of the minimum size would still span the wall, in far greater numbers:
+        // left as it is, and said.
+        if (thickness[n] < thinnest)
+        {
+          thinnest = thickness[n];
+          where = points[n];
+        }
+      }
+      else if (wanted < Size->size(points[n]) / 1.2)
+      {
+        Size->addSizeSource(points[n], wanted);
+        added = true;
+      }
+    }
+    if (thinnest < NoWall)
+    {
+      std::ostringstream msg;
+      msg << "solid " << s << " has a wall about " << thinnest << " thick (near " << where.x()
+          << ", " << where.y() << ", " << where.z() << "), thinner than " << layers
+          << " elements of the minimum size " << MinSize
+          << ": its elements span the wall there; MinElementSize " << thinnest / layers
+          << " (and ElementSize about " << 5 * thinnest / layers << " or less, for a mesh of "
+          << "moderate size) would give it " << layers << " elements across";
+      Result.warnings.push_back(msg.str());
+    }
+  }
+  return added;
+}
+
+// Discretizes every edge, then meshes every face, reporting progress from progressStart to
+// progressEnd. False if aborted.
+bool SurfaceMesher::meshEdgesAndFaces(double progressStart, double progressEnd)
+{
   meshEdges();
   std::vector<FaceTriangles> faces(Faces.Extent());
   for (int f = 1; f <= Faces.Extent(); ++f)
@@ -420,7 +476,7 @@ BRepSurfaceMeshResult SurfaceMesher::run()
     if (aborted())
     {
       Result.aborted = true;
-      return std::move(Result);
+      return false;
     }
     std::string error;
     bool ok = false;
@@ -444,10 +500,36 @@ BRepSurfaceMeshResult SurfaceMesher::run()
     }
     if (Options.progress)
     {
-      Options.progress(static_cast<double>(f) / Faces.Extent());
+      Options.progress(progressStart +
+                       (progressEnd - progressStart) * static_cast<double>(f) / Faces.Extent());
     }
   }
   assembleSolids(faces);
+  return true;
+}
+
+BRepSurfaceMeshResult SurfaceMesher::run()
+{
+  TopExp::MapShapes(Shape, TopAbs_FACE, Faces);
+  TopExp::MapShapes(Shape, TopAbs_EDGE, Edges);
+  TopExp::MapShapes(Shape, TopAbs_VERTEX, Vertices);
+  TopExp::MapShapes(Shape, TopAbs_SOLID, Solids);
+  buildSizeField();
+  const bool proximity = Options.elementsAcrossThickness > 0 && Solids.Extent() > 0;
+  if (!meshEdgesAndFaces(0, proximity ? 0.5 : 1))
+  {
+    return std::move(Result);
+  }
+  // A second pass where thin walls asked for smaller elements.
+  if (proximity && addWallSizes())
+  {
+    BRepSurfaceMeshResult first = std::move(Result);
+    Result = BRepSurfaceMeshResult();
+    Result.elementSize = first.elementSize;
+    Result.warnings = std::move(first.warnings);
+    EdgeMeshes.clear();
+    meshEdgesAndFaces(0.5, 1);
+  }
   return std::move(Result);
 }
 }

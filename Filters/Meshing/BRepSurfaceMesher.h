@@ -23,6 +23,9 @@ struct BRepSurfaceMeshOptions
   double minElementSize = 0;     // 0: elementSize / 100
   double curvatureElements = 12; // elements per 2*pi radians of curvature; 0 = off
   double growthRate = 1.3;       // largest ratio of neighbouring sizes
+  // Proximity sizing: a solid's wall gets at least this many elements across its thickness
+  // (down to minElementSize); 0 = off.
+  double elementsAcrossThickness = 2;
   std::function<void(double)> progress;
   std::function<bool()> abortRequested;
 };

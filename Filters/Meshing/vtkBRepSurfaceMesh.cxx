@@ -67,6 +67,7 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
   options.minElementSize = this->MinElementSize;
   options.curvatureElements = this->CurvatureElements;
   options.growthRate = this->GrowthRate;
+  options.elementsAcrossThickness = this->ElementsAcrossThickness;
   options.progress = [this](double f) { this->UpdateProgress(f); };
   options.abortRequested = [this]() { return this->CheckAbort(); };
   afm::BRepSurfaceMeshResult mesh;
@@ -164,4 +165,5 @@ void vtkBRepSurfaceMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinElementSize: " << this->MinElementSize << "\n";
   os << indent << "CurvatureElements: " << this->CurvatureElements << "\n";
   os << indent << "GrowthRate: " << this->GrowthRate << "\n";
+  os << indent << "ElementsAcrossThickness: " << this->ElementsAcrossThickness << "\n";
 }

@@ -48,6 +48,13 @@ public:
   vtkSetClampMacro(GrowthRate, double, 1.01, 10.0);
   vtkGetMacro(GrowthRate, double);
 
+  /// Proximity sizing: where a solid's wall is thinner than this many elements of the size the
+  /// other settings give, elements there are made thickness / ElementsAcrossThickness long; where
+  /// that is below MinElementSize nothing changes and a warning names the solid. 0 = off;
+  /// default 2.
+  vtkSetClampMacro(ElementsAcrossThickness, int, 0, 20);
+  vtkGetMacro(ElementsAcrossThickness, int);
+
 protected:
   vtkBRepSurfaceMesh();
   ~vtkBRepSurfaceMesh() override = default;
@@ -64,6 +71,7 @@ private:
   double MinElementSize = 0.0;
   double CurvatureElements = 12.0;
   double GrowthRate = 1.3;
+  int ElementsAcrossThickness = 2;
 };
 
 #endif

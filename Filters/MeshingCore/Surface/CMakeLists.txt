@@ -15,9 +15,10 @@ add_library(afm_surface
   SizeFunction.cxx
   SurfaceMetric.cxx
   Triangulation2D.cxx
-  TriangleQuality.cxx)
+  TriangleQuality.cxx
+  WallThickness.cxx)
 target_include_directories(afm_surface PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(afm_surface PUBLIC Eigen3::Eigen)
+target_link_libraries(afm_surface PUBLIC afm_geometry Eigen3::Eigen)
 target_compile_options(afm_surface PRIVATE ${AFM_WARNING_FLAGS})
 
 add_subdirectory(Testing)

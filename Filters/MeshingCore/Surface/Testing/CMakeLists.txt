@@ -2,6 +2,7 @@ afm_add_gtest(afm_surface_tests
   SOURCES
     FaceTestSupport.cxx
     TestCurveAndSize.cxx
+    TestWallThickness.cxx
     TestFaceMesher.cxx
     TestFaceMesherRandom.cxx
     TestPredicates2D.cxx
