@@ -13,23 +13,6 @@ GradedSizeField::GradedSizeField(const SizeParameters& parameters)
   parameters_.growthRate = std::max(parameters_.growthRate, 1.01);
   parameters_.minElementSize = std::clamp(parameters_.minElementSize, 0.0, parameters_.elementSize);
   slope_ = parameters_.growthRate - 1.0;
-  // A source smaller than elementSize influences a ball of radius (elementSize - h_i) / slope;
-  // cells of that size for the smallest possible source keep queries to a few rings.
-  const double smallest = std::max(parameters_.minElementSize, 1e-3 * parameters_.elementSize);
-  cellSize_ = std::max((parameters_.elementSize - smallest) / slope_, 1e-12);
-  smallestSource_ = parameters_.elementSize;
-}
-
-GradedSizeField::CellKey GradedSizeField::key(long long i, long long j, long long k) const
-{
-  // 21 bits per axis is ample for the few thousand cells a model spans.
-  const long long mask = (1LL << 21) - 1;
-  return ((i & mask) << 42) | ((j & mask) << 21) | (k & mask);
-}
-
-Eigen::Vector3i GradedSizeField::cellOf(const Eigen::Vector3d& x) const
-{
-  return (x / cellSize_).array().floor().cast<int>();
 }
 
 void GradedSizeField::addSizeSource(const Eigen::Vector3d& x, double h)
@@ -38,9 +21,55 @@ void GradedSizeField::addSizeSource(const Eigen::Vector3d& x, double h)
   if (h >= parameters_.elementSize || size(x) <= h)
     return; // dominated: the field already asks for h or less here
   sources_.push_back({ x, h });
-  smallestSource_ = std::min(smallestSource_, h);
-  const Eigen::Vector3i c = cellOf(x);
-  grid_[key(c.x(), c.y(), c.z())].push_back(static_cast<int>(sources_.size()) - 1);
+  // Re-index when the unindexed tail grows past a quarter of the tree: amortized O(log n).
+  if (sources_.size() - indexed_ > std::max<std::size_t>(64, indexed_ / 4))
+    rebuild();
+}
+
+void GradedSizeField::rebuild()
+{
+  order_.resize(sources_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i)
+    order_[i] = static_cast<int>(i);
+  nodes_.clear();
+  build(0, static_cast<int>(order_.size()));
+  indexed_ = sources_.size();
+}
+
+int GradedSizeField::build(int begin, int end)
+{
+  Node node;
+  node.box.setEmpty();
+  node.minH = parameters_.elementSize;
+  for (int i = begin; i < end; ++i)
+  {
+    const Source& s = sources_[static_cast<std::size_t>(order_[i])];
+    node.box.extend(s.x);
+    node.minH = std::min(node.minH, s.h);
+  }
+  node.left = node.right = -1;
+  node.begin = begin;
+  node.end = end;
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.push_back(node);
+  if (end - begin > 8)
+  {
+    // Median split on the longest side; nth_element keeps it O(n log n) overall.
+    int axis;
+    node.box.sizes().maxCoeff(&axis);
+    const int middle = (begin + end) / 2;
+    std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+                     [&](int a, int b)
+                     {
+                       return sources_[static_cast<std::size_t>(a)].x[axis] <
+                              sources_[static_cast<std::size_t>(b)].x[axis];
+                     });
+    const int left = build(begin, middle);
+    const int right = build(middle, end);
+    nodes_[index].left = left;
+    nodes_[index].right = right;
+  }
+  return index;
 }
 
 void GradedSizeField::addCurvatureSample(const Eigen::Vector3d& x, double kappa)
@@ -89,30 +118,35 @@ void GradedSizeField::addCurveCurvature(const std::function<Eigen::Vector3d(doub
 double GradedSizeField::size(const Eigen::Vector3d& x) const
 {
   double best = parameters_.elementSize;
-  if (sources_.empty())
-    return std::max(best, parameters_.minElementSize);
-  const Eigen::Vector3i c = cellOf(x);
-  // Sources in ring r are at least (r - 1) cells away.
-  for (int r = 0;; ++r)
+  auto visit = [&](const Source& s) { best = std::min(best, s.h + slope_ * (x - s.x).norm()); };
+  if (!nodes_.empty())
   {
-    if (smallestSource_ + slope_ * (r - 1) * cellSize_ >= best)
-      break;
-    for (int i = -r; i <= r; ++i)
-      for (int j = -r; j <= r; ++j)
-        for (int k = -r; k <= r; ++k)
-        {
-          if (std::max({ std::abs(i), std::abs(j), std::abs(k) }) != r)
-            continue;
-          const auto it = grid_.find(key(c.x() + i, c.y() + j, c.z() + k));
-          if (it == grid_.end())
-            continue;
-          for (int s : it->second)
-          {
-            const Source& src = sources_[static_cast<std::size_t>(s)];
-            best = std::min(best, src.h + slope_ * (x - src.x).norm());
-          }
-        }
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+      const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+      // No source below this node gives less than its smallest h plus the slope times the
+      // distance to its box.
+      if (node.minH + slope_ * node.box.exteriorDistance(x) >= best)
+        continue;
+      if (node.left < 0)
+      {
+        for (int i = node.begin; i < node.end; ++i)
+          visit(sources_[static_cast<std::size_t>(order_[i])]);
+        continue;
+      }
+      const Node& l = nodes_[static_cast<std::size_t>(node.left)];
+      const Node& r = nodes_[static_cast<std::size_t>(node.right)];
+      // The nearer child last, so that it is searched first.
+      const bool leftFirst = l.box.exteriorDistance(x) <= r.box.exteriorDistance(x);
+      stack[top++] = leftFirst ? node.right : node.left;
+      stack[top++] = leftFirst ? node.left : node.right;
+    }
   }
+  for (std::size_t i = indexed_; i < sources_.size(); ++i)
+    visit(sources_[i]);
   return std::max(best, parameters_.minElementSize);
 }
 

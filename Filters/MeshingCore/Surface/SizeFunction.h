@@ -3,8 +3,8 @@
 #include "ParametricSurface.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <functional>
-#include <unordered_map>
 #include <vector>
 
 namespace afm
@@ -45,7 +45,9 @@ struct SizeParameters
 /// h(x) = clamp(min(elementSize, min_i h_i + (growthRate - 1) |x - x_i|), minElementSize),
 /// where the sources (x_i, h_i) come from curvature samples (h_i = 2 pi rho_i / N) or local sizes.
 /// The slope (growthRate - 1) makes the sizes of neighbouring elements differ by at most about
-/// growthRate. Queries use a uniform grid of sources and stop once no closer cell can win.
+/// growthRate. Queries search a bounding-box tree of the sources, best first, skipping every
+/// subtree whose smallest h plus slope times its distance cannot beat the best found: sources
+/// that cluster (tens of thousands along narrow faces) cost a few boxes, not a scan of them all.
 class GradedSizeField : public SizeFunction
 {
 public:
@@ -77,16 +79,23 @@ private:
     Eigen::Vector3d x;
     double h;
   };
-  using CellKey = long long;
-  CellKey key(long long i, long long j, long long k) const;
-  Eigen::Vector3i cellOf(const Eigen::Vector3d& x) const;
+  struct Node
+  {
+    Eigen::AlignedBox3d box;
+    double minH;
+    int left, right;  // children, -1 for a leaf
+    int begin, end;   // a leaf's range of order_
+  };
+  // Puts every source into the tree (they are indexed in batches as they come).
+  void rebuild();
+  int build(int begin, int end);
 
   SizeParameters parameters_;
   double slope_;
-  double cellSize_;
-  double smallestSource_;
   std::vector<Source> sources_;
-  std::unordered_map<CellKey, std::vector<int>> grid_;
+  std::vector<int> order_; // source indices, grouped by leaf
+  std::vector<Node> nodes_;
+  std::size_t indexed_ = 0; // sources_[0, indexed_) are in the tree, the rest are scanned
 };
 
 } // namespace afm
