@@ -7,6 +7,13 @@ target_compile_options(TestBRepModel PRIVATE ${AFM_WARNING_FLAGS})
 add_test(NAME reader.core COMMAND TestBRepModel)
 set_tests_properties(reader.core PROPERTIES LABELS "reader")
 
+# Assemblies: outward, valid solids, their volume, gluing of touching parts.
+add_executable(TestAssemblySolids Cxx/TestAssemblySolids.cxx)
+target_link_libraries(TestAssemblySolids PRIVATE afm_occt_brep TKPrim TKBRep GTest::gtest_main)
+target_compile_options(TestAssemblySolids PRIVATE ${AFM_WARNING_FLAGS})
+add_test(NAME reader.assemblies COMMAND TestAssemblySolids)
+set_tests_properties(reader.assemblies PROPERTIES LABELS "reader")
+
 # The crash and time guards around OCCT.
 add_executable(TestOCCTGuard Cxx/TestOCCTGuard.cxx)
 target_link_libraries(TestOCCTGuard PRIVATE afm_occt_brep TKPrim GTest::gtest_main)

@@ -6,11 +6,18 @@
 #include <BRepGProp.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_DataMapOfShapeInteger.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_ListOfShape.hxx>
+#include <TopTools_MapOfShape.hxx>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <sstream>
+#include <utility>
 
 namespace afm
 {
@@ -41,56 +48,268 @@ struct FaceKey
 };
 }
 
-std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& solids,
-                                             double tolerance,
-                                             std::vector<std::string>& warnings,
-                                             const Message_ProgressRange& progress)
+namespace
 {
-  if (solids.size() < 2)
+// "solid 3", "solids 1 and 4", "solids 0, 2 and 5".
+std::string solidList(const std::vector<size_t>& indices)
+{
+  std::string text = indices.size() == 1 ? "solid " : "solids ";
+  for (size_t k = 0; k < indices.size(); ++k)
   {
-    return solids;
+    if (k > 0)
+    {
+      text += k + 1 == indices.size() ? " and " : ", ";
+    }
+    text += std::to_string(indices[k]);
   }
-  bool touching = false;
+  return text;
+}
+
+// One General Fuse of `solids` with the fuzzy values `fuzzy` tried in turn until one succeeds.
+// On success `images[i]` holds the solids that argument i became; `error` says why the last
+// attempt failed otherwise.
+bool generalFuse(const std::vector<TopoDS_Shape>& solids,
+                 const std::vector<double>& fuzzy,
+                 std::vector<std::vector<TopoDS_Shape>>& images,
+                 std::string& error,
+                 const Message_ProgressRange& progress)
+{
+  for (const double tolerance : fuzzy)
+  {
+    BOPAlgo_Builder builder;
+    TopTools_ListOfShape arguments;
+    for (const auto& s : solids)
+    {
+      arguments.Append(s);
+    }
+    builder.SetArguments(arguments);
+    builder.SetFuzzyValue(tolerance);
+    builder.SetRunParallel(Standard_False);
+    builder.SetNonDestructive(Standard_True);
+    builder.Perform(progress);
+    if (progress.UserBreak())
+    {
+      error = "stopped";
+      return false;
+    }
+    if (builder.HasErrors())
+    {
+      std::ostringstream out;
+      builder.DumpErrors(out);
+      error = out.str();
+      while (!error.empty() && std::isspace(static_cast<unsigned char>(error.back())))
+      {
+        error.pop_back();
+      }
+      continue;
+    }
+    const TopoDS_Shape result = builder.Shape();
+    TopTools_MapOfShape inResult;
+    for (TopExp_Explorer ex(result, TopAbs_SOLID); ex.More(); ex.Next())
+    {
+      inResult.Add(ex.Current());
+    }
+    images.assign(solids.size(), {});
+    for (size_t i = 0; i < solids.size(); ++i)
+    {
+      const TopTools_ListOfShape& modified = builder.Modified(solids[i]);
+      if (modified.IsEmpty())
+      {
+        if (!builder.IsDeleted(solids[i]))
+        {
+          images[i].push_back(solids[i]);
+        }
+        continue;
+      }
+      for (TopTools_ListIteratorOfListOfShape it(modified); it.More(); it.Next())
+      {
+        if (it.Value().ShapeType() == TopAbs_SOLID && inResult.Contains(it.Value()))
+        {
+          images[i].push_back(it.Value());
+        }
+      }
+    }
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::pair<size_t, size_t>> touchingPairs(const std::vector<TopoDS_Shape>& solids,
+                                                     double tolerance)
+{
   std::vector<Bnd_Box> boxes;
   for (const auto& s : solids)
   {
     boxes.push_back(boxOf(s));
     boxes.back().Enlarge(tolerance);
   }
-  for (size_t i = 0; i < boxes.size() && !touching; ++i)
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (size_t i = 0; i < boxes.size(); ++i)
   {
-    for (size_t j = i + 1; j < boxes.size() && !touching; ++j)
+    for (size_t j = i + 1; j < boxes.size(); ++j)
     {
-      touching = !boxes[i].IsOut(boxes[j]);
+      if (!boxes[i].IsOut(boxes[j]))
+      {
+        pairs.emplace_back(i, j);
+      }
     }
   }
-  if (!touching)
+  return pairs;
+}
+}
+
+std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& solids,
+                                             double tolerance,
+                                             double maxTolerance,
+                                             std::vector<std::string>& warnings,
+                                             const Message_ProgressRange& progress)
+{
+  const auto pairs = touchingPairs(solids, maxTolerance);
+  if (pairs.empty())
   {
     return solids;
   }
-  BOPAlgo_Builder builder;
-  TopTools_ListOfShape arguments;
-  for (const auto& s : solids)
+  // Exact (tight) gluing first; a fuzzy value up to maxTolerance when that fails.
+  std::vector<double> fuzzy;
+  for (double t = tolerance; t <= maxTolerance * 1.0001; t *= 10)
   {
-    arguments.Append(s);
+    fuzzy.push_back(t);
   }
-  builder.SetArguments(arguments);
-  builder.SetFuzzyValue(tolerance);
-  builder.SetRunParallel(Standard_False);
-  builder.Perform(progress);
-  if (builder.HasErrors())
+  if (fuzzy.empty())
   {
-    warnings.emplace_back("touching solids could not be glued; their meshes will not conform");
-    return solids;
+    fuzzy.push_back(maxTolerance);
   }
-  std::vector<TopoDS_Shape> glued = solidsOf(builder.Shape());
-  if (glued.size() != solids.size())
+
+  // The solids taking part in the gluing; those that cannot be glued drop out.
+  std::vector<bool> active(solids.size(), false);
+  for (const auto& p : pairs)
   {
-    warnings.emplace_back("some solids overlap (gluing them would give " +
-                          std::to_string(glued.size()) + " solids instead of " +
-                          std::to_string(solids.size()) + "); they are kept as they are");
-    return solids;
+    active[p.first] = active[p.second] = true;
   }
+  std::vector<TopoDS_Shape> glued = solids;
+  std::vector<size_t> failed, overlapping;
+  std::string failure;
+  for (int round = 0; round < 3; ++round)
+  {
+    std::vector<size_t> members;
+    std::vector<TopoDS_Shape> arguments;
+    for (size_t i = 0; i < solids.size(); ++i)
+    {
+      if (active[i])
+      {
+        members.push_back(i);
+        arguments.push_back(solids[i]);
+      }
+    }
+    if (members.size() < 2)
+    {
+      break;
+    }
+    std::vector<std::vector<TopoDS_Shape>> images;
+    std::string error;
+    if (!generalFuse(arguments, fuzzy, images, error, progress))
+    {
+      if (progress.UserBreak())
+      {
+        warnings.emplace_back("gluing the touching solids was stopped; their meshes will not "
+                              "conform");
+        return solids;
+      }
+      // Find the pairs that cannot be glued and leave their solids out.
+      failure = error;
+      for (const auto& p : pairs)
+      {
+        if (!active[p.first] || !active[p.second])
+        {
+          continue;
+        }
+        std::vector<std::vector<TopoDS_Shape>> pairImages;
+        std::string pairError;
+        if (!generalFuse({ solids[p.first], solids[p.second] },
+                         { fuzzy.back() },
+                         pairImages,
+                         pairError,
+                         progress))
+        {
+          active[p.first] = active[p.second] = false;
+          failed.push_back(p.first);
+          failed.push_back(p.second);
+        }
+      }
+      if (failed.empty())
+      {
+        // Every pair glues but not all together: give up on gluing this group.
+        failed = members;
+        break;
+      }
+      continue;
+    }
+    // A solid split in pieces, or a piece shared by two solids, means overlapping solids:
+    // those keep their own shape and the others are glued again without them.
+    std::vector<int> owners(members.size(), 0);
+    TopTools_DataMapOfShapeInteger owner;
+    bool overlap = false;
+    for (size_t k = 0; k < members.size(); ++k)
+    {
+      if (images[k].size() != 1)
+      {
+        active[members[k]] = false;
+        overlapping.push_back(members[k]);
+        overlap = true;
+      }
+      for (const auto& image : images[k])
+      {
+        if (owner.IsBound(image))
+        {
+          const size_t other = static_cast<size_t>(owner.Find(image));
+          for (const size_t m : { members[k], members[other] })
+          {
+            if (active[m])
+            {
+              active[m] = false;
+              overlapping.push_back(m);
+            }
+          }
+          overlap = true;
+        }
+        else
+        {
+          owner.Bind(image, static_cast<int>(k));
+        }
+      }
+    }
+    if (overlap)
+    {
+      continue;
+    }
+    for (size_t k = 0; k < members.size(); ++k)
+    {
+      glued[members[k]] = images[k].front();
+    }
+    break;
+  }
+  auto report =
+    [&](std::vector<size_t> list, const char* one, const char* many, const std::string& why)
+  {
+    if (list.empty())
+    {
+      return;
+    }
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    warnings.push_back(solidList(list) + (list.size() == 1 ? one : many) + why);
+  };
+  report(overlapping,
+         " overlaps",
+         " overlap",
+         " other solids and is kept as it is, not glued to its neighbours; meshes will not "
+         "conform there");
+  report(failed,
+         " touches",
+         " touch",
+         " other solids but could not be glued (OCCT's General Fuse failed" +
+           (failure.empty() ? std::string() : ": " + failure) +
+           "); meshes will not conform at those contacts");
   return glued;
 }
 
@@ -144,6 +363,47 @@ std::vector<TopoDS_Shape> solidsFromFaces(const std::vector<TopoDS_Shape>& faces
   {
     return {};
   }
-  return solidsOf(maker.Shape());
+  // Maker Volume makes a solid of every closed region, the voids between the parts of an
+  // assembly (and the cavity of a hollow part) included. A void is bounded only by pieces of
+  // single input faces that also bound another solid; a part has an outer face of its own, or
+  // a face where it touches a neighbour that the file holds twice (once per part).
+  TopTools_DataMapOfShapeInteger origins; // output face -> how many input faces it comes from
+  for (const auto& f : faces)
+  {
+    const TopTools_ListOfShape& modified = maker.Modified(f);
+    if (modified.IsEmpty())
+    {
+      if (!maker.IsDeleted(f))
+      {
+        origins.Bind(f, origins.IsBound(f) ? origins.Find(f) + 1 : 1);
+      }
+      continue;
+    }
+    for (TopTools_ListIteratorOfListOfShape it(modified); it.More(); it.Next())
+    {
+      const TopoDS_Shape& piece = it.Value();
+      origins.Bind(piece, origins.IsBound(piece) ? origins.Find(piece) + 1 : 1);
+    }
+  }
+  const TopoDS_Shape result = maker.Shape();
+  TopTools_IndexedDataMapOfShapeListOfShape faceSolids;
+  TopExp::MapShapesAndUniqueAncestors(result, TopAbs_FACE, TopAbs_SOLID, faceSolids);
+  std::vector<TopoDS_Shape> solids;
+  for (const auto& solid : solidsOf(result))
+  {
+    bool isVoid = true;
+    for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More() && isVoid; ex.Next())
+    {
+      const TopoDS_Shape& face = ex.Current();
+      const int from = origins.IsBound(face) ? origins.Find(face) : 0;
+      const int bounding = faceSolids.Contains(face) ? faceSolids.FindFromKey(face).Extent() : 0;
+      isVoid = from == 1 && bounding >= 2;
+    }
+    if (!isVoid)
+    {
+      solids.push_back(solid);
+    }
+  }
+  return solids;
 }
 }

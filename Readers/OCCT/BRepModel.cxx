@@ -8,8 +8,12 @@
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
+#include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepCheck_ListOfStatus.hxx>
+#include <BRepCheck_Result.hxx>
 #include <BRepGProp.hxx>
+#include <BRepLib.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
@@ -33,8 +37,10 @@
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Iterator.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
+#include <TopoDS_Vertex.hxx>
 
 #include <algorithm>
 #include <cctype>
@@ -46,7 +52,10 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <fcntl.h>
@@ -168,6 +177,127 @@ TopoDS_Shape sewFaces(const std::vector<TopoDS_Shape>& faces,
   return best;
 }
 
+// Whether an edge of the shell bounds more than two of its faces: sewing joins the faces of
+// parts that touch along a common edge (two blocks side by side on a plate) into one such shell,
+// and a solid made of it is not valid (and often inside out in part).
+bool hasNonManifoldEdges(const TopoDS_Shape& shell)
+{
+  TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
+  TopExp::MapShapesAndUniqueAncestors(shell, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+  for (int i = 1; i <= edgeFaces.Extent(); ++i)
+  {
+    if (edgeFaces(i).Extent() > 2)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether two distinct edges of the shell run between the same vertices along the same curve:
+// sewing leaves that where parts touch along a line (two blocks side by side, a pin's end in a
+// hole's rim), pairing a face of one part with a face of the other at each such edge.
+bool hasCoincidentEdges(const TopoDS_Shape& shell)
+{
+  TopTools_IndexedMapOfShape vertices, edges;
+  TopExp::MapShapes(shell, TopAbs_VERTEX, vertices);
+  TopExp::MapShapes(shell, TopAbs_EDGE, edges);
+  std::map<std::pair<int, int>, std::vector<std::pair<gp_Pnt, double>>> byEnds;
+  for (int i = 1; i <= edges.Extent(); ++i)
+  {
+    const TopoDS_Edge& edge = TopoDS::Edge(edges(i));
+    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+    {
+      continue;
+    }
+    TopoDS_Vertex first, last;
+    TopExp::Vertices(edge, first, last);
+    if (first.IsNull() || last.IsNull())
+    {
+      continue;
+    }
+    int a = vertices.FindIndex(first), b = vertices.FindIndex(last);
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    BRepAdaptor_Curve curve(edge);
+    const gp_Pnt middle = curve.Value(0.5 * (curve.FirstParameter() + curve.LastParameter()));
+    auto& group = byEnds[{ a, b }];
+    for (const auto& other : group)
+    {
+      if (middle.Distance(other.first) <= 2 * std::max(other.second, BRep_Tool::Tolerance(edge)))
+      {
+        return true;
+      }
+    }
+    group.emplace_back(middle, BRep_Tool::Tolerance(edge));
+  }
+  return false;
+}
+
+// The faces of a sewn shell split into the groups that hang together through shared edges.
+// Sewing puts parts that only touch at a vertex or along a line (two blocks side by side on a
+// plate, a pin in a hole) into one shell, connected through vertices; orienting such a shell as
+// one body turns some of its parts inside out, and the solid made of it is invalid.
+std::vector<TopoDS_Shell> edgeConnectedShells(const TopoDS_Shell& shell)
+{
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shell, TopAbs_FACE, faces);
+  std::vector<int> parent(static_cast<size_t>(faces.Extent()));
+  for (size_t i = 0; i < parent.size(); ++i)
+  {
+    parent[i] = static_cast<int>(i);
+  }
+  std::function<int(int)> root = [&](int i)
+  {
+    while (parent[static_cast<size_t>(i)] != i)
+    {
+      i = parent[static_cast<size_t>(i)] =
+        parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+    }
+    return i;
+  };
+  TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
+  TopExp::MapShapesAndUniqueAncestors(shell, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+  for (int e = 1; e <= edgeFaces.Extent(); ++e)
+  {
+    const TopTools_ListOfShape& around = edgeFaces(e);
+    const int first = root(faces.FindIndex(around.First()) - 1);
+    for (TopTools_ListIteratorOfListOfShape it(around); it.More(); it.Next())
+    {
+      parent[static_cast<size_t>(root(faces.FindIndex(it.Value()) - 1))] = first;
+    }
+  }
+  std::vector<TopoDS_Shell> shells;
+  std::vector<int> shellOf(parent.size(), -1);
+  BRep_Builder builder;
+  // Faces in the shell's own order and orientation.
+  for (TopExp_Explorer ex(shell, TopAbs_FACE); ex.More(); ex.Next())
+  {
+    const size_t r = static_cast<size_t>(root(faces.FindIndex(ex.Current()) - 1));
+    if (shellOf[r] < 0)
+    {
+      shellOf[r] = static_cast<int>(shells.size());
+      shells.emplace_back();
+      builder.MakeShell(shells.back());
+    }
+    builder.Add(shells[static_cast<size_t>(shellOf[r])], ex.Current());
+  }
+  for (auto& s : shells)
+  {
+    s.Closed(countFreeEdges(s) == 0);
+  }
+  return shells;
+}
+
+double signedVolume(const TopoDS_Shape& solid)
+{
+  GProp_GProps props;
+  BRepGProp::VolumeProperties(solid, props);
+  return props.Mass();
+}
+
 // Turns a closed shell into a solid whose boundary normals point outwards.
 bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
 {
@@ -180,22 +310,21 @@ bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
   {
     return false;
   }
-  GProp_GProps props;
-  BRepGProp::VolumeProperties(solid, props);
+  double volume = signedVolume(solid);
   // SolidFromShell can orient the shell inwards (seen on OCCT's BIGES.igs): then build the solid
   // from the shell as sewn, or reversed, whichever encloses a positive volume.
   for (const TopoDS_Shape& candidate : { TopoDS_Shape(shell), shell.Reversed() })
   {
-    if (props.Mass() > 0)
+    if (volume > 0)
     {
       break;
     }
     BRep_Builder builder;
     builder.MakeSolid(solid);
     builder.Add(solid, candidate);
-    BRepGProp::VolumeProperties(solid, props);
+    volume = signedVolume(solid);
   }
-  return props.Mass() > 0;
+  return volume > 0;
 }
 
 // Keeps the solids of the file; sews the faces outside any solid and makes a solid of every
@@ -208,9 +337,12 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
                          OCCTDeadline& deadline)
 {
   std::vector<TopoDS_Shape> solids, openParts;
-  for (TopExp_Explorer ex(input, TopAbs_SOLID); ex.More(); ex.Next())
+  // A solid the file places twice at the same spot (under two products) is one solid.
+  TopTools_IndexedMapOfShape fileSolids;
+  TopExp::MapShapes(input, TopAbs_SOLID, fileSolids);
+  for (int i = 1; i <= fileSolids.Extent(); ++i)
   {
-    solids.push_back(ex.Current());
+    solids.push_back(fileSolids(i));
   }
   std::vector<TopoDS_Shape> looseFaces;
   for (TopExp_Explorer ex(input, TopAbs_FACE, TopAbs_SOLID); ex.More(); ex.Next())
@@ -248,6 +380,11 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
     }
     else
     {
+      // A sewn shell is split into the parts that hang together through edges; a part in
+      // which an edge bounds more than two faces, or two edges coincide (touching parts that
+      // sewing joined along their common edges), goes through Maker Volume, which makes one
+      // solid per part, sharing the common faces.
+      std::vector<TopoDS_Shape> joinedFaces;
       runOCCTStage("making solids from closed shells",
                    [&]
                    {
@@ -255,14 +392,21 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
                      auto addShellOrSolid = [&](const TopoDS_Shell& shell)
                      {
                        TopoDS_Solid solid;
-                       if (solidFromClosedShell(shell, solid))
+                       if (countFreeEdges(shell) == 0 &&
+                           (hasNonManifoldEdges(shell) || hasCoincidentEdges(shell)))
+                       {
+                         for (TopExp_Explorer ex(shell, TopAbs_FACE); ex.More(); ex.Next())
+                           joinedFaces.push_back(ex.Current());
+                       }
+                       else if (solidFromClosedShell(shell, solid))
                          solids.push_back(solid);
                        else
                          openParts.push_back(shell);
                      };
                      for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next())
                      {
-                       addShellOrSolid(TopoDS::Shell(ex.Current()));
+                       for (const auto& part : edgeConnectedShells(TopoDS::Shell(ex.Current())))
+                         addShellOrSolid(part);
                      }
                      // A single face closed on itself (a periodic NURBS sphere) is a shell of its
                      // own.
@@ -274,18 +418,40 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
                        addShellOrSolid(shell);
                      }
                    });
+      if (!joinedFaces.empty())
+      {
+        std::vector<TopoDS_Shape> parts;
+        runOCCTStage("building solids from the faces of an assembly",
+                     [&]
+                     {
+                       parts =
+                         solidsFromFaces(joinedFaces,
+                                         std::max(maxTolerance * 1e-3, Precision::Confusion()),
+                                         deadline.range());
+                       deadline.check("building solids from the faces of an assembly");
+                     });
+        if (parts.empty())
+        {
+          openParts.insert(openParts.end(), joinedFaces.begin(), joinedFaces.end());
+          result.warnings.emplace_back(
+            "parts joined along common edges could not be split into solids; their " +
+            std::to_string(joinedFaces.size()) + " faces are output as open faces");
+        }
+        solids.insert(solids.end(), parts.begin(), parts.end());
+      }
     }
   }
 
-  runOCCTStage("gluing touching solids",
-               [&]
-               {
-                 solids = glueTouchingSolids(solids,
-                                             std::max(maxTolerance * 1e-3, Precision::Confusion()),
-                                             result.warnings,
-                                             deadline.range());
-                 deadline.check("gluing touching solids");
-               });
+  runOCCTStage(
+    "gluing touching solids",
+    [&]
+    {
+      // Exactly touching first (1e-6 of the diagonal), then fuzzy up to 1e-4 of it.
+      const double tight = std::max(maxTolerance * 1e-3, Precision::Confusion());
+      solids = glueTouchingSolids(
+        solids, tight, std::max(maxTolerance * 1e-1, tight), result.warnings, deadline.range());
+      deadline.check("gluing touching solids");
+    });
   BRep_Builder builder;
   TopoDS_Compound compound;
   builder.MakeCompound(compound);
@@ -521,7 +687,9 @@ BRepSummary summarizeShape(const TopoDS_Shape& shape)
                    // The adaptive integration: the default Gauss rule is ~1% off on NURBS faces.
                    GProp_GProps props;
                    BRepGProp::VolumeProperties(solids(i), props, 1e-9);
-                   s.volume += props.Mass();
+                   // Each solid counts with its size: an inside-out one (which the reader
+                   // turns outwards or names in a warning) must not cancel another.
+                   s.volume += std::abs(props.Mass());
                  }
                  // Tight bounds of the geometry, without the shape tolerances Bnd_Box adds by
                  // default.
@@ -597,6 +765,108 @@ bool shapeFromText(const std::string& text, TopoDS_Shape& shape, std::string& er
 
 namespace
 {
+void flattenInto(const TopoDS_Shape& shape, std::vector<TopoDS_Shape>& leaves)
+{
+  if (shape.ShapeType() != TopAbs_COMPOUND)
+  {
+    leaves.push_back(shape);
+    return;
+  }
+  for (TopoDS_Iterator it(shape); it.More(); it.Next())
+  {
+    flattenInto(it.Value(), leaves);
+  }
+}
+
+// What BRepCheck_Analyzer finds wrong in a shape: "BRepCheck_NotClosed on a shell, ...".
+std::string validityProblems(const TopoDS_Shape& shape, const BRepCheck_Analyzer& analyzer)
+{
+  std::set<std::string> problems;
+  TopTools_IndexedMapOfShape subShapes;
+  TopExp::MapShapes(shape, subShapes);
+  static const char* typeNames[] = { "compound", "compsolid", "solid", "shell",
+                                     "face",     "wire",      "edge",  "vertex" };
+  for (int i = 1; i <= subShapes.Extent() && problems.size() < 4; ++i)
+  {
+    const Handle(BRepCheck_Result)& check = analyzer.Result(subShapes(i));
+    if (check.IsNull())
+    {
+      continue;
+    }
+    for (BRepCheck_ListIteratorOfListOfStatus it(check->Status()); it.More(); it.Next())
+    {
+      if (it.Value() != BRepCheck_NoError)
+      {
+        std::ostringstream name;
+        BRepCheck::Print(it.Value(), name);
+        problems.insert(trim(name.str()) + " on a " +
+                        typeNames[static_cast<int>(subShapes(i).ShapeType())]);
+      }
+    }
+  }
+  std::string text;
+  for (const auto& p : problems)
+  {
+    text += (text.empty() ? "" : ", ") + p;
+  }
+  return text.empty() ? "BRepCheck_Analyzer rejects it" : text;
+}
+
+// The last word on every output solid: one whose boundary encloses a negative volume is turned
+// outwards (BRepLib::OrientClosedSolid orients each shell by classification; a whole reversal
+// if that is not enough), and every solid is checked with BRepCheck_Analyzer. A solid that
+// stays inside out or invalid is named in a warning by its index in the output (its SolidId).
+TopoDS_Shape orientAndCheckSolids(const TopoDS_Shape& shape, std::vector<std::string>& warnings)
+{
+  std::vector<TopoDS_Shape> leaves;
+  flattenInto(shape, leaves);
+  TopTools_IndexedMapOfShape seen;
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (auto& leaf : leaves)
+  {
+    if (leaf.ShapeType() == TopAbs_SOLID)
+    {
+      if (seen.Contains(leaf))
+      {
+        continue; // the same solid twice
+      }
+      TopoDS_Solid solid = TopoDS::Solid(leaf);
+      const int index = seen.Extent();
+      if (signedVolume(solid) <= 0)
+      {
+        TopoDS_Solid oriented = solid;
+        BRepLib::OrientClosedSolid(oriented);
+        if (signedVolume(oriented) <= 0)
+        {
+          oriented = TopoDS::Solid(solid.Reversed());
+        }
+        if (signedVolume(oriented) > 0)
+        {
+          solid = oriented;
+        }
+        else
+        {
+          warnings.push_back("solid " + std::to_string(index) +
+                             " encloses no positive volume whichever way it is oriented");
+        }
+      }
+      const BRepCheck_Analyzer analyzer(solid);
+      if (!analyzer.IsValid())
+      {
+        warnings.push_back("solid " + std::to_string(index) +
+                           " fails the B-Rep validity check even after healing (" +
+                           validityProblems(solid, analyzer) + ")");
+      }
+      seen.Add(solid);
+      leaf = solid;
+    }
+    builder.Add(compound, leaf);
+  }
+  return compound;
+}
+
 // The whole load in the calling process; the errors do not name the file yet.
 BRepLoadResult loadHere(const std::string& fileName, const BRepLoadOptions& options)
 {
@@ -671,6 +941,9 @@ BRepLoadResult loadHere(const std::string& fileName, const BRepLoadOptions& opti
                        "the shape failed the B-Rep validity check and was healed");
                    });
     }
+    // Sewing, Maker Volume, gluing and healing can each leave a solid inside out.
+    runOCCTStage("checking the solids",
+                 [&] { shape = orientAndCheckSolids(shape, result.warnings); });
 
     const std::string outputUnit = options.outputUnit.empty() ? fileUnit : options.outputUnit;
     const double outMM = millimetresPerUnit(outputUnit);

@@ -1,0 +1,166 @@
+// Assemblies through the reader core (afm_occt_brep): every output solid outward (positive
+// volume) and valid, `Volume` the sum of the solids' volumes, touching parts glued so that they
+// share their common faces, and a warning naming the solids that cannot be glued. The parts are
+// made with OCCT here and written as IGES trimmed surfaces (144) or solids (186).
+#include "OCCT/BRepModel.h"
+
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <GProp_GProps.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Writer.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::string tempPath(const std::string& name)
+{
+  return (std::filesystem::temp_directory_path() / ("afm_test_" + name)).string();
+}
+
+// Writes the parts as IGES: mode 0 = trimmed surfaces (144, one loose face per CAD face),
+// mode 1 = Manifold Solid B-Rep Objects (186). Returns the file and the parts' total volume.
+std::string writeIGES(const std::vector<TopoDS_Shape>& parts,
+                      const std::string& name,
+                      int mode,
+                      double& volume)
+{
+  IGESControl_Controller::Init();
+  IGESControl_Writer writer("MM", mode);
+  volume = 0;
+  for (const auto& part : parts)
+  {
+    writer.AddShape(part);
+    GProp_GProps props;
+    BRepGProp::VolumeProperties(part, props, 1e-9);
+    volume += std::abs(props.Mass());
+  }
+  writer.ComputeModel();
+  const std::string path = tempPath(name);
+  EXPECT_TRUE(writer.Write(path.c_str()));
+  return path;
+}
+
+afm::BRepLoadResult load(const std::string& path)
+{
+  return afm::loadBRepFile(path, afm::BRepLoadOptions());
+}
+
+std::string joined(const std::vector<std::string>& warnings)
+{
+  std::string text;
+  for (const auto& w : warnings)
+  {
+    text += w + "\n";
+  }
+  return text;
+}
+
+// Faces bounding two solids of the shape.
+int sharedFaces(const TopoDS_Shape& shape)
+{
+  TopTools_IndexedDataMapOfShapeListOfShape faceSolids;
+  TopExp::MapShapesAndUniqueAncestors(shape, TopAbs_FACE, TopAbs_SOLID, faceSolids);
+  int shared = 0;
+  for (int i = 1; i <= faceSolids.Extent(); ++i)
+  {
+    shared += faceSolids(i).Extent() > 1 ? 1 : 0;
+  }
+  return shared;
+}
+
+// Every solid outward and valid; the summary's volume is the sum of their volumes.
+void expectOutwardAndValid(const afm::BRepLoadResult& r, double referenceVolume)
+{
+  TopTools_IndexedMapOfShape solids;
+  TopExp::MapShapes(r.shape, TopAbs_SOLID, solids);
+  double sum = 0;
+  for (int i = 1; i <= solids.Extent(); ++i)
+  {
+    GProp_GProps props;
+    BRepGProp::VolumeProperties(solids(i), props, 1e-9);
+    EXPECT_GT(props.Mass(), 0) << "solid " << i - 1 << " is inside out";
+    EXPECT_TRUE(BRepCheck_Analyzer(solids(i)).IsValid()) << "solid " << i - 1 << " is invalid";
+    sum += props.Mass();
+  }
+  EXPECT_NEAR(r.summary.volume, sum, 1e-9 * referenceVolume);
+  EXPECT_NEAR(r.summary.volume, referenceVolume, 1e-6 * referenceVolume);
+}
+}
+
+// A plate with two blocks standing side by side on it: sewing the 18 trimmed surfaces joins the
+// three parts, through their common edges, into one shell that is inside out in part (the old
+// reader made one invalid solid of volume -433 out of it).
+TEST(AssemblySolids, TouchingPartsAsTrimmedSurfacesAreOutwardValidAndGlued)
+{
+  const std::vector<TopoDS_Shape> parts{
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 20, 10, 2).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 2), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 2), 10, 10, 5).Shape(),
+  };
+  double volume = 0;
+  const auto path = writeIGES(parts, "plate_blocks144.igs", 0, volume);
+  const auto r = load(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 3) << joined(r.warnings);
+  EXPECT_EQ(r.summary.closedShells, 3);
+  EXPECT_EQ(r.summary.freeEdges, 0);
+  expectOutwardAndValid(r, volume);
+  // The blocks' feet on the plate and the lower part of the blocks' common side.
+  EXPECT_EQ(sharedFaces(r.shape), 3);
+  EXPECT_TRUE(BRepCheck_Analyzer(r.shape).IsValid());
+  std::remove(path.c_str());
+}
+
+// Two boxes touching along an edge only, and a third, written reversed, standing against the
+// side of the first: sewing joins the first two through their common edge (the old reader made
+// one solid of them); each part must be a solid of its own, outward and valid.
+TEST(AssemblySolids, ReversedAndEdgeTouchingPartsBecomeSeparateOutwardSolids)
+{
+  const std::vector<TopoDS_Shape> parts{
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(10, 10, 0), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(10, 2, 2), 5, 5, 5).Shape().Reversed(),
+  };
+  double volume = 0;
+  const auto path = writeIGES(parts, "edge_reversed144.igs", 0, volume);
+  const auto r = load(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 3) << joined(r.warnings);
+  expectOutwardAndValid(r, volume);
+  EXPECT_EQ(sharedFaces(r.shape), 1); // the small box's foot on the first box
+  std::remove(path.c_str());
+}
+
+// Two overlapping solids cannot be glued: the warning names them, and the other parts, which
+// only touch, are still glued to each other.
+TEST(AssemblySolids, OverlappingSolidsAreNamedAndTheOthersGlued)
+{
+  const std::vector<TopoDS_Shape> parts{
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(5, 5, 5), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(-30, 0, 0), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(-20, 2, 2), 5, 5, 5).Shape(),
+  };
+  double volume = 0;
+  const auto path = writeIGES(parts, "overlap186.igs", 1, volume);
+  const auto r = load(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 4);
+  expectOutwardAndValid(r, volume);
+  const std::string warnings = joined(r.warnings);
+  EXPECT_NE(warnings.find("solids 0 and 1 overlap"), std::string::npos) << warnings;
+  EXPECT_EQ(sharedFaces(r.shape), 1) << warnings; // the small block on the left box
+  std::remove(path.c_str());
+}
