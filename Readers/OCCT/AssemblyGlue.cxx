@@ -288,8 +288,7 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
     }
     break;
   }
-  auto report =
-    [&](std::vector<size_t> list, const char* one, const char* many, const std::string& why)
+  auto report = [&](std::vector<size_t> list, const std::string& one, const std::string& many)
   {
     if (list.empty())
     {
@@ -297,19 +296,19 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
     }
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
-    warnings.push_back(solidList(list) + (list.size() == 1 ? one : many) + why);
+    warnings.push_back(solidList(list) + (list.size() == 1 ? one : many));
   };
   report(overlapping,
-         " overlaps",
-         " overlap",
-         " other solids and is kept as it is, not glued to its neighbours; meshes will not "
-         "conform there");
+         " overlaps another solid and is kept as it is, not glued to its neighbours; meshes "
+         "will not conform there",
+         " overlap other solids and are kept as they are, not glued to their neighbours; "
+         "meshes will not conform there");
+  const std::string why = " (OCCT's General Fuse failed" +
+                          (failure.empty() ? std::string() : ": " + failure) +
+                          "); meshes will not conform at those contacts";
   report(failed,
-         " touches",
-         " touch",
-         " other solids but could not be glued (OCCT's General Fuse failed" +
-           (failure.empty() ? std::string() : ": " + failure) +
-           "); meshes will not conform at those contacts");
+         " touches other solids but could not be glued to them" + why,
+         " touch other solids but could not be glued to them" + why);
   return glued;
 }
 

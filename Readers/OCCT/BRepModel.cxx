@@ -20,6 +20,8 @@
 #include <Bnd_Box.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GProp_GProps.hxx>
+#include <GeomAPI_ProjectPointOnCurve.hxx>
+#include <Geom_Curve.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
@@ -37,12 +39,14 @@
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Edge.hxx>
 #include <TopoDS_Iterator.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
 #include <TopoDS_Vertex.hxx>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -54,7 +58,6 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -194,15 +197,22 @@ bool hasNonManifoldEdges(const TopoDS_Shape& shell)
   return false;
 }
 
-// Whether two distinct edges of the shell run between the same vertices along the same curve:
-// sewing leaves that where parts touch along a line (two blocks side by side, a pin's end in a
-// hole's rim), pairing a face of one part with a face of the other at each such edge.
+// Whether an edge of the shell runs along another of its edges (three points of the one within
+// tolerance of the other): sewing leaves that where parts touch along a line (two blocks side by
+// side, a pin's end in a hole's rim), pairing a face of one part with a face of the other at
+// each such edge. A valid solid has no two edges on top of each other.
 bool hasCoincidentEdges(const TopoDS_Shape& shell)
 {
-  TopTools_IndexedMapOfShape vertices, edges;
-  TopExp::MapShapes(shell, TopAbs_VERTEX, vertices);
+  struct EdgeSample
+  {
+    TopoDS_Edge edge;
+    Bnd_Box box;
+    std::array<gp_Pnt, 3> points;
+    double tolerance;
+  };
+  std::vector<EdgeSample> samples;
+  TopTools_IndexedMapOfShape edges;
   TopExp::MapShapes(shell, TopAbs_EDGE, edges);
-  std::map<std::pair<int, int>, std::vector<std::pair<gp_Pnt, double>>> byEnds;
   for (int i = 1; i <= edges.Extent(); ++i)
   {
     const TopoDS_Edge& edge = TopoDS::Edge(edges(i));
@@ -210,28 +220,52 @@ bool hasCoincidentEdges(const TopoDS_Shape& shell)
     {
       continue;
     }
-    TopoDS_Vertex first, last;
-    TopExp::Vertices(edge, first, last);
-    if (first.IsNull() || last.IsNull())
-    {
-      continue;
-    }
-    int a = vertices.FindIndex(first), b = vertices.FindIndex(last);
-    if (a > b)
-    {
-      std::swap(a, b);
-    }
+    EdgeSample sample{ edge, Bnd_Box(), {}, BRep_Tool::Tolerance(edge) };
     BRepAdaptor_Curve curve(edge);
-    const gp_Pnt middle = curve.Value(0.5 * (curve.FirstParameter() + curve.LastParameter()));
-    auto& group = byEnds[{ a, b }];
-    for (const auto& other : group)
+    const double t0 = curve.FirstParameter(), t1 = curve.LastParameter();
+    for (int k = 0; k < 3; ++k)
     {
-      if (middle.Distance(other.first) <= 2 * std::max(other.second, BRep_Tool::Tolerance(edge)))
+      sample.points[static_cast<size_t>(k)] = curve.Value(t0 + (t1 - t0) * (k + 1) / 4.0);
+    }
+    BRepBndLib::Add(edge, sample.box, Standard_False);
+    sample.box.Enlarge(sample.tolerance);
+    samples.push_back(sample);
+  }
+  for (size_t i = 0; i < samples.size(); ++i)
+  {
+    for (size_t j = 0; j < samples.size(); ++j)
+    {
+      if (i == j || samples[i].box.IsOut(samples[j].box))
+      {
+        continue;
+      }
+      double first = 0, last = 0;
+      const Handle(Geom_Curve) curve = BRep_Tool::Curve(samples[j].edge, first, last);
+      if (curve.IsNull())
+      {
+        continue;
+      }
+      const double tolerance = 2 * std::max(samples[i].tolerance, samples[j].tolerance);
+      bool along = true;
+      for (const gp_Pnt& p : samples[i].points)
+      {
+        if (samples[j].box.IsOut(p))
+        {
+          along = false;
+          break;
+        }
+        GeomAPI_ProjectPointOnCurve projection(p, curve, first, last);
+        if (projection.NbPoints() == 0 || projection.LowerDistance() > tolerance)
+        {
+          along = false;
+          break;
+        }
+      }
+      if (along)
       {
         return true;
       }
     }
-    group.emplace_back(middle, BRep_Tool::Tolerance(edge));
   }
   return false;
 }

@@ -4,15 +4,18 @@
 // made with OCCT here and written as IGES trimmed surfaces (144) or solids (186).
 #include "OCCT/BRepModel.h"
 
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <GProp_GProps.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
+#include <gp_Ax2.hxx>
 
 #include <gtest/gtest.h>
 
@@ -140,6 +143,56 @@ TEST(AssemblySolids, ReversedAndEdgeTouchingPartsBecomeSeparateOutwardSolids)
   EXPECT_EQ(r.summary.solids, 3) << joined(r.warnings);
   expectOutwardAndValid(r, volume);
   EXPECT_EQ(sharedFaces(r.shape), 1); // the small box's foot on the first box
+  std::remove(path.c_str());
+}
+
+// Thirteen parts, as in the assembly a user reported: a base plate with a hole, a pin standing
+// in the hole, and eleven blocks of different heights on the plate. Sewing joins the pin's end
+// and the hole's rim (the old reader made one solid of plate and pin: 12 instead of 13).
+TEST(AssemblySolids, ThirteenPartsOnAPlateWithAPinInAHole)
+{
+  const gp_Ax2 axis(gp_Pnt(3500, 2500, -100), gp::DZ());
+  std::vector<TopoDS_Shape> parts{
+    BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, -100), 4000, 3000, 100).Shape(),
+                    BRepPrimAPI_MakeCylinder(axis, 200, 100).Shape())
+      .Shape(),
+    BRepPrimAPI_MakeCylinder(axis, 200, 1000).Shape(),
+  };
+  for (int i = 0; i < 11; ++i)
+  {
+    parts.push_back(BRepPrimAPI_MakeBox(
+                      gp_Pnt(100 + (i % 4) * 800, 100 + (i / 4) * 800, 0), 600, 700, 500 + 100 * i)
+                      .Shape());
+  }
+  double volume = 0;
+  const auto path = writeIGES(parts, "plate_pin_blocks144.igs", 0, volume);
+  const auto r = load(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 13) << joined(r.warnings);
+  EXPECT_EQ(r.summary.freeEdges, 0);
+  expectOutwardAndValid(r, volume);
+  EXPECT_EQ(sharedFaces(r.shape), 12); // eleven feet and the pin's side in the hole
+  std::remove(path.c_str());
+}
+
+// A closed box of six parts (base, lid and four walls) around an empty room: the room is not a
+// part, so it must not become a solid (the old reader's Maker Volume made a seventh solid of it).
+TEST(AssemblySolids, AVoidBetweenPartsIsNotASolid)
+{
+  const std::vector<TopoDS_Shape> parts{
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 30, 30, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 20), 30, 30, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 10), 10, 30, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(20, 0, 10), 10, 30, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 10), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(10, 20, 10), 10, 10, 10).Shape(),
+  };
+  double volume = 0;
+  const auto path = writeIGES(parts, "room144.igs", 0, volume);
+  const auto r = load(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 6) << joined(r.warnings);
+  expectOutwardAndValid(r, volume);
   std::remove(path.c_str());
 }
 
