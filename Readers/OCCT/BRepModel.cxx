@@ -228,12 +228,28 @@ bool hasCoincidentEdges(const TopoDS_Shape& shell)
       sample.points[static_cast<size_t>(k)] = curve.Value(t0 + (t1 - t0) * (k + 1) / 4.0);
     }
     BRepBndLib::Add(edge, sample.box, Standard_False);
+    if (sample.box.IsVoid())
+    {
+      continue;
+    }
     sample.box.Enlarge(sample.tolerance);
     samples.push_back(sample);
   }
+  // Sorted by the boxes' lower x, so the candidates of an edge end at its box's upper x.
+  auto xRange = [](const Bnd_Box& box)
+  {
+    double x0, y0, z0, x1, y1, z1;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    return std::array<double, 2>{ { x0, x1 } };
+  };
+  std::sort(samples.begin(),
+            samples.end(),
+            [&](const EdgeSample& a, const EdgeSample& b)
+            { return xRange(a.box)[0] < xRange(b.box)[0]; });
   for (size_t i = 0; i < samples.size(); ++i)
   {
-    for (size_t j = 0; j < samples.size(); ++j)
+    const double upperX = xRange(samples[i].box)[1];
+    for (size_t j = 0; j < samples.size() && xRange(samples[j].box)[0] <= upperX; ++j)
     {
       if (i == j || samples[i].box.IsOut(samples[j].box))
       {
