@@ -6,6 +6,7 @@
 #include <BRepGProp.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
+#include <Message_ProgressScope.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_DataMapOfShapeInteger.hxx>
@@ -74,6 +75,7 @@ bool generalFuse(const std::vector<TopoDS_Shape>& solids,
                  std::string& error,
                  const Message_ProgressRange& progress)
 {
+  Message_ProgressScope scope(progress, "General Fuse", static_cast<double>(fuzzy.size()));
   for (const double tolerance : fuzzy)
   {
     BOPAlgo_Builder builder;
@@ -86,8 +88,8 @@ bool generalFuse(const std::vector<TopoDS_Shape>& solids,
     builder.SetFuzzyValue(tolerance);
     builder.SetRunParallel(Standard_False);
     builder.SetNonDestructive(Standard_True);
-    builder.Perform(progress);
-    if (progress.UserBreak())
+    builder.Perform(scope.Next());
+    if (scope.UserBreak())
     {
       error = "stopped";
       return false;
@@ -186,6 +188,8 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
   {
     active[p.first] = active[p.second] = true;
   }
+  // Each General Fuse below takes a step of its own (a range serves one algorithm only).
+  Message_ProgressScope scope(progress, "Gluing", static_cast<double>(3 + pairs.size()));
   std::vector<TopoDS_Shape> glued = solids;
   std::vector<size_t> failed, overlapping;
   std::string failure;
@@ -207,9 +211,9 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
     }
     std::vector<std::vector<TopoDS_Shape>> images;
     std::string error;
-    if (!generalFuse(arguments, fuzzy, images, error, progress))
+    if (!generalFuse(arguments, fuzzy, images, error, scope.Next()))
     {
-      if (progress.UserBreak())
+      if (scope.UserBreak())
       {
         warnings.emplace_back("gluing the touching solids was stopped; their meshes will not "
                               "conform");
@@ -229,7 +233,7 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
                          { fuzzy.back() },
                          pairImages,
                          pairError,
-                         progress))
+                         scope.Next()))
         {
           active[p.first] = active[p.second] = false;
           failed.push_back(p.first);

@@ -348,6 +348,29 @@ double signedVolume(const TopoDS_Shape& solid)
   return props.Mass();
 }
 
+// Turns an inside-out solid outwards: BRepLib::OrientClosedSolid orients each shell by
+// classification, and a whole reversal follows if that is not enough. False if neither gives
+// the solid a positive volume.
+bool makeOutward(TopoDS_Solid& solid)
+{
+  if (signedVolume(solid) > 0)
+  {
+    return true;
+  }
+  TopoDS_Solid oriented = solid;
+  BRepLib::OrientClosedSolid(oriented);
+  if (signedVolume(oriented) <= 0)
+  {
+    oriented = TopoDS::Solid(solid.Reversed());
+  }
+  if (signedVolume(oriented) <= 0)
+  {
+    return false;
+  }
+  solid = oriented;
+  return true;
+}
+
 // Turns a closed shell into a solid whose boundary normals point outwards.
 bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
 {
@@ -496,6 +519,14 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
     "gluing touching solids",
     [&]
     {
+      // The General Fuse takes an inside-out solid for the space around it (it "overlaps" its
+      // neighbours, and its image is inside out too): turn the solids outwards first.
+      for (auto& s : solids)
+      {
+        TopoDS_Solid solid = TopoDS::Solid(s);
+        if (makeOutward(solid))
+          s = solid;
+      }
       // Exactly touching first (1e-6 of the diagonal), then fuzzy up to 1e-4 of it.
       const double tight = std::max(maxTolerance * 1e-3, Precision::Confusion());
       solids = glueTouchingSolids(
@@ -884,23 +915,10 @@ TopoDS_Shape orientAndCheckSolids(const TopoDS_Shape& shape, std::vector<std::st
       }
       TopoDS_Solid solid = TopoDS::Solid(leaf);
       const int index = seen.Extent();
-      if (signedVolume(solid) <= 0)
+      if (!makeOutward(solid))
       {
-        TopoDS_Solid oriented = solid;
-        BRepLib::OrientClosedSolid(oriented);
-        if (signedVolume(oriented) <= 0)
-        {
-          oriented = TopoDS::Solid(solid.Reversed());
-        }
-        if (signedVolume(oriented) > 0)
-        {
-          solid = oriented;
-        }
-        else
-        {
-          warnings.push_back("solid " + std::to_string(index) +
-                             " encloses no positive volume whichever way it is oriented");
-        }
+        warnings.push_back("solid " + std::to_string(index) +
+                           " encloses no positive volume whichever way it is oriented");
       }
       const BRepCheck_Analyzer analyzer(solid);
       if (!analyzer.IsValid())

@@ -9,12 +9,15 @@
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Compound.hxx>
 #include <gp_Ax2.hxx>
 
 #include <gtest/gtest.h>
@@ -215,5 +218,31 @@ TEST(AssemblySolids, OverlappingSolidsAreNamedAndTheOthersGlued)
   const std::string warnings = joined(r.warnings);
   EXPECT_NE(warnings.find("solids 0 and 1 overlap"), std::string::npos) << warnings;
   EXPECT_EQ(sharedFaces(r.shape), 1) << warnings; // the small block on the left box
+  std::remove(path.c_str());
+}
+
+// A file solid that is inside out, against the side of another: the General Fuse took it for the
+// space around it (the old reader glued it into a solid of volume -1125, `Volume` -125). It is
+// turned outwards before gluing and the two share their contact.
+TEST(AssemblySolids, AnInsideOutFileSolidIsTurnedOutwardsBeforeGluing)
+{
+  const TopoDS_Shape parts[] = {
+    BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(),
+    BRepPrimAPI_MakeBox(gp_Pnt(10, 2, 2), 5, 5, 5).Shape().Reversed(),
+  };
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const auto& part : parts)
+  {
+    builder.Add(compound, part);
+  }
+  const std::string path = tempPath("inside_out.brep");
+  ASSERT_TRUE(BRepTools::Write(compound, path.c_str()));
+  const auto r = load(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 2);
+  expectOutwardAndValid(r, 1125.0);
+  EXPECT_EQ(sharedFaces(r.shape), 1) << joined(r.warnings);
   std::remove(path.c_str());
 }
