@@ -50,7 +50,7 @@ struct BRepSummary
   int faces = 0;
   int edges = 0;
   int freeEdges = 0;
-  double volume = 0;
+  double volume = 0; // sum of the solids' volumes, each counted positive
   std::array<double, 6> bounds{ { 0, 0, 0, 0, 0, 0 } }; // xmin,xmax,ymin,ymax,zmin,zmax
   std::string unit;                                     // output length unit name
   std::string fileUnit;                                 // unit written in the file
