@@ -4,6 +4,7 @@
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "MidsideNode.h"
+#include "SurfaceIntersections.h"
 #include "WallThickness.h"
 
 #include <BRepAdaptor_Curve.hxx>
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 namespace afm
@@ -83,6 +85,8 @@ public:
 private:
   void buildSizeField();
   bool addWallSizes();
+  bool refineCrossings(bool lastChance);
+  void remesh();
   bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
   bool meshFace(int faceIndex, FaceTriangles& out, std::string& error);
@@ -523,14 +527,105 @@ BRepSurfaceMeshResult SurfaceMesher::run()
   // A second pass where thin walls asked for smaller elements.
   if (proximity && addWallSizes())
   {
-    BRepSurfaceMeshResult first = std::move(Result);
-    Result = BRepSurfaceMeshResult();
-    Result.elementSize = first.elementSize;
-    Result.warnings = std::move(first.warnings);
-    EdgeMeshes.clear();
-    meshEdgesAndFaces(0.5, 1);
+    remesh();
+  }
+  // Faces meshed apart can cut each other where they come close: both are refined there, twice
+  // at most; what still crosses is an error naming the faces.
+  for (int round = 0; round < 3 && !Result.aborted && refineCrossings(round == 2); ++round)
+  {
+    remesh();
   }
   return std::move(Result);
+}
+
+// Meshes every edge and face again with the size field as it is now, keeping the warnings.
+void SurfaceMesher::remesh()
+{
+  BRepSurfaceMeshResult previous = std::move(Result);
+  Result = BRepSurfaceMeshResult();
+  Result.elementSize = previous.elementSize;
+  Result.warnings = std::move(previous.warnings);
+  EdgeMeshes.clear();
+  meshEdgesAndFaces(0.5, 1);
+}
+
+// Finds the triangles of each solid's surface that cross others away from shared nodes. Unless
+// this is the last chance, asks for elements half as large around both (true if it did for some
+// solid); where it cannot (last chance, or already at the minimum size) the faces that still
+// cross are an error.
+bool SurfaceMesher::refineCrossings(bool lastChance)
+{
+  bool refined = false;
+  for (int s = 0; s < Solids.Extent(); ++s)
+  {
+    std::vector<int> index;
+    std::vector<std::array<int, 3>> triangles;
+    for (size_t t = 0; t < Result.triangles.size(); ++t)
+    {
+      if (Result.triangles[t].solidId == s)
+      {
+        const auto& n = Result.triangles[t].nodes;
+        index.push_back(static_cast<int>(t));
+        triangles.push_back({ n[0], n[1], n[2] });
+      }
+    }
+    const auto pairs = intersectingTriangles(Result.points, triangles, 200);
+    if (pairs.empty())
+    {
+      continue;
+    }
+    bool refinedHere = false;
+    for (const auto& [a, b] : pairs)
+    {
+      for (const int t : { a, b })
+      {
+        const auto& tri = triangles[t];
+        double longest = 0;
+        for (int k = 0; k < 3 && !lastChance; ++k)
+        {
+          longest =
+            std::max(longest, (Result.points[tri[k]] - Result.points[tri[(k + 1) % 3]]).norm());
+        }
+        for (const int n : tri)
+        {
+          const Eigen::Vector3d& p = Result.points[n];
+          const double wanted = 0.5 * std::min(longest, Size->size(p));
+          if (!lastChance && wanted >= MinSize && wanted < Size->size(p))
+          {
+            Size->addSizeSource(p, wanted);
+            refinedHere = true;
+          }
+        }
+      }
+    }
+    refined = refined || refinedHere;
+    if (refinedHere)
+    {
+      continue;
+    }
+    std::set<std::pair<int, int>> faces;
+    for (const auto& [a, b] : pairs)
+    {
+      const int fa = Result.triangles[index[a]].faceId, fb = Result.triangles[index[b]].faceId;
+      faces.insert({ std::min(fa, fb), std::max(fa, fb) });
+    }
+    const Eigen::Vector3d& at = Result.points[triangles[pairs.front().first][0]];
+    std::ostringstream msg;
+    msg << "the surface mesh of solid " << s << " intersects itself"
+        << (lastChance ? " after refining: " : ": ") << pairs.size()
+        << (pairs.size() >= 200 ? "+" : "") << " pair(s) of triangles cross, between faces";
+    int listed = 0;
+    for (const auto& [fa, fb] : faces)
+    {
+      if (listed++ < 10)
+      {
+        msg << (listed > 1 ? "," : "") << " " << fa << " and " << fb;
+      }
+    }
+    msg << " (first near " << at.x() << ", " << at.y() << ", " << at.z() << ")";
+    Result.errors.push_back(msg.str());
+  }
+  return refined;
 }
 }
 

@@ -13,6 +13,7 @@ add_library(afm_surface
   ParametricSurface.cxx
   Predicates2D.cxx
   SizeFunction.cxx
+  SurfaceIntersections.cxx
   SurfaceMetric.cxx
   Triangulation2D.cxx
   TriangleQuality.cxx
