@@ -91,4 +91,35 @@ CurveDiscretization discretizeCurve(const std::function<Eigen::Vector3d(double)>
   return result;
 }
 
+std::vector<int> minimumEdgeSegments(const std::vector<EdgeLoopRole>& edges,
+                                     const std::vector<std::vector<int>>& loops)
+{
+  std::vector<int> result(edges.size(), 1);
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    result[e] = edges[e].collapsed ? 1 : edges[e].endsMeet ? 3 : 1;
+  for (const std::vector<int>& loop : loops)
+  {
+    int nodes = 0;
+    std::vector<std::size_t> curved;
+    for (int e : loop)
+    {
+      if (e < 0 || static_cast<std::size_t>(e) >= edges.size())
+        continue;
+      const auto index = static_cast<std::size_t>(e);
+      nodes += edges[index].collapsed ? 1 : result[index];
+      if (!edges[index].collapsed)
+        curved.push_back(index);
+    }
+    if (nodes >= 3 || curved.empty())
+      continue;
+    // Spread the missing nodes over the loop's edges (a seam, listed twice, gains twice).
+    const int missing = 3 - nodes;
+    const int each =
+      (missing + static_cast<int>(curved.size()) - 1) / static_cast<int>(curved.size());
+    for (std::size_t e : curved)
+      result[e] += each;
+  }
+  return result;
+}
+
 } // namespace afm

@@ -31,4 +31,18 @@ CurveDiscretization discretizeCurve(const std::function<Eigen::Vector3d(double)>
                                     const SizeFunction& sizeField,
                                     const CurveDiscretizationOptions& options = {});
 
+/// What the face loops need of one B-Rep edge's discretization.
+struct EdgeLoopRole
+{
+  bool collapsed = false; ///< one 3D point (pole, apex): one node in a loop, never subdivided
+  bool endsMeet = false;  ///< closed (or its ends coincide): at least three segments
+};
+
+/// The fewest segments per edge so that every loop is at least a triangle: three for edges
+/// whose ends meet, and more on the edges of a loop that would otherwise have fewer than three
+/// nodes (a face bounded by two edges, or by one edge and a pole). `loops` lists each loop's
+/// edges by index (a seam twice); a collapsed edge counts as one node.
+std::vector<int> minimumEdgeSegments(const std::vector<EdgeLoopRole>& edges,
+                                     const std::vector<std::vector<int>>& loops);
+
 } // namespace afm

@@ -6,11 +6,16 @@
 #include "FaceTriangulation.h"
 #include "MeshSmoother2D.h"
 #include "Predicates2D.h"
+#include "ProjectedSurface.h"
 #include "SurfaceMetric.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <memory>
+#include <set>
 #include <sstream>
 
 namespace afm
@@ -82,6 +87,53 @@ bool degenerateOnSurface(const SurfaceMetric& metric,
   return true;
 }
 
+// A run of three or more consecutive copies of one node (a pole edge next to seam ends on the
+// pole line, or a pcurve overshooting past the seam) may fold back on the pole line, which the
+// loop checks take for a loop touching itself. Every point of a degenerate line is the node, so
+// the run is one degenerate segment from its first copy to its last (or one node if they meet).
+void simplifyDegenerateRuns(std::vector<BoundaryLoop>& loops, const SurfaceMetric& metric)
+{
+  for (BoundaryLoop& loop : loops)
+  {
+    const std::size_t n = loop.size();
+    if (n < 4)
+      continue;
+    // Start just after a change of id, so that no run wraps around the end.
+    std::size_t start = n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (loop[i].id != loop[(i + n - 1) % n].id)
+      {
+        start = i;
+        break;
+      }
+    if (start == n)
+      continue; // one id only
+    BoundaryLoop result;
+    for (std::size_t k = 0; k < n;)
+    {
+      const BoundaryNode& first = loop[(start + k) % n];
+      std::size_t length = 1;
+      while (k + length < n && loop[(start + k + length) % n].id == first.id)
+        ++length;
+      const BoundaryNode& last = loop[(start + k + length - 1) % n];
+      bool degenerate = length >= 3;
+      for (std::size_t j = 1; degenerate && j < length; ++j)
+        degenerate = degenerateOnSurface(metric, first.uv, loop[(start + k + j) % n].uv);
+      if (degenerate)
+      {
+        result.push_back(first);
+        if (last.uv != first.uv)
+          result.push_back(last);
+      }
+      else
+        for (std::size_t j = 0; j < length; ++j)
+          result.push_back(loop[(start + k + j) % n]);
+      k += length;
+    }
+    loop.swap(result);
+  }
+}
+
 bool collectBoundary(const std::vector<BoundaryLoop>& loops,
                      const SurfaceMetric& metric,
                      BoundaryPoints& result,
@@ -137,6 +189,48 @@ bool collectBoundary(const std::vector<BoundaryLoop>& loops,
   return true;
 }
 
+// Two copies of one node that are not neighbours along a loop but whose uv segment is one 3D
+// point: a hole touching the outer loop at a shared vertex, a loop passing a vertex twice (the
+// copies sit a vertex tolerance apart in uv). Every triangulation joins them, so the edge between
+// them is made a constraint like a degenerate segment: its triangles (zero area in 3D) are not
+// output, and the triangles on either side of the pinch meet at the one node. Returns the count.
+int constrainPinches(const BoundaryPoints& boundary,
+                     const SurfaceMetric& metric,
+                     Triangulation2D& tri)
+{
+  std::map<int, std::vector<int>> copies;
+  for (std::size_t v = 0; v < boundary.uv.size(); ++v)
+    copies[boundary.id[v]].push_back(static_cast<int>(v));
+  std::set<std::pair<int, int>> segments;
+  for (const auto& s : boundary.segments)
+    segments.insert({ std::min(s[0], s[1]), std::max(s[0], s[1]) });
+  int pinches = 0;
+  for (const auto& [id, vertices] : copies)
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      for (std::size_t j = i + 1; j < vertices.size(); ++j)
+      {
+        const int a = vertices[i], b = vertices[j];
+        if (segments.count({ std::min(a, b), std::max(a, b) }) ||
+            !degenerateOnSurface(metric,
+                                 boundary.uv[static_cast<std::size_t>(a)],
+                                 boundary.uv[static_cast<std::size_t>(b)]))
+          continue;
+        const int va = a + kFirstBoundaryVertex, vb = b + kFirstBoundaryVertex;
+        for (int t = 0; t < tri.triangleCount(); ++t)
+        {
+          const Triangulation2D::Triangle& tr = tri.triangle(t);
+          const int ia = tri.vertexIndex(t, va), ib = tri.vertexIndex(t, vb);
+          if (!tr.alive || ia < 0 || ib < 0)
+            continue;
+          const int opposite = 3 - ia - ib;
+          tri.link(t, opposite, tr.nb[static_cast<std::size_t>(opposite)], true);
+          ++pinches;
+          break;
+        }
+      }
+  return pinches;
+}
+
 // The size the boundary spacing implies: each node asks for the mean 3D length of its segments,
 // graded with the given rate, capped a few coarsest spacings away so queries stay local.
 GradedSizeField boundarySizeField(const BoundaryPoints& boundary,
@@ -185,6 +279,8 @@ GradedSizeField boundarySizeField(const BoundaryPoints& boundary,
       previous = x;
     }
     const double h = around / 3.5;
+    if (degenerateOnSurface(metric, a, b))
+      continue; // a pinch, not a seam: the copies are one point and nothing goes around
     if (h < 0.9 * metric.size(xyz[nodes[0]]))
       seamSources.emplace_back(xyz[nodes[0]], h);
   }
@@ -220,17 +316,21 @@ std::size_t FaceMesh::interiorNodeCount() const
     nodes.begin(), nodes.end(), [](const FaceMeshNode& n) { return n.boundaryId < 0; }));
 }
 
-FaceMesh meshFace(const ParametricSurface& surface,
-                  const SizeFunction& sizeField,
-                  const std::vector<BoundaryLoop>& inputLoops,
-                  const FaceMesherOptions& options)
+namespace
+{
+FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
+                              const SizeFunction& sizeField,
+                              const std::vector<BoundaryLoop>& inputLoops,
+                              const FaceMesherOptions& options)
 {
   std::vector<BoundaryLoop> loops = inputLoops;
   std::string message;
-  if (!normalizeLoops(loops, message) || !validateLoops(loops, message))
-    return failure(FaceMeshStatus::InvalidInput, message);
-
   const SurfaceMetric boundaryMetric(surface, sizeField);
+  if (!normalizeLoops(loops, message))
+    return failure(FaceMeshStatus::InvalidInput, message);
+  simplifyDegenerateRuns(loops, boundaryMetric);
+  if (!validateLoops(loops, message))
+    return failure(FaceMeshStatus::InvalidInput, message);
   BoundaryPoints boundary;
   if (!collectBoundary(loops, boundaryMetric, boundary, message))
     return failure(FaceMeshStatus::InvalidInput, message);
@@ -242,6 +342,7 @@ FaceMesh meshFace(const ParametricSurface& surface,
   FaceTriangulation mesh;
   if (!buildConstrainedDelaunay(boundary.uv, boundary.segments, mesh.tri, message))
     return failure(FaceMeshStatus::InvalidInput, message);
+  constrainPinches(boundary, boundaryMetric, mesh.tri);
   // The bounding triangle's vertices lie far outside the face: never evaluate the surface there.
   for (int v = 0; v < mesh.tri.pointCount(); ++v)
   {
@@ -325,6 +426,380 @@ FaceMesh meshFace(const ParametricSurface& surface,
     return failure(FaceMeshStatus::Failed, "no triangle inside the boundary");
   result.status = FaceMeshStatus::Ok;
   return result;
+}
+
+// Crossing parity of p against every loop: inside the face (outer loop minus holes).
+bool insideLoops(const std::vector<BoundaryLoop>& loops, const Eigen::Vector2d& p)
+{
+  bool inside = false;
+  for (const BoundaryLoop& loop : loops)
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const Eigen::Vector2d& a = loop[i].uv;
+      const Eigen::Vector2d& b = loop[(i + 1) % loop.size()].uv;
+      if ((a.y() > p.y()) != (b.y() > p.y()) &&
+          p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+        inside = !inside;
+    }
+  return inside;
+}
+
+// A loop's nodes on the projection plane: consecutive copies of one node (a pole) merged, and a
+// seam (an edge the loop runs along once each way) cut out, which splits the loop in two.
+void projectLoop(const BoundaryLoop& loop,
+                 const ParametricSurface& surface,
+                 const ProjectionPlane& plane,
+                 std::vector<BoundaryLoop>& out)
+{
+  BoundaryLoop nodes;
+  for (const BoundaryNode& node : loop)
+  {
+    if (!nodes.empty() && nodes.back().id == node.id)
+      continue;
+    nodes.push_back({ plane.project(surface.point(node.uv.x(), node.uv.y())), node.id });
+  }
+  while (nodes.size() > 1 && nodes.front().id == nodes.back().id)
+    nodes.pop_back();
+  std::vector<BoundaryLoop> pending{ nodes };
+  for (int guard = 0; !pending.empty() && guard < 100000; ++guard)
+  {
+    BoundaryLoop current = std::move(pending.back());
+    pending.pop_back();
+    const std::size_t n = current.size();
+    bool split = false;
+    for (std::size_t i = 0; i < n && !split; ++i)
+      for (std::size_t j = i + 1; j < n && !split; ++j)
+      {
+        // Segment i runs a -> b and segment j runs b -> a.
+        if (current[i].id != current[(j + 1) % n].id || current[(i + 1) % n].id != current[j].id)
+          continue;
+        BoundaryLoop first(current.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                           current.begin() + static_cast<std::ptrdiff_t>(j));
+        BoundaryLoop second;
+        for (std::size_t k = j + 1; k % n != i; ++k)
+          second.push_back(current[k % n]);
+        pending.push_back(std::move(first));
+        pending.push_back(std::move(second));
+        split = true;
+      }
+    if (!split && current.size() >= 3)
+      out.push_back(std::move(current));
+  }
+}
+
+// Two copies of one node, not neighbours along a loop, on (nearly) one spot of the plane: a
+// loop through one vertex twice, or a hole touching the outer loop at a shared vertex, where
+// the vertex tolerance may even make the loops cross. The later copy is put next to the first,
+// a hair (1e-7 of its shorter segment) along the bisector of its own segments, which is on the
+// side of its own loop: the loops then neither cross nor touch, and the pinch between the two
+// copies (one 3D point) is constrained like a degenerate segment (constrainPinches). This
+// changes the mesher's copy of the loops only; ids, hence 3D nodes, stay.
+bool separateCoincidentNodes(std::vector<BoundaryLoop>& loops)
+{
+  bool moved = false;
+  for (BoundaryLoop& loop : loops)
+    if (loop.size() > 1 && loop.front().uv == loop.back().uv && loop.front().id == loop.back().id)
+      loop.pop_back();
+  auto arms = [&](std::size_t l, std::size_t i, Eigen::Vector2d& a, Eigen::Vector2d& b)
+  {
+    const BoundaryLoop& loop = loops[l];
+    a = loop[(i + loop.size() - 1) % loop.size()].uv - loop[i].uv;
+    b = loop[(i + 1) % loop.size()].uv - loop[i].uv;
+    return std::min(a.norm(), b.norm());
+  };
+  std::map<int, std::vector<std::pair<std::size_t, std::size_t>>> copies;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    if (loops[l].size() >= 3)
+      for (std::size_t i = 0; i < loops[l].size(); ++i)
+        copies[loops[l][i].id].push_back({ l, i });
+  for (const auto& [id, where] : copies)
+    for (std::size_t j = 1; j < where.size(); ++j)
+      for (std::size_t i = 0; i < j; ++i)
+      {
+        const auto [li, ni] = where[i];
+        const auto [lj, nj] = where[j];
+        const std::size_t n = loops[li].size();
+        if (li == lj && ((ni + 1) % n == nj || (nj + 1) % n == ni))
+          continue; // neighbours: a degenerate segment
+        Eigen::Vector2d ai, bi, aj, bj;
+        const double shortest = std::min(arms(li, ni, ai, bi), arms(lj, nj, aj, bj));
+        const Eigen::Vector2d first = loops[li][ni].uv;
+        if (!(shortest > 0) || (loops[lj][nj].uv - first).norm() > 1e-2 * shortest)
+          continue;
+        Eigen::Vector2d bisector = aj.normalized() + bj.normalized();
+        if (!(bisector.norm() > 1e-9))
+          bisector = Eigen::Vector2d(-aj.y(), aj.x());
+        loops[lj][nj].uv = first + 1e-7 * shortest * bisector.normalized();
+        moved = true;
+        break;
+      }
+  return moved;
+}
+
+// The face's own surface with its parameters scaled so that a unit step in u and in v is about
+// as long in 3D (mean |Su| and |Sv| on the boundary): uv rectangles of 3 x 12000 (radians by
+// millimetres on a large cylinder), NURBS knot spans of very different lengths.
+class ScaledSurface : public ParametricSurface
+{
+public:
+  ScaledSurface(const ParametricSurface& surface, double su, double sv)
+    : surface_(surface)
+    , su_(su)
+    , sv_(sv)
+  {
+  }
+  Eigen::Vector3d point(double u, double v) const override
+  {
+    return surface_.point(u / su_, v / sv_);
+  }
+  SurfaceDerivatives derivatives(double u, double v) const override
+  {
+    const SurfaceDerivatives d = surface_.derivatives(u / su_, v / sv_);
+    return { d.su / su_, d.sv / sv_ };
+  }
+  double uMin() const override { return surface_.uMin() * su_; }
+  double uMax() const override { return surface_.uMax() * su_; }
+  double vMin() const override { return surface_.vMin() * sv_; }
+  double vMax() const override { return surface_.vMax() * sv_; }
+  double uPeriod() const override { return surface_.uPeriod() * su_; }
+  double vPeriod() const override { return surface_.vPeriod() * sv_; }
+
+private:
+  const ParametricSurface& surface_;
+  double su_, sv_;
+};
+
+FaceMesh meshOnScaledParameterPlane(const ParametricSurface& surface,
+                                    const SizeFunction& sizeField,
+                                    const std::vector<BoundaryLoop>& inputLoops,
+                                    const FaceMesherOptions& options,
+                                    std::string& message)
+{
+  double lu = 0, lv = 0;
+  int count = 0;
+  Eigen::Vector2d lo(std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const BoundaryLoop& loop : inputLoops)
+    for (const BoundaryNode& node : loop)
+    {
+      const SurfaceDerivatives d = surface.derivatives(node.uv.x(), node.uv.y());
+      lo = lo.cwiseMin(node.uv);
+      hi = hi.cwiseMax(node.uv);
+      if (d.su.allFinite() && d.sv.allFinite())
+      {
+        lu += d.su.norm();
+        lv += d.sv.norm();
+        ++count;
+      }
+    }
+  if (count == 0 || !(lu > 0) || !(lv > 0))
+  {
+    message = "no regular boundary point";
+    return failure(FaceMeshStatus::Failed, message);
+  }
+  // Scale to 3D lengths, then normalize so that the larger uv extent is about 1.
+  double su = lu / count, sv = lv / count;
+  const double extent = std::max((hi.x() - lo.x()) * su, (hi.y() - lo.y()) * sv);
+  if (!(extent > 0) || !std::isfinite(extent))
+  {
+    message = "no uv extent";
+    return failure(FaceMeshStatus::Failed, message);
+  }
+  su /= extent;
+  sv /= extent;
+  const ScaledSurface scaled(surface, su, sv);
+  std::vector<BoundaryLoop> loops = inputLoops;
+  for (BoundaryLoop& loop : loops)
+    for (BoundaryNode& node : loop)
+      node.uv = Eigen::Vector2d(node.uv.x() * su, node.uv.y() * sv);
+  FaceMesh mesh = meshOnParameterPlane(scaled, sizeField, loops, options);
+  if (mesh.status != FaceMeshStatus::Ok)
+  {
+    message = mesh.message;
+    return mesh;
+  }
+  // Back to the face's own parameters (an affine map: triangles keep their orientation).
+  for (FaceMeshNode& node : mesh.nodes)
+  {
+    node.uv = Eigen::Vector2d(node.uv.x() / su, node.uv.y() / sv);
+    if (!node.degenerateDirection.isZero())
+      node.degenerateDirection =
+        Eigen::Vector2d(node.degenerateDirection.x() / su, node.degenerateDirection.y() / sv)
+          .normalized();
+  }
+  return mesh;
+}
+
+FaceMesh meshOnProjectionPlane(const ParametricSurface& surface,
+                               const SizeFunction& sizeField,
+                               const std::vector<BoundaryLoop>& inputLoops,
+                               const FaceMesherOptions& options,
+                               std::string& message)
+{
+  // Sample the face: its boundary nodes and a grid of uv points inside its loops.
+  std::vector<Eigen::Vector2d> seeds;
+  std::vector<Eigen::Vector3d> boundaryPoints;
+  Eigen::Vector2d lo(std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const BoundaryLoop& loop : inputLoops)
+    for (const BoundaryNode& node : loop)
+    {
+      seeds.push_back(node.uv);
+      boundaryPoints.push_back(surface.point(node.uv.x(), node.uv.y()));
+      lo = lo.cwiseMin(node.uv);
+      hi = hi.cwiseMax(node.uv);
+    }
+  if (seeds.size() < 3 || !lo.allFinite() || !hi.allFinite())
+  {
+    message = "too few boundary nodes";
+    return failure(FaceMeshStatus::InvalidInput, message);
+  }
+  const int grid = 24;
+  for (int i = 0; i <= grid; ++i)
+    for (int j = 0; j <= grid; ++j)
+    {
+      const Eigen::Vector2d uv(lo.x() + (hi.x() - lo.x()) * (i + 0.5) / (grid + 1),
+                               lo.y() + (hi.y() - lo.y()) * (j + 0.5) / (grid + 1));
+      if (insideLoops(inputLoops, uv))
+        seeds.push_back(surface.clampParameters(uv));
+    }
+  // Unit normals where the parametrization is regular (not on poles).
+  std::vector<Eigen::Vector3d> normals;
+  Eigen::Vector3d meanNormal = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector2d& uv : seeds)
+  {
+    const SurfaceDerivatives d = surface.derivatives(uv.x(), uv.y());
+    const Eigen::Vector3d n = d.su.cross(d.sv);
+    if (!(n.norm() > 1e-6 * d.su.norm() * d.sv.norm()) || !n.allFinite())
+      continue;
+    normals.push_back(n.normalized());
+    meanNormal += normals.back();
+  }
+  if (normals.empty())
+  {
+    message = "no regular point on the face";
+    return failure(FaceMeshStatus::Failed, message);
+  }
+  // The plane whose normal is closest to every face normal: the mean normal or the boundary's
+  // best-fit plane, whichever has the larger least cosine.
+  std::vector<ProjectionPlane> candidates;
+  if (meanNormal.norm() > 1e-9 * static_cast<double>(normals.size()))
+    candidates.push_back(planeWithNormal(boundaryPoints, meanNormal));
+  candidates.push_back(bestFitPlane(boundaryPoints));
+  double bestCosine = -2;
+  ProjectionPlane plane;
+  for (ProjectionPlane candidate : candidates)
+  {
+    double sum = 0, least = 2;
+    for (const Eigen::Vector3d& n : normals)
+      sum += n.dot(candidate.normal());
+    if (sum < 0)
+      candidate.e2 = -candidate.e2; // normal along the face's Su x Sv
+    for (const Eigen::Vector3d& n : normals)
+      least = std::min(least, n.dot(candidate.normal()));
+    if (least > bestCosine)
+    {
+      bestCosine = least;
+      plane = candidate;
+    }
+  }
+  if (bestCosine < options.projectionMinCosine)
+  {
+    std::ostringstream out;
+    out << "the face does not project one-to-one onto a plane (least normal cosine " << bestCosine
+        << ")";
+    message = out.str();
+    return failure(FaceMeshStatus::Failed, message);
+  }
+
+  std::vector<BoundaryLoop> loops;
+  for (const BoundaryLoop& loop : inputLoops)
+    projectLoop(loop, surface, plane, loops);
+  if (loops.empty())
+  {
+    message = "no boundary loop left on the projection plane";
+    return failure(FaceMeshStatus::InvalidInput, message);
+  }
+  separateCoincidentNodes(loops);
+  Eigen::Vector2d stLo = loops[0][0].uv, stHi = stLo;
+  for (const BoundaryLoop& loop : loops)
+    for (const BoundaryNode& node : loop)
+    {
+      stLo = stLo.cwiseMin(node.uv);
+      stHi = stHi.cwiseMax(node.uv);
+    }
+  const Eigen::Vector2d margin = 1e-3 * (stHi - stLo) + Eigen::Vector2d::Constant(1e-300);
+  auto projected =
+    std::make_shared<ProjectedSurface>(surface, plane, seeds, stLo - margin, stHi + margin);
+  FaceMesherOptions planeOptions = options;
+  planeOptions.fallbacks = false;
+  FaceMesh mesh = meshOnParameterPlane(*projected, sizeField, loops, planeOptions);
+  if (mesh.status != FaceMeshStatus::Ok)
+  {
+    message = mesh.message;
+    return mesh;
+  }
+  // One-to-one after all: every node is a point of the face over its plane coordinates, and
+  // the face normal there agrees with the plane's.
+  const double scale = (stHi - stLo).norm();
+  for (const FaceMeshNode& node : mesh.nodes)
+  {
+    const Eigen::Vector2d uv = projected->surfaceParameters(node.uv);
+    const Eigen::Vector3d x = surface.point(uv.x(), uv.y());
+    const SurfaceDerivatives d = surface.derivatives(uv.x(), uv.y());
+    const Eigen::Vector3d n = d.su.cross(d.sv);
+    if ((plane.project(x) - node.uv).norm() > 1e-7 * scale ||
+        (n.norm() > 1e-6 * d.su.norm() * d.sv.norm() && n.dot(plane.normal()) <= 0))
+    {
+      std::ostringstream out;
+      out << "the face folds over its projection plane near (" << x.transpose() << ")";
+      message = out.str();
+      return failure(FaceMeshStatus::Failed, message);
+    }
+  }
+  mesh.planeSurface = projected;
+  return mesh;
+}
+} // namespace
+
+FaceMesh meshFace(const ParametricSurface& surface,
+                  const SizeFunction& sizeField,
+                  const std::vector<BoundaryLoop>& loops,
+                  const FaceMesherOptions& options)
+{
+  FaceMesh mesh = meshOnParameterPlane(surface, sizeField, loops, options);
+  if (mesh.status == FaceMeshStatus::Ok || !options.fallbacks || loops.empty())
+    return mesh;
+  std::vector<BoundaryLoop> separated = loops;
+  if (separateCoincidentNodes(separated))
+  {
+    FaceMesh retried = meshOnParameterPlane(surface, sizeField, separated, options);
+    if (retried.status == FaceMeshStatus::Ok)
+    {
+      retried.parameterPlaneMessage = mesh.message;
+      return retried;
+    }
+  }
+  std::string scaledMessage;
+  FaceMesh scaled =
+    meshOnScaledParameterPlane(surface, sizeField, separated, options, scaledMessage);
+  if (scaled.status == FaceMeshStatus::Ok)
+  {
+    scaled.parameterPlaneMessage = mesh.message;
+    return scaled;
+  }
+  std::string planeMessage;
+  FaceMesh projected = meshOnProjectionPlane(surface, sizeField, loops, options, planeMessage);
+  if (projected.status == FaceMeshStatus::Ok)
+  {
+    projected.parameterPlaneMessage = mesh.message;
+    return projected;
+  }
+  mesh.message +=
+    "; scaled parameter plane: " + scaledMessage + "; projection plane: " + planeMessage;
+  return mesh;
 }
 
 } // namespace afm

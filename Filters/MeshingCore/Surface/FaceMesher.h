@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,19 @@ struct FaceMesh
   std::vector<std::array<int, 3>> triangles;
   /// onBoundary[t][k]: edge (triangles[t][k], triangles[t][(k + 1) % 3]) is a boundary segment.
   std::vector<std::array<bool, 3>> onBoundary;
+  /// Set when the face was meshed on a projection plane instead of its parameter plane (see
+  /// FaceMesherOptions::fallbacks): the nodes' uv are then this surface's parameters,
+  /// the plane coordinates (it refers to the surface meshFace was given). Use it for anything
+  /// that evaluates the face at node uv, e.g. mid-side nodes.
+  std::shared_ptr<const ParametricSurface> planeSurface;
+  /// What the parameter plane reported when a fallback (FaceMesherOptions::fallbacks) meshed it.
+  std::string parameterPlaneMessage;
   std::size_t interiorNodeCount() const;
+  /// The surface the nodes' uv belong to: planeSurface if set, else `faceSurface`.
+  const ParametricSurface& nodeSurface(const ParametricSurface& faceSurface) const
+  {
+    return planeSurface ? *planeSurface : faceSurface;
+  }
 };
 
 struct FaceMesherOptions
@@ -65,6 +78,14 @@ struct FaceMesherOptions
   /// Largest size ratio between neighbours when grading away from boundary segments shorter
   /// than the size field asks for (<= 1: do not grade, use the size field alone).
   double boundaryGrowthRate = 1.2;
+  /// When the parameter plane fails, try in turn: the loops with copies of one node that sit on
+  /// one spot (a pinch, a hole touching the outer loop) separated by a hair; the parameter plane
+  /// scaled to equal 3D lengths per unit u and v (badly proportioned parametrizations); and a
+  /// plane the face projects onto one-to-one, the mean-normal or best-fit plane of the face
+  /// (paper, section 3), where seams cancel and poles become ordinary nodes.
+  bool fallbacks = true;
+  /// Least cosine between the projection plane's normal and the face normal over the face.
+  double projectionMinCosine = 0.2;
 };
 
 /// Meshes the face bounded by `loops` on `surface` with edge lengths following `sizeField`.

@@ -57,15 +57,65 @@ void GradedSizeField::addSurfaceCurvature(const ParametricSurface& surface,
                                           double v1,
                                           int samplesPerDirection)
 {
+  if (parameters_.curvatureElements <= 0)
+    return;
   const int n = std::max(samplesPerDirection, 2);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
+  // Cell centres: avoids sampling exactly on poles, where the metric is singular.
+  auto sampleGrid = [&](int nu, int nv, double& smallest)
+  {
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j)
+      {
+        const double u = u0 + (u1 - u0) * (i + 0.5) / nu;
+        const double v = v0 + (v1 - v0) * (j + 0.5) / nv;
+        const double kappa = surface.maxAbsCurvature(u, v);
+        addCurvatureSample(surface.point(u, v), kappa);
+        if (std::abs(kappa) > 0)
+          smallest =
+            std::min(smallest, 2 * M_PI / (std::abs(kappa) * parameters_.curvatureElements));
+      }
+  };
+  double smallest = parameters_.elementSize;
+  sampleGrid(n, n, smallest);
+  // A long face (a thin tube, a fillet along a long edge) is sampled along its length every
+  // two curvature sizes, so that the size between samples does not grow past what its
+  // curvature asks for; the total stays bounded.
+  auto length = [&](bool alongU)
+  {
+    double longest = 0;
+    for (int line = 0; line < 3; ++line)
     {
-      // Cell centres: avoids sampling exactly on poles, where the metric is singular.
-      const double u = u0 + (u1 - u0) * (i + 0.5) / n;
-      const double v = v0 + (v1 - v0) * (j + 0.5) / n;
-      addCurvatureSample(surface.point(u, v), surface.maxAbsCurvature(u, v));
+      const double w = (line + 0.5) / 3;
+      double total = 0;
+      Eigen::Vector3d previous;
+      for (int k = 0; k <= 4 * n; ++k)
+      {
+        const double t = double(k) / (4 * n);
+        const Eigen::Vector3d x = alongU ? surface.point(u0 + (u1 - u0) * t, v0 + (v1 - v0) * w)
+                                         : surface.point(u0 + (u1 - u0) * w, v0 + (v1 - v0) * t);
+        if (k > 0)
+          total += (x - previous).norm();
+        previous = x;
+      }
+      longest = std::max(longest, total);
     }
+    return longest;
+  };
+  if (!(smallest < parameters_.elementSize))
+    return;
+  const double cap = 40000;
+  double nu = std::max(2.0, std::ceil(length(true) / (2 * smallest)));
+  double nv = std::max(2.0, std::ceil(length(false) / (2 * smallest)));
+  if (!std::isfinite(nu) || !std::isfinite(nv))
+    return;
+  if (nu * nv > cap)
+  {
+    const double shrink = std::sqrt(cap / (nu * nv));
+    nu = std::max(2.0, std::floor(nu * shrink));
+    nv = std::max(2.0, std::floor(cap / nu));
+  }
+  if (nu > n || nv > n)
+    sampleGrid(static_cast<int>(nu), static_cast<int>(nv), smallest);
 }
 
 void GradedSizeField::addCurveCurvature(const std::function<Eigen::Vector3d(double)>& curve,

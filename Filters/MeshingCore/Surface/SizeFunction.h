@@ -55,7 +55,8 @@ public:
   void addSizeSource(const Eigen::Vector3d& x, double h);
   /// The curvature size at x for absolute curvature kappa (no-op when curvature is off or kappa=0).
   void addCurvatureSample(const Eigen::Vector3d& x, double kappa);
-  /// Samples the surface curvature on an n x n grid of the parameter rectangle.
+  /// Samples the surface curvature on an n x n grid of the parameter rectangle, and more densely
+  /// along a direction whose 3D length spans many curvature sizes (at most 40000 samples).
   void addSurfaceCurvature(const ParametricSurface& surface,
                            double u0,
                            double u1,

@@ -3,6 +3,7 @@ afm_add_gtest(afm_surface_tests
     FaceTestSupport.cxx
     TestCurveAndSize.cxx
     TestFaceMesher.cxx
+    TestFaceMesherFamilies.cxx
     TestFaceMesherRandom.cxx
     TestPredicates2D.cxx
   LIBS afm_surface)

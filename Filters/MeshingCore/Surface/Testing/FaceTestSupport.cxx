@@ -168,9 +168,31 @@ bool interiorsOverlap(const std::array<Eigen::Vector2d, 3>& p,
 } // namespace
 
 void expectValidMesh(const FaceMesh& mesh,
-                     const ParametricSurface& surface,
-                     const std::vector<BoundaryLoop>& loops)
+                     const ParametricSurface& faceSurface,
+                     const std::vector<BoundaryLoop>& faceLoops)
 {
+  // A face meshed on a projection plane has its nodes' uv on that plane's surface, and its loops
+  // are checked as they lie there: each node at its plane position, seam and pole nodes (which
+  // the plane does not have) left out.
+  const ParametricSurface& surface = mesh.nodeSurface(faceSurface);
+  std::vector<BoundaryLoop> loops = faceLoops;
+  if (mesh.planeSurface)
+  {
+    std::map<int, Eigen::Vector2d> onPlane;
+    for (const FaceMeshNode& n : mesh.nodes)
+      if (n.boundaryId >= 0)
+        onPlane[n.boundaryId] = n.uv;
+    loops.clear();
+    for (const BoundaryLoop& loop : faceLoops)
+    {
+      BoundaryLoop projected;
+      for (const BoundaryNode& node : loop)
+        if (onPlane.count(node.id) && (projected.empty() || projected.back().id != node.id))
+          projected.push_back({ onPlane[node.id], node.id });
+      if (projected.size() >= 3)
+        loops.push_back(projected);
+    }
+  }
   ASSERT_EQ(mesh.status, FaceMeshStatus::Ok) << mesh.message;
   ASSERT_FALSE(mesh.triangles.empty());
   ASSERT_EQ(mesh.triangles.size(), mesh.onBoundary.size());

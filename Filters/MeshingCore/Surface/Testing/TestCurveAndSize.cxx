@@ -86,6 +86,45 @@ TEST(CurveDiscretizer, SpacingFollowsAGradedField)
   }
 }
 
+TEST(CurveDiscretizer, EveryLoopGetsAtLeastThreeNodes)
+{
+  // Edges: 0 a closed circle, 1 and 2 two half circles, 3 a seam, 4 a pole, 5 a plain line
+  // (both ends on one spot: a closed edge written with two vertices), 6 and 7 the two edges
+  // of a lens face, 8 a line bounding a face with a pole (a sector of a cone whose arc is 8).
+  std::vector<EdgeLoopRole> edges(9);
+  edges[0].endsMeet = true;
+  edges[4].collapsed = true;
+  edges[5].endsMeet = true;
+  const std::vector<std::vector<int>> loops{
+    { 0 },          // a disc bounded by one closed edge
+    { 1, 2 },       // a disc bounded by two half circles
+    { 0, 3, 4, 3 }, // a cone: circle, seam up, apex, seam down
+    { 5 },          // a face bounded by one edge whose ends coincide
+    { 6, 7 },       // a lens
+    { 8, 4 },       // one edge and a pole
+  };
+  const std::vector<int> segments = minimumEdgeSegments(edges, loops);
+  ASSERT_EQ(segments.size(), edges.size());
+  EXPECT_EQ(segments[0], 3);
+  EXPECT_EQ(segments[4], 1) << "a pole is never subdivided";
+  EXPECT_EQ(segments[5], 3);
+  EXPECT_EQ(segments[3], 1) << "the cone's loop already has six nodes";
+  for (const std::vector<int>& loop : loops)
+  {
+    int nodes = 0;
+    for (int e : loop)
+      nodes +=
+        edges[static_cast<std::size_t>(e)].collapsed ? 1 : segments[static_cast<std::size_t>(e)];
+    EXPECT_GE(nodes, 3);
+  }
+  EXPECT_GE(segments[1], 2);
+  EXPECT_GE(segments[2], 2);
+  EXPECT_GE(segments[8], 2);
+  // A loop of collapsed edges only (no curve to subdivide) is left alone; bad indices ignored.
+  EXPECT_EQ(minimumEdgeSegments({ EdgeLoopRole{ true, false } }, { { 0, 0 }, { -1, 7 } }),
+            std::vector<int>{ 1 });
+}
+
 TEST(SizeFunction, CurvatureGrowthAndBounds)
 {
   SizeParameters parameters;
@@ -116,6 +155,27 @@ TEST(SizeFunction, CurvatureGrowthAndBounds)
   GradedSizeField tight(parameters);
   tight.addCurvatureSample(Eigen::Vector3d::Zero(), 1000.0);
   EXPECT_DOUBLE_EQ(tight.size(Eigen::Vector3d::Zero()), 0.05);
+}
+
+TEST(SizeFunction, LongThinTubeIsSampledAlongItsLength)
+{
+  // A tube of radius 1 and length 500 (a pipe, a long fillet): 24 samples along its length are
+  // 21 apart, so between them the size grew to 3.5 times what the curvature asks for, coarser
+  // than a third of the circumference, and the seam's edge got segments no face mesh can use.
+  SizeParameters parameters;
+  parameters.elementSize = 100.0;
+  parameters.minElementSize = 0.01;
+  parameters.curvatureElements = 12;
+  parameters.growthRate = 1.3;
+  GradedSizeField size(parameters);
+  test::Cylinder tube(1.0);
+  size.addSurfaceCurvature(tube, 0, 2 * M_PI, 0, 500, 24);
+  const double curvatureSize = 2 * M_PI / 12;
+  double worst = 0;
+  for (int i = 0; i <= 1000; ++i)
+    worst = std::max(worst, size.size(tube.point(0.3, 0.5 * i)));
+  EXPECT_LE(worst, 1.5 * curvatureSize);
+  EXPECT_LE(size.sourceCount(), 40000u);
 }
 
 TEST(SizeFunction, CurvatureOffMeansElementSize)

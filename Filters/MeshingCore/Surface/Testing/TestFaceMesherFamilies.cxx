@@ -1,0 +1,199 @@
+// Families of faces real CAD files write that the parameter plane alone could not mesh (issue
+// 11): each test reproduces one family on a synthetic face, checks that the plain parameter
+// plane fails on it (the failure the fix is for) and that meshFace now gives a valid mesh.
+#include "BoundaryLoops.h"
+#include "FaceMesher.h"
+#include "FaceMidsideNodes.h"
+#include "FaceTestSupport.h"
+#include "MidsideNode.h"
+#include "ProjectedSurface.h"
+#include "TestSurfaces.h"
+
+#include <gtest/gtest.h>
+#include <iostream>
+
+namespace afm::test
+{
+namespace
+{
+using V2 = Eigen::Vector2d;
+
+FaceMesherOptions parameterPlaneOnly()
+{
+  FaceMesherOptions options;
+  options.fallbacks = false;
+  return options;
+}
+
+double meshArea(const FaceMesh& mesh)
+{
+  double area = 0;
+  for (const auto& t : mesh.triangles)
+  {
+    const Eigen::Vector3d& a = mesh.nodes[static_cast<std::size_t>(t[0])].point;
+    const Eigen::Vector3d& b = mesh.nodes[static_cast<std::size_t>(t[1])].point;
+    const Eigen::Vector3d& c = mesh.nodes[static_cast<std::size_t>(t[2])].point;
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return area;
+}
+
+// A spherical cap around the north pole bounded by its circle alone: no seam edge and no pole
+// edge (CAD systems write such faces; nothing in the B-Rep needs the seam). In uv the circle is
+// the segment v = v0 from u = 0 to 2 pi run there and back, so the loop encloses no uv area.
+// The cap projects one-to-one onto the plane normal to the pole axis, where it is a disc: the
+// face is meshed there.
+TEST(FaceMesherFamilies, CapWithoutSeamOrPoleGoesToAProjectionPlane)
+{
+  Sphere sphere(1.0);
+  const double v0 = M_PI / 2 - 0.6;
+  UniformSizeField size(0.1);
+  NodeRegistry ids;
+  BoundaryLoop loop;
+  appendEdge(
+    loop, sphere, size, ids, [&](double t) { return V2(2 * M_PI * t, v0); }, 3);
+  const FaceMesh plain = meshFace(sphere, size, { loop }, parameterPlaneOnly());
+  EXPECT_NE(plain.status, FaceMeshStatus::Ok);
+  EXPECT_NE(plain.message.find("no uv area"), std::string::npos) << plain.message;
+
+  const FaceMesh mesh = meshFace(sphere, size, { loop });
+  ASSERT_EQ(mesh.status, FaceMeshStatus::Ok) << mesh.message;
+  EXPECT_TRUE(mesh.planeSurface) << "meshed on a projection plane";
+  EXPECT_FALSE(mesh.parameterPlaneMessage.empty());
+  expectValidMesh(mesh, sphere, { loop });
+  const double exact = 2 * M_PI * (1 - std::sin(v0));
+  EXPECT_NEAR(meshArea(mesh), exact, 0.01 * exact);
+  // Every boundary node once, every node and mid-side node (on the plane's surface) on the
+  // sphere, and the triangles along the outward normal.
+  std::set<int> boundary;
+  for (const FaceMeshNode& n : mesh.nodes)
+  {
+    EXPECT_NEAR(n.point.norm(), 1.0, 1e-9);
+    if (n.boundaryId >= 0)
+    {
+      EXPECT_TRUE(boundary.insert(n.boundaryId).second) << "node " << n.boundaryId << " twice";
+    }
+  }
+  EXPECT_EQ(boundary.size(), loop.size());
+  const FaceMidsideNodes mid = computeMidsideNodes(mesh.nodeSurface(sphere), mesh);
+  for (const MidsideNode& m : mid.nodes)
+    EXPECT_NEAR(m.point.norm(), 1.0, 1e-9);
+  for (const auto& t : mesh.triangles)
+  {
+    const Eigen::Vector3d& a = mesh.nodes[static_cast<std::size_t>(t[0])].point;
+    const Eigen::Vector3d& b = mesh.nodes[static_cast<std::size_t>(t[1])].point;
+    const Eigen::Vector3d& c = mesh.nodes[static_cast<std::size_t>(t[2])].point;
+    EXPECT_GT((b - a).cross(c - a).dot(a + b + c), 0);
+  }
+  const MeshStatistics stats = measure(mesh, size);
+  std::cout << "[quality] cap on a projection plane: " << stats.summary() << std::endl;
+  EXPECT_GE(stats.meanRadiusRatio, 0.9);
+}
+
+// A face that does not project one-to-one onto any plane (a whole cylinder bounded by its two
+// circles, no seam) is not forced onto one: the fallback refuses and the message says why.
+TEST(FaceMesherFamilies, TubeWithoutSeamIsRefusedByTheProjectionPlane)
+{
+  Cylinder cylinder(1.0);
+  UniformSizeField size(0.2);
+  NodeRegistry ids;
+  BoundaryLoop bottom, top;
+  appendEdge(
+    bottom, cylinder, size, ids, [](double t) { return V2(2 * M_PI * t, 0); }, 3);
+  appendEdge(
+    top, cylinder, size, ids, [](double t) { return V2(2 * M_PI * t, 1); }, 3);
+  const FaceMesh mesh = meshFace(cylinder, size, { bottom, top });
+  EXPECT_NE(mesh.status, FaceMeshStatus::Ok);
+  EXPECT_NE(mesh.message.find("one-to-one"), std::string::npos) << mesh.message;
+  EXPECT_TRUE(mesh.triangles.empty());
+}
+
+// The same cap, finely bounded, with a pole edge whose pcurve overshoots: the loop runs along
+// the pole line past the seam and back (copies of one node folding back on a line, seen as
+// "boundary loops cross or touch" on consecutive segments). Every point of that line is the
+// pole, so the run of copies is one degenerate segment from its first copy to its last.
+TEST(FaceMesherFamilies, PoleEdgeFoldingBackInUv)
+{
+  Sphere sphere(1.0);
+  UniformSizeField size(0.1);
+  NodeRegistry ids;
+  const double v0 = 0.3;
+  BoundaryLoop loop;
+  appendSegment(loop, sphere, size, ids, V2(0, v0), V2(2 * M_PI, v0));
+  appendSegment(loop, sphere, size, ids, V2(2 * M_PI, v0), V2(2 * M_PI, M_PI / 2));
+  // The pole edge overshoots to u = -0.4, and the seam edge starts at u = 0 on the pole line.
+  const int pole = ids.idFor(sphere.point(2 * M_PI, M_PI / 2));
+  loop.push_back({ V2(2 * M_PI, M_PI / 2), pole });
+  loop.push_back({ V2(-0.4, M_PI / 2), pole });
+  const std::size_t overshoot = loop.size() - 1;
+  appendSegment(loop, sphere, size, ids, V2(0, M_PI / 2), V2(0, v0));
+  ASSERT_EQ(loop[overshoot + 1].id, pole);
+
+  // The loop checks alone see consecutive segments folding back (what meshFace reported).
+  std::vector<BoundaryLoop> raw{ loop };
+  std::string message;
+  ASSERT_TRUE(normalizeLoops(raw, message)) << message;
+  EXPECT_FALSE(validateLoops(raw, message));
+  EXPECT_NE(message.find("cross or touch"), std::string::npos) << message;
+
+  FaceMesh mesh = meshFace(sphere, size, { loop });
+  expectValidMesh(mesh, sphere, { loop });
+  const double exact = 2 * M_PI * (1 - std::sin(v0));
+  EXPECT_NEAR(meshArea(mesh), exact, 0.01 * exact);
+}
+
+// A hole touching the outer loop at a shared vertex (a circle tangent to a straight edge, written
+// with one vertex for both). In uv the two copies of that vertex lie a vertex tolerance apart
+// inside the face (every triangulation has a sliver joining them: "a triangle joins two copies
+// of one boundary node"), on one spot (a duplicate node), or a tolerance apart with the hole
+// dipping across the edge ("boundary loops cross or touch"). The copies are separated by a hair
+// on their own loops' sides and the edge between them, one 3D point, is constrained like a
+// degenerate segment: its triangles are dropped, the triangles on either side meet at the node.
+TEST(FaceMesherFamilies, HoleTouchingTheOuterLoopAtAVertex)
+{
+  Plane plane;
+  UniformSizeField size(0.2);
+  for (const double gap : { 1e-7, 0.0, -1e-7 })
+  {
+    SCOPED_TRACE("gap " + std::to_string(gap));
+    BoundaryLoop outer;
+    int next = 0;
+    const int touch = next++;
+    // Bottom edge from (0, 0) to (4, 0) through the shared vertex (2, 0), then the other sides.
+    for (int k = 0; k < 10; ++k)
+      outer.push_back({ V2(0.2 * k, 0), next++ });
+    outer.push_back({ V2(2, 0), touch });
+    for (int k = 1; k < 10; ++k)
+      outer.push_back({ V2(2 + 0.2 * k, 0), next++ });
+    for (int k = 0; k < 10; ++k)
+      outer.push_back({ V2(4, 0.2 * k), next++ });
+    for (int k = 0; k < 20; ++k)
+      outer.push_back({ V2(4 - 0.2 * k, 2), next++ });
+    for (int k = 0; k < 10; ++k)
+      outer.push_back({ V2(0, 2 - 0.2 * k), next++ });
+    BoundaryLoop hole;
+    const double r = 0.5;
+    for (int k = 0; k < 16; ++k)
+    {
+      const double a = -M_PI / 2 + 2 * M_PI * k / 16;
+      hole.push_back(
+        { V2(2 + r * std::cos(a), r + gap + r * std::sin(a)), k == 0 ? touch : next++ });
+    }
+    const std::vector<BoundaryLoop> loops{ outer, hole };
+
+    FaceMesh mesh = meshFace(plane, size, loops);
+    expectValidMesh(mesh, plane, loops);
+    EXPECT_FALSE(mesh.planeSurface) << "the parameter plane does it";
+    const double polygon = 0.5 * 16 * r * r * std::sin(2 * M_PI / 16);
+    EXPECT_NEAR(meshArea(mesh), 8 - polygon, 1e-5);
+    // The touching vertex is one node of the output triangles, used on both sides of the pinch.
+    int touchingTriangles = 0;
+    for (const auto& t : mesh.triangles)
+      for (int n : t)
+        touchingTriangles += mesh.nodes[static_cast<std::size_t>(n)].boundaryId == touch ? 1 : 0;
+    EXPECT_GE(touchingTriangles, 2);
+  }
+}
+
+} // namespace
+} // namespace afm::test
