@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -171,6 +172,102 @@ void SurfaceMesher::buildSizeField()
   }
 }
 
+// An edge whose 3D curve is one point within the tolerance (a pole or apex written without the
+// degenerate flag, or a sliver edge): meshed like a degenerate edge, one node.
+bool collapsedEdge(const TopoDS_Edge& edge, double tolerance)
+{
+  if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+  {
+    return true;
+  }
+  TopoDS_Vertex first, last;
+  TopExp::Vertices(edge, first, last);
+  if (first.IsNull() || !first.IsSame(last))
+  {
+    return false;
+  }
+  BRepAdaptor_Curve curve(edge);
+  const double t0 = curve.FirstParameter(), t1 = curve.LastParameter();
+  const gp_Pnt p0 = curve.Value(t0);
+  for (int k = 1; k <= 8; ++k)
+  {
+    if (curve.Value(t0 + (t1 - t0) * k / 8.0).Distance(p0) > tolerance)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The oriented edges of a wire in loop order. BRepTools_WireExplorer stops early on wires it
+// cannot walk (edges stored out of order, a wire of a corrupted file); then the edges are
+// chained by their uv ends on the face instead.
+std::vector<TopoDS_Edge> wireEdges(const TopoDS_Wire& wire, const TopoDS_Face& face)
+{
+  std::vector<TopoDS_Edge> walked, stored;
+  for (BRepTools_WireExplorer it(wire, face); it.More(); it.Next())
+  {
+    walked.push_back(it.Current());
+  }
+  for (TopExp_Explorer it(wire, TopAbs_EDGE); it.More(); it.Next())
+  {
+    stored.push_back(TopoDS::Edge(it.Current()));
+  }
+  if (walked.size() >= stored.size())
+  {
+    return walked;
+  }
+  struct Ends
+  {
+    gp_Pnt2d start, end;
+    bool valid;
+  };
+  std::vector<Ends> ends;
+  for (const TopoDS_Edge& edge : stored)
+  {
+    double p0, p1;
+    const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, p0, p1);
+    if (pcurve.IsNull())
+    {
+      ends.push_back({ gp_Pnt2d(), gp_Pnt2d(), false });
+      continue;
+    }
+    const bool forward = edge.Orientation() != TopAbs_REVERSED;
+    ends.push_back({ pcurve->Value(forward ? p0 : p1), pcurve->Value(forward ? p1 : p0), true });
+  }
+  std::vector<TopoDS_Edge> chained;
+  std::vector<char> used(stored.size(), 0);
+  size_t current = 0;
+  for (size_t count = 0; count < stored.size(); ++count)
+  {
+    used[current] = 1;
+    chained.push_back(stored[current]);
+    double best = std::numeric_limits<double>::infinity();
+    size_t next = stored.size();
+    for (size_t k = 0; k < stored.size(); ++k)
+    {
+      if (used[k])
+      {
+        continue;
+      }
+      const double d = ends[current].valid && ends[k].valid
+                         ? ends[current].end.Distance(ends[k].start)
+                         : std::numeric_limits<double>::max();
+      if (d < best)
+      {
+        best = d;
+        next = k;
+      }
+    }
+    if (next == stored.size())
+    {
+      break;
+    }
+    current = next;
+  }
+  return chained;
+}
+
 void SurfaceMesher::meshEdges()
 {
   NodeList& points = Result.points;
@@ -178,8 +275,49 @@ void SurfaceMesher::meshEdges()
   {
     addNode(points, toEigen(BRep_Tool::Pnt(TopoDS::Vertex(Vertices(v)))));
   }
-  EdgeMeshes.resize(Edges.Extent());
-  for (int e = 1; e <= Edges.Extent(); ++e)
+  Bnd_Box box;
+  BRepBndLib::AddOptimal(Shape, box, Standard_False, Standard_False);
+  const double diagonal = box.IsVoid() ? 1.0 : std::sqrt(box.SquareExtent());
+
+  // The fewest segments per edge: three on a closed edge (or one whose ends coincide), more on
+  // the edges of a loop that would get fewer than three nodes (minimumEdgeSegments).
+  const int edgeCount = Edges.Extent();
+  std::vector<EdgeLoopRole> roles(edgeCount);
+  std::vector<char> collapsed(edgeCount, 0);
+  for (int e = 1; e <= edgeCount; ++e)
+  {
+    const TopoDS_Edge edge = TopoDS::Edge(Edges(e).Oriented(TopAbs_FORWARD));
+    const double tolerance = std::max(BRep_Tool::Tolerance(edge), 1e-9 * diagonal);
+    collapsed[e - 1] = collapsedEdge(edge, tolerance);
+    roles[e - 1].collapsed = collapsed[e - 1] != 0;
+    if (collapsed[e - 1])
+    {
+      continue;
+    }
+    TopoDS_Vertex first, last;
+    TopExp::Vertices(edge, first, last);
+    BRepAdaptor_Curve curve(edge);
+    roles[e - 1].endsMeet =
+      first.IsNull() || last.IsNull() || first.IsSame(last) ||
+      curve.Value(curve.FirstParameter()).Distance(curve.Value(curve.LastParameter())) <=
+        BRep_Tool::Tolerance(first) + BRep_Tool::Tolerance(last);
+  }
+  std::vector<std::vector<int>> loops;
+  for (int f = 1; f <= Faces.Extent(); ++f)
+  {
+    for (TopExp_Explorer wires(Faces(f), TopAbs_WIRE); wires.More(); wires.Next())
+    {
+      loops.emplace_back();
+      for (TopExp_Explorer it(wires.Current(), TopAbs_EDGE); it.More(); it.Next())
+      {
+        loops.back().push_back(Edges.FindIndex(it.Current()) - 1);
+      }
+    }
+  }
+  const std::vector<int> minSegments = minimumEdgeSegments(roles, loops);
+
+  EdgeMeshes.resize(edgeCount);
+  for (int e = 1; e <= edgeCount; ++e)
   {
     const TopoDS_Edge edge = TopoDS::Edge(Edges(e).Oriented(TopAbs_FORWARD));
     TopoDS_Vertex first, last;
@@ -189,7 +327,7 @@ void SurfaceMesher::meshEdges()
     const int lastNode = last.IsNull() ? -1 : Vertices.FindIndex(last) - 1;
     double t0, t1;
     BRep_Tool::Range(edge, t0, t1);
-    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+    if (collapsed[e - 1])
     {
       // A pole or apex: one 3D point, two ends in the parameter plane.
       mesh.parameters = { t0, t1 };
@@ -199,7 +337,7 @@ void SurfaceMesher::meshEdges()
     }
     BRepAdaptor_Curve curve(edge);
     CurveDiscretizationOptions discretization;
-    discretization.minSegments = first.IsSame(last) ? 3 : 1;
+    discretization.minSegments = minSegments[e - 1];
     const CurveDiscretization d = discretizeCurve(
       [&curve](double t) { return toEigen(curve.Value(t)); }, t0, t1, *Size, discretization);
     mesh.parameters = d.parameters;
@@ -236,9 +374,8 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
   for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next())
   {
     BoundaryLoop loop;
-    for (BRepTools_WireExplorer it(TopoDS::Wire(wires.Current()), face); it.More(); it.Next())
+    for (const TopoDS_Edge& edge : wireEdges(TopoDS::Wire(wires.Current()), face))
     {
-      const TopoDS_Edge& edge = it.Current();
       const int edgeIndex = Edges.FindIndex(edge);
       double p0, p1;
       const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, p0, p1);
@@ -286,6 +423,8 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
     error = mesh.message;
     return false;
   }
+  // A face meshed on a projection plane has its nodes' uv on that plane's surface.
+  const ParametricSurface& midSurface = mesh.nodeSurface(surface);
   std::vector<int> global(mesh.nodes.size());
   for (size_t i = 0; i < mesh.nodes.size(); ++i)
   {
@@ -312,7 +451,8 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
           found = interiorMid.find(key);
           if (found == interiorMid.end())
           {
-            const MidsideNode m = projectedMidsideNode(surface, mesh.nodes[a].uv, mesh.nodes[b].uv);
+            const MidsideNode m =
+              projectedMidsideNode(midSurface, mesh.nodes[a].uv, mesh.nodes[b].uv);
             found = interiorMid.emplace(key, addNode(Result.points, m.point)).first;
           }
         }
