@@ -4,6 +4,7 @@ afm_add_gtest(afm_surface_tests
     TestCurveAndSize.cxx
     TestWallThickness.cxx
     TestFaceMesher.cxx
+    TestFaceMesherFamilies.cxx
     TestFaceMesherRandom.cxx
     TestPredicates2D.cxx
   LIBS afm_surface)
