@@ -175,6 +175,20 @@ def main(argv):
               % (args.output, os.path.splitext(args.output)[1] or "(no extension)",
                  ", ".join(OUTPUT_EXTENSIONS)), file=sys.stderr)
         return 2
+    for option, value, least in (("--element-size", args.element_size, 0.0),
+                                 ("--min-element-size", args.min_element_size, 0.0),
+                                 ("--curvature-elements", args.curvature_elements, 0.0),
+                                 ("--sewing-tolerance", args.sewing_tolerance, 1e-9)):
+        if not value >= least:  # also NaN
+            print("afm-mesh: %s must be at least %g (got %g)" % (option, least, value),
+                  file=sys.stderr)
+            return 2
+    for option, value in (("--growth-rate", args.growth_rate),
+                          ("--volume-growth-rate", args.volume_growth_rate)):
+        if value is not None and not value > 1.0:
+            print("afm-mesh: %s must be greater than 1 (got %g)" % (option, value),
+                  file=sys.stderr)
+            return 2
     if not os.path.isfile(args.model):
         print("afm-mesh: %s: the file does not exist or is not a file" % args.model, file=sys.stderr)
         return 2

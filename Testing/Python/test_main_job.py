@@ -108,4 +108,11 @@ c.check(p.returncode == 2 and "'.inp' is not an output format" in p.stderr and "
         and ".exo" in p.stderr and "Traceback" not in p.stderr,
         "unknown extension: exit %d, stderr %r" % (p.returncode, p.stderr[-400:]))
 c.check(not os.path.exists(inp) and "volume mesh" not in p.stdout, "meshed or wrote for .inp")
+for bad_args, what in ((["--element-size", "-1"], "--element-size must be at least 0"),
+                       (["--growth-rate", "0.9"], "--growth-rate must be greater than 1"),
+                       (["--order", "3"], "invalid choice")):
+    p = subprocess.run([exe, model] + bad_args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       text=True, timeout=300)
+    c.check(p.returncode == 2 and what in p.stderr and "Traceback" not in p.stderr,
+            "%s: exit %d, stderr %r" % (bad_args, p.returncode, p.stderr[-300:]))
 c.close()
