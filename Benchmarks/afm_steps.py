@@ -10,6 +10,9 @@ memory is its own). Prints one JSON line with the measurements.
     pvpython afm_steps.py pipeline MODEL.igs --out MESH.vtu
         reader -> surface -> tetrahedralize at default settings except Order 1 (linear, as the
         peers' meshes), writing the tet mesh and its surface (MESH_surface.vtu)
+    pvpython afm_steps.py cad FILE --out MESH.vtu
+        what afm-mesh does at default settings (10-node): reader (no display tessellation) ->
+        surface -> tetrahedralize, each stage timed, every error and warning kept
 """
 import argparse
 import json
@@ -35,12 +38,17 @@ class Errors:
     def __init__(self, proxy):
         from paraview.vtk.vtkCommonCore import vtkCommand, VTK_STRING
         from paraview.vtk.util.misc import calldata_type
-        self.messages = []
+        self.messages, self.warnings = [], []
 
         @calldata_type(VTK_STRING)
         def on_error(obj, event, text):
             self.messages.append(text.split("): ", 1)[-1].strip()[:300])
+
+        @calldata_type(VTK_STRING)
+        def on_warning(obj, event, text):
+            self.warnings.append(text.split("): ", 1)[-1].strip()[:300])
         proxy.GetClientSideObject().AddObserver(vtkCommand.ErrorEvent, on_error)
+        proxy.GetClientSideObject().AddObserver(vtkCommand.WarningEvent, on_warning)
 
 
 def arrays(mesh, corners):
@@ -175,16 +183,55 @@ def pipeline(simple, args):
     return result
 
 
+def cad(simple, args):
+    """Default settings, Order 2, each stage timed; errors and warnings of every stage."""
+    result = {"errors": [], "warnings": []}
+    stages = []
+    reader = simple.IGESBRepReader(FileName=os.path.abspath(args.input), DisplayTessellation=0)
+    stages.append(("read", reader))
+    surf = simple.BRepSurfaceMesh(Input=reader)
+    stages.append(("surface", surf))
+    tets = simple.AdvancingFrontTetrahedralize(Input=surf)
+    stages.append(("volume", tets))
+    for name, proxy in stages:
+        errors = Errors(proxy)
+        start = time.time()
+        proxy.UpdatePipeline()
+        result[name + "_seconds"] = time.time() - start
+        result["warnings"] += errors.warnings
+        if errors.messages:
+            result["errors"] += ["%s: %s" % (name, m) for m in errors.messages]
+            return result
+        data = simple.servermanager.Fetch(proxy)
+        if name == "read":
+            fd = data.GetFieldData()
+            result["solids"] = fd.GetArray("NumberOfSolids").GetValue(0)
+            result["brep_volume"] = fd.GetArray("Volume").GetValue(0)
+            result["unit"] = fd.GetAbstractArray("LengthUnit").GetValue(0)
+        elif name == "surface":
+            result["triangles"] = data.GetNumberOfCells()
+            result["element_size"] = data.GetFieldData().GetArray("ElementSizeUsed").GetValue(0)
+        else:
+            fd = data.GetFieldData()
+            result["tets"] = data.GetNumberOfCells()
+            for key in ("InvalidCurvedElements", "StraightenedBoundaryEdges"):
+                if fd.GetArray(key):
+                    result[key] = fd.GetArray(key).GetValue(0)
+    save_vtu(simple, tets, args.out)
+    return result
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("step", choices=("surface", "volume", "pipeline"))
+    parser.add_argument("step", choices=("surface", "volume", "pipeline", "cad"))
     parser.add_argument("input")
     parser.add_argument("--element-size", type=float, default=0.0)
     parser.add_argument("--out", default="")
     args = parser.parse_args()
     from paraview import simple
     simple.LoadPlugin(bl.PLUGIN, ns=simple.__dict__)
-    result = {"surface": surface, "volume": volume, "pipeline": pipeline}[args.step](simple, args)
+    steps = {"surface": surface, "volume": volume, "pipeline": pipeline, "cad": cad}
+    result = steps[args.step](simple, args)
     print("AFM_RESULT " + json.dumps(result), flush=True)
 
 

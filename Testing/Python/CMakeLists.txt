@@ -67,24 +67,45 @@ endif()
 
 afm_add_python_test(reader.gui LABEL gui COMMAND ${AFM_PVPYTHON} ${here}/test_gui.py)
 
-# One test per corpus file, each in its own process; skipped when ../shared/corpus is absent.
+# One test per file of each corpus, each in its own process; skipped when the folder is absent.
+# Reader: the file's README row (expect; corpus2 also solids and volume). Files whose expect is
+# "solid" also go through the whole pipeline at default settings (10-node): valid, conforming,
+# the reference volume within 2% where the README gives one, min dihedral >= 10 degrees.
+# Known defects (corpus_known_defects.txt) report a skip while they fail and fail once they pass.
+# The optimizer's own check (a second run without it) is left to the Data models, for time.
 set(AFM_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Third-party IGES corpus")
-file(GLOB corpus_files "${AFM_CORPUS_DIR}/*.igs" "${AFM_CORPUS_DIR}/*.iges" "${AFM_CORPUS_DIR}/*.IGS")
-if(corpus_files)
-  foreach(f IN LISTS corpus_files)
-    get_filename_component(n "${f}" NAME)
+set(AFM_CORPUS2_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus2" CACHE PATH
+  "Third-party STEP and IGES corpus with reference volumes")
+set(corpus_found FALSE)
+foreach(dir IN ITEMS "${AFM_CORPUS_DIR}" "${AFM_CORPUS2_DIR}")
+  if(NOT EXISTS "${dir}/README.md")
+    continue()
+  endif()
+  set(corpus_found TRUE)
+  file(STRINGS "${dir}/README.md" rows REGEX "^\\| `[^`]+` \\| [a-z*]+ \\|")
+  foreach(row IN LISTS rows)
+    string(REGEX REPLACE "^\\| `([^`]+)` \\| ([a-z*]+) \\|.*" "\\1;\\2" parts "${row}")
+    list(GET parts 0 n)
+    list(GET parts 1 expect)
+    if(NOT EXISTS "${dir}/${n}")
+      continue()
+    endif()
     afm_add_python_test(corpus.reader.${n} LABEL corpus TIMEOUT 300
-      COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py ${n})
+      COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py ${n} --corpus ${dir})
+    if(expect STREQUAL "solid")
+      set(reference "")
+      # corpus2 rows: | file | expect | faces | solids | volume | unit | ...
+      if(row MATCHES "^\\| `[^`]+` \\| solid \\| [0-9]+ \\| [0-9]+ \\| ([0-9.e+-]+) \\|")
+        set(reference --reference-volume ${CMAKE_MATCH_1})
+      endif()
+      afm_add_python_test(corpus.pipeline.${n} LABEL corpus TIMEOUT 900
+        COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${n} --corpus ${dir} ${reference}
+          --min-dihedral 10 --min-good-angle-fraction 0 --min-mean-radius-ratio 0
+          --max-volume-error 0.05 --no-optimization-check)
+    endif()
   endforeach()
-  # Files whose expect column is "solid" also go through the whole pipeline.
-  file(STRINGS "${AFM_CORPUS_DIR}/README.md" solid_rows REGEX "^\\| `[^`]+` \\| solid \\|")
-  foreach(row IN LISTS solid_rows)
-    string(REGEX REPLACE "^\\| `([^`]+)`.*" "\\1" n "${row}")
-    afm_add_python_test(corpus.pipeline.${n} LABEL corpus TIMEOUT 900
-      COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${n}
-        --min-good-angle-fraction 0 --min-mean-radius-ratio 0 --max-volume-error 0.05)
-  endforeach()
-else()
+endforeach()
+if(NOT corpus_found)
   afm_add_python_test(corpus.reader LABEL corpus COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py none)
 endif()
 

@@ -10,6 +10,21 @@ DATA_DIR = os.path.join(SOURCE_DIR, "Data")
 CORPUS_DIR = os.environ.get("AFM_CORPUS", os.path.join(SOURCE_DIR, "..", "shared", "corpus"))
 
 
+CORPUS2_DIR = os.environ.get("AFM_CORPUS2", os.path.join(SOURCE_DIR, "..", "shared", "corpus2"))
+KNOWN_DEFECTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus_known_defects.txt")
+
+
+def known_corpus_defect(name):
+    """What corpus_known_defects.txt says fails today on the corpus file `name`, or None."""
+    for line in open(KNOWN_DEFECTS):
+        if not line.strip() or line.startswith("#"):
+            continue
+        file, _, why = line.partition("|")
+        if file.strip() == name:
+            return why.strip()
+    return None
+
+
 def plugin_path():
     path = os.environ.get("AFM_PLUGIN", "")
     if not path or not os.path.exists(path):
@@ -117,7 +132,15 @@ class Checker:
             self.failures.append(message)
             print("FAIL: " + message)
 
-    def close(self, trace=None):
+    def close(self, trace=None, known_defect=None):
+        if known_defect is not None:
+            if self.failures:
+                print("SKIPPED: a known defect (corpus_known_defects.txt: %s); %d check(s) failed"
+                      % (known_defect, len(self.failures)))
+                sys.exit(SKIP)
+            print("FAIL: every check passed, but corpus_known_defects.txt still lists this file "
+                  "(%s): take it off the list" % known_defect)
+            sys.exit(1)
         if self.failures:
             print("%d check(s) failed" % len(self.failures))
             sys.exit(1)

@@ -1,5 +1,9 @@
-"""pvpython: one ../shared/corpus file through the reader, checked against its `expect` column.
-Run in its own process per file, so a crash fails that file's test only."""
+"""pvpython: one corpus file through the reader, checked against its README row: the `expect`
+column, and where the README gives them (corpus2) the number of solids and their volume (2%).
+Run in its own process per file, so a crash fails that file's test only.
+
+    corpus_case.py NAME [--corpus DIR]      (DIR: ../shared/corpus by default)"""
+import argparse
 import os
 import re
 import sys
@@ -8,23 +12,30 @@ from paraview import simple
 
 import afm_testing as T
 
-name = sys.argv[1]
-readme = os.path.join(T.CORPUS_DIR, "README.md")
+parser = argparse.ArgumentParser()
+parser.add_argument("name")
+parser.add_argument("--corpus", default=T.CORPUS_DIR)
+args = parser.parse_args()
+name = args.name
+readme = os.path.join(args.corpus, "README.md")
 if not os.path.exists(readme):
     print("corpus not present: skipped")
     sys.exit(T.SKIP)
-expect = None
+expect, row, header = None, None, None
 for line in open(readme):
+    cells = [x.strip() for x in line.strip().strip("|").split("|")]
+    if line.startswith("| file"):
+        header = cells
     m = re.match(r"\|\s*`([^`]+)`\s*\|\s*([a-z*]+)\s*\|", line)
     if m and m.group(1) == name:
-        expect = m.group(2)
+        expect, row = m.group(2), dict(zip(header or [], cells))
 if expect is None:
     print("%s has no expect column in the corpus README" % name)
     sys.exit(1)
 
 T.load_plugin(globals())
 c = T.Checker()
-path = os.path.join(T.CORPUS_DIR, name)
+path = os.path.join(args.corpus, name)
 reader = IGESBRepReader(FileName=path)  # noqa: F821
 msgs = T.Messages(reader)
 reader.UpdatePipeline()
@@ -47,6 +58,12 @@ elif expect in ("solid", "solid*"):
     c.check(has_output and T.field(data, "NumberOfSolids") >= 1, "no closed solid")
     c.check(has_output and T.field(data, "Volume") > 0, "solid volume is not positive")
     c.check(not msgs.errors, "errors on a readable solid")
+    if has_output and row and row.get("solids") and expect == "solid":
+        solids, volume = int(row["solids"]), float(row["volume"])
+        c.check(T.field(data, "NumberOfSolids") == solids, "%s solids, the reference has %d"
+                % (T.field(data, "NumberOfSolids"), solids))
+        c.check(abs(T.field(data, "Volume") - volume) <= 0.02 * volume,
+                "volume %s, the reference is %g" % (T.field(data, "Volume"), volume))
 # Whatever the file, the session stays usable: the next read works.
 reader.FileName = os.path.join(T.DATA_DIR, "cube.igs")
 msgs.clear()

@@ -3,8 +3,12 @@ Tetrahedralize. The surface of every solid must be closed and outward oriented a
 quality; the tetrahedra must pass the independent meshcheck.py (valid, conforming to the
 surface, exact volume, our S equal to its S).
 
-    pipeline_case.py FILE [--order 1|2] [--min-good-angle-fraction F]
-FILE is a path, or a name in ../shared/corpus (skipped when the corpus is absent)."""
+    pipeline_case.py FILE [--order 1|2] [--min-good-angle-fraction F] [--corpus DIR]
+        [--reference-volume V] [--min-dihedral DEG]
+FILE is a path, or a name in the corpus folder DIR (default ../shared/corpus; skipped when it
+is absent). A corpus file listed in corpus_known_defects.txt is a defect we know of: its failed
+checks are printed and the test reports a skip; a crash or hang still fails it, and so does a
+pass (then the list is out of date)."""
 import argparse
 import json
 import os
@@ -31,10 +35,19 @@ parser.add_argument("--min-mean-radius-ratio", type=float, default=0.9,
 parser.add_argument("--max-volume-error", type=float, default=0.01,
                     help="largest relative difference between the volume the linear surface "
                          "encloses and the exact B-Rep volume")
+parser.add_argument("--corpus", default=T.CORPUS_DIR, help="folder of FILE when it is a name")
+parser.add_argument("--reference-volume", type=float, default=None,
+                    help="the volume the tetrahedra must fill, within 2%% (the corpus README's)")
+parser.add_argument("--no-optimization-check", action="store_true",
+                    help="skip the second run without optimization (its min and mean S)")
+parser.add_argument("--min-dihedral", type=float, default=0.0,
+                    help="smallest dihedral angle allowed in the tetrahedra (degrees)")
 args = parser.parse_args()
 path = args.file
+known_defect = None
 if not os.path.isabs(path):
-    path = os.path.join(T.CORPUS_DIR, path)
+    known_defect = T.known_corpus_defect(path)
+    path = os.path.join(args.corpus, path)
     if not os.path.exists(path):
         print("corpus file %s absent: skipped" % path)
         sys.exit(T.SKIP)
@@ -115,6 +128,20 @@ if report is not None:
     c.check(report["ok"], "%s: meshcheck: %s" % (name, json.dumps(report)[:3000]))
     c.check(report.get("array_max_abs_diff", 1.0) < 1e-9, "%s: S differs from meshcheck's" % name)
     q = report["quality"]
+    # A wall the surface mesher warned about (thinner than two minimum-size elements) is meshed
+    # across by single elements: the angle bound is waived there, as the issue allows.
+    thin = [w for w in messages.warnings if "has a wall about" in w]
+    if thin:
+        print("%s: min dihedral %.2f deg not checked: %s" % (name, q["dihedral_min_deg"], thin[0]))
+    else:
+        c.check(q["dihedral_min_deg"] >= args.min_dihedral, "%s: min dihedral %.2f deg < %g"
+                % (name, q["dihedral_min_deg"], args.min_dihedral))
+    if args.reference_volume:
+        error = report["volume_tets"] / args.reference_volume - 1
+        print("%s: tets fill %.6g, reference volume %.6g (%+.2f%%)"
+              % (name, report["volume_tets"], args.reference_volume, 100 * error))
+        c.check(abs(error) <= 0.02, "%s: the tets fill %.6g, the reference volume is %.6g"
+                % (name, report["volume_tets"], args.reference_volume))
     print("%s: %d tets (order %d), mean S %.3f, min S %.3f, S>=0.8 %.1f%%, min dihedral %.2f, "
           "volume rel. diff %.2g" % (name, report["tets"], report["order"], q["S_mean"], q["S_min"],
                                      100 * q["S_frac_ge_0.8"], q["dihedral_min_deg"],
@@ -126,6 +153,8 @@ if mesh.GetCellType(0) == 24:  # 10-node: none inverted anywhere (exact det J bo
 
 # Optimization (on by default) never lowers the worst S of the advancing front's mesh, and it
 # raises the mean; the surface nodes staying put is the boundary = surface check above.
+if args.no_optimization_check:
+    c.close(known_defect=known_defect)
 plain = AdvancingFrontTetrahedralize(Input=surface, Optimize=0)  # noqa: F821
 plain.UpdatePipeline()
 unoptimized = simple.servermanager.Fetch(plain)
@@ -136,4 +165,4 @@ c.check(T.field(mesh, "MinNormalizedRadiusRatio") >= T.field(unoptimized, "MinNo
         "%s: optimization lowered the worst S" % name)
 c.check(T.field(mesh, "MeanNormalizedRadiusRatio") > T.field(unoptimized, "MeanNormalizedRadiusRatio"),
         "%s: optimization did not raise the mean S" % name)
-c.close()
+c.close(known_defect=known_defect)

@@ -1,0 +1,168 @@
+"""Real CAD files from both corpora (../shared/corpus, ../shared/corpus2) through our whole
+pipeline at default settings (10-node, what afm-mesh does) beside gmsh 4.8.4 on the same file at
+the same size, in one run: how many files each tool meshes validly.
+
+    /usr/bin/python3 Benchmarks/corpus_meshing.py [--files a.igs,b.stp] [--timeout 600] [--no-gmsh]
+
+Ours: `afm_steps.py cad` (reader without display tessellation -> BRepSurfaceMesh ->
+AdvancingFrontTetrahedralize), seconds per stage. gmsh: `gmsh FILE -3 -order 2 -nt 1` with OCC
+healing and sewing (Geometry.OCCFixDegenerated, OCCFixSmallEdges, OCCFixSmallFaces,
+OCCSewFaces, OCCMakeSolids, Geometry.Tolerance = 1e-3 of the diagonal, as our sewing),
+Delaunay (Mesh.Algorithm3D 1, Mesh.Optimize 1), -clmax = our ElementSizeUsed, -clmin = 1/100
+of it, Mesh.MeshSizeFromCurvature 12 (our CurvatureElements); seconds = its 1D+2D+3D wall times
+plus the rest of its run (import, second order). Every mesh goes through meshcheck.py; the volume
+is compared with the corpus README's reference (corpus2) or OCCT's volume of the B-Rep as our
+reader builds it (corpus, which has no reference column). `open`/`none` files get one row each:
+what ours says and how long it takes. Writes Benchmarks/results/corpus_meshing.md.
+"""
+import argparse
+import json
+import os
+import re
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchlib as bl  # noqa: E402
+
+STEPS = os.path.join(bl.BENCH_DIR, "afm_steps.py")
+SHARED = os.path.join(bl.REPO, "..", "shared")
+CORPORA = [os.path.join(SHARED, "corpus"), os.path.join(SHARED, "corpus2")]
+
+
+def corpus_files():
+    """(folder, file, expect, reference volume or None, reference solids or None) per README row."""
+    rows = []
+    for folder in CORPORA:
+        readme = os.path.join(folder, "README.md")
+        if not os.path.exists(readme):
+            continue
+        header = None
+        for line in open(readme):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if line.startswith("| file"):
+                header = cells
+                continue
+            m = re.match(r"`([^`]+)`", cells[0]) if header and line.startswith("| `") else None
+            if not m:
+                continue
+            row = dict(zip(header, cells))
+            volume = float(row["volume"]) if "volume" in row else None
+            solids = int(row["solids"]) if "solids" in row else None
+            rows.append((folder, m.group(1), row["expect"], volume, solids))
+    return rows
+
+
+def ours(path, workdir, timeout):
+    out = os.path.join(workdir, os.path.basename(path) + "_ours.vtu")
+    run = bl.run(["pvpython", STEPS, "cad", path, "--out", out], timeout=timeout)
+    found = re.findall(r"^AFM_RESULT (.*)$", run.output, re.M)
+    if not found:
+        return {"failed": run.failure(), "seconds": run.seconds}
+    result = json.loads(found[-1])
+    result["seconds"] = run.seconds
+    if not result["errors"]:
+        result["report"] = bl.meshcheck(out)
+    return result
+
+
+def gmsh(path, h, workdir, timeout):
+    out = os.path.join(workdir, os.path.basename(path) + "_gmsh.vtk")
+    cmd = ["gmsh", path, "-3", "-order", "2", "-nt", "1", "-bin", "-o", out,
+           "-setnumber", "Mesh.MeshSizeFromCurvature", "12",
+           "-setnumber", "Mesh.Algorithm3D", "1", "-setnumber", "Mesh.Optimize", "1"]
+    for option in ("OCCFixDegenerated", "OCCFixSmallEdges", "OCCFixSmallFaces", "OCCSewFaces",
+                   "OCCMakeSolids"):
+        cmd += ["-setnumber", "Geometry." + option, "1"]
+    if h:
+        # Our default size is 1/20 of the diagonal; our sewing tolerance 1e-3 of it.
+        cmd += ["-clmax", repr(h), "-clmin", repr(0.01 * h),
+                "-setnumber", "Geometry.Tolerance", repr(1e-3 * 20 * h)]
+    run = bl.run(cmd, timeout=timeout)
+    if not run.ok or not os.path.exists(out):
+        return {"failed": run.failure(), "seconds": run.seconds}
+    return {"seconds": run.seconds, "report": bl.meshcheck(out)}
+
+
+def quality_cells(report, reference):
+    """tets, mean S, min S, min dihedral, volume error, valid (from meshcheck's report)."""
+    if not report or "quality" not in report:
+        return ["-"] * 5 + ["no: " + str((report or {}).get("error", "no report"))[:60]]
+    q = report["quality"]
+    volume = report.get("volume_tets")
+    error = "-"
+    if reference and volume:
+        error = "%+.2f%%" % (100 * (volume / reference - 1))
+    return [report["tets"], bl.fmt(q["S_mean"]), bl.fmt(q["S_min"]),
+            "%.1f" % q["dihedral_min_deg"], error,
+            "yes" if report["ok"] else "no: " + bl.meshcheck_problems(report)[11:80]]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--files", default="", help="comma-separated file names (default: all)")
+    parser.add_argument("--timeout", type=float, default=600)
+    parser.add_argument("--no-gmsh", action="store_true")
+    parser.add_argument("--out", default="corpus_meshing")
+    args = parser.parse_args()
+    wanted = set(filter(None, args.files.split(",")))
+    workdir = tempfile.mkdtemp(prefix="afm_corpus_bench_")
+    solid_rows, other_rows = [], []
+    counts = {"files": 0, "ours": 0, "gmsh": 0}
+    for folder, name, expect, ref_volume, ref_solids in corpus_files():
+        if wanted and name not in wanted:
+            continue
+        path = os.path.join(folder, name)
+        corpus = os.path.basename(folder)
+        r = ours(path, workdir, args.timeout)
+        print(name, json.dumps({k: v for k, v in r.items() if k != "report"})[:600], flush=True)
+        if expect not in ("solid", "solid*"):
+            outcome = r.get("failed") or ("; ".join(r["errors"])[:160] if r["errors"] else
+                                           "meshed (%s tets)" % r.get("tets"))
+            other_rows.append([corpus, "`%s`" % name, expect, outcome, "%.1f" % r["seconds"]])
+            continue
+        counts["files"] += 1
+        reference = ref_volume or r.get("brep_volume")
+        ours_cells = quality_cells(r.get("report"), reference)
+        ours_ok = ours_cells[-1] == "yes"
+        if r.get("failed") or r.get("errors"):
+            ours_cells[-1] = "no: " + (r.get("failed") or "; ".join(r["errors"]))[:110]
+        counts["ours"] += ours_ok
+        stage = ["%.1f" % r[k] if k in r else "-" for k in
+                 ("read_seconds", "surface_seconds", "volume_seconds")]
+        row = [corpus, "`%s`" % name, "%s/%s" % (r.get("solids", "-"), ref_solids or "?")]
+        row += stage + ours_cells
+        if not args.no_gmsh:
+            g = gmsh(path, r.get("element_size"), workdir, args.timeout)
+            g_cells = quality_cells(g.get("report"), reference)
+            if g.get("failed"):
+                g_cells[-1] = "no: " + g["failed"][:80]
+            counts["gmsh"] += g_cells[-1] == "yes"
+            row += ["%.1f" % g["seconds"], g_cells[0], g_cells[1], g_cells[3], g_cells[4],
+                    g_cells[5]]
+            print("  gmsh", g_cells, flush=True)
+        solid_rows.append(row)
+    headers = ["corpus", "file", "solids ours/ref", "read s", "surface s", "volume s", "tets",
+               "mean S", "min S", "min dihedral", "volume vs ref", "valid"]
+    if not args.no_gmsh:
+        headers += ["gmsh s", "gmsh tets", "gmsh mean S", "gmsh min dihedral", "gmsh volume",
+                    "gmsh valid"]
+    summary = "Solid files: %d; meshed validly by ours: %d%s." % (
+        counts["files"], counts["ours"],
+        "" if args.no_gmsh else ", by gmsh: %d" % counts["gmsh"])
+    notes = [summary,
+             "Ours at default settings, 10-node (afm-mesh's defaults); gmsh at our element size, "
+             "second order, OCC healing and sewing. Volume vs the corpus2 README's reference "
+             "(corpus: OCCT's volume of our reader's B-Rep). 'valid' is meshcheck.py's verdict "
+             "(positive, conforming, closed, tet volume = enclosed volume)."]
+    tables = [("Solid files", bl.markdown_table(headers, solid_rows))]
+    if other_rows:
+        tables.append(("Open and none files: what ours says",
+                       bl.markdown_table(["corpus", "file", "expect", "ours", "seconds"],
+                                         other_rows)))
+    bl.write_results(args.out, "Real CAD files: ours vs gmsh", notes, tables)
+    print(summary)
+
+
+if __name__ == "__main__":
+    main()
