@@ -114,7 +114,9 @@ void GradedSizeField::addSurfaceCurvature(const ParametricSurface& surface,
     nu = std::max(2.0, std::floor(nu * shrink));
     nv = std::max(2.0, std::floor(cap / nu));
   }
-  if (nu > n || nv > n)
+  // Only where the first grid's spacing is more than four curvature sizes (the size grows by
+  // at most 1 + 2 (growthRate - 1) of the curvature size between its samples otherwise).
+  if (nu > 2 * n || nv > 2 * n)
     sampleGrid(static_cast<int>(nu), static_cast<int>(nv), smallest);
 }
 
