@@ -23,6 +23,7 @@ PLUGIN = os.environ.get("AFM_PLUGIN", os.path.join(
 MESHCHECK = os.environ.get("AFM_MESHCHECK",
                            os.path.join(REPO, "..", "shared", "tools", "meshcheck.py"))
 SYSTEM_PYTHON = "/usr/bin/python3"
+CORPORA = [os.path.join(REPO, "..", "shared", "corpus"), os.path.join(REPO, "..", "shared", "corpus2")]
 
 DATA_MODELS = ["cube", "cylinder", "sphere", "torus", "box_with_hole", "two_boxes",
                "cylinder_with_holes", "connecting_rod", "object_with_holes", "forging_die"]
@@ -33,6 +34,29 @@ def model_info(name):
     """The model's entry of Data/models.json (description, exact volume, bounding box)."""
     with open(os.path.join(DATA, "models.json")) as f:
         return next(m for m in json.load(f)["models"] if m["name"] == name)
+
+
+def corpus_rows():
+    """(folder, file, expect, reference volume or None, reference solids or None) per README row."""
+    rows = []
+    for folder in CORPORA:
+        readme = os.path.join(folder, "README.md")
+        if not os.path.exists(readme):
+            continue
+        header = None
+        for line in open(readme):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if line.startswith("| file"):
+                header = cells
+                continue
+            m = re.match(r"`([^`]+)`", cells[0]) if header and line.startswith("| `") else None
+            if not m:
+                continue
+            row = dict(zip(header, cells))
+            volume = float(row["volume"]) if "volume" in row else None
+            solids = int(row["solids"]) if "solids" in row else None
+            rows.append((folder, m.group(1), row["expect"], volume, solids))
+    return rows
 
 
 def diagonal(name):

@@ -26,31 +26,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchlib as bl  # noqa: E402
 
 STEPS = os.path.join(bl.BENCH_DIR, "afm_steps.py")
-SHARED = os.path.join(bl.REPO, "..", "shared")
-CORPORA = [os.path.join(SHARED, "corpus"), os.path.join(SHARED, "corpus2")]
-
-
-def corpus_files():
-    """(folder, file, expect, reference volume or None, reference solids or None) per README row."""
-    rows = []
-    for folder in CORPORA:
-        readme = os.path.join(folder, "README.md")
-        if not os.path.exists(readme):
-            continue
-        header = None
-        for line in open(readme):
-            cells = [c.strip() for c in line.strip().strip("|").split("|")]
-            if line.startswith("| file"):
-                header = cells
-                continue
-            m = re.match(r"`([^`]+)`", cells[0]) if header and line.startswith("| `") else None
-            if not m:
-                continue
-            row = dict(zip(header, cells))
-            volume = float(row["volume"]) if "volume" in row else None
-            solids = int(row["solids"]) if "solids" in row else None
-            rows.append((folder, m.group(1), row["expect"], volume, solids))
-    return rows
 
 
 def ours(path, workdir, timeout):
@@ -109,7 +84,7 @@ def main():
     workdir = tempfile.mkdtemp(prefix="afm_corpus_bench_")
     solid_rows, other_rows = [], []
     counts = {"files": 0, "ours": 0, "gmsh": 0}
-    for folder, name, expect, ref_volume, ref_solids in corpus_files():
+    for folder, name, expect, ref_volume, ref_solids in bl.corpus_rows():
         if wanted and name not in wanted:
             continue
         path = os.path.join(folder, name)

@@ -21,7 +21,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-CORPORA = [os.path.join(ROOT, "..", "shared", "corpus"), os.path.join(ROOT, "..", "shared", "corpus2")]
+sys.path.insert(0, HERE)
+import benchlib as bl  # noqa: E402
 
 CHILD = r"""
 import json, sys, time
@@ -47,16 +48,8 @@ print("SWEEP-RESULT " + json.dumps(result))
 
 
 def solid_files():
-    files = []
-    for corpus in CORPORA:
-        readme = os.path.join(corpus, "README.md")
-        if not os.path.exists(readme):
-            continue
-        for line in open(readme):
-            m = re.match(r"\|\s*`([^`]+)`\s*\|\s*([a-z*]+)\s*\|", line)
-            if m and m.group(2) == "solid":
-                files.append(os.path.join(corpus, m.group(1)))
-    return files
+    return [os.path.join(folder, name) for folder, name, expect, _, _ in bl.corpus_rows()
+            if expect == "solid"]
 
 
 def find_plugin():
