@@ -14,13 +14,14 @@ CORPUS2_DIR = os.environ.get("AFM_CORPUS2", os.path.join(SOURCE_DIR, "..", "shar
 KNOWN_DEFECTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus_known_defects.txt")
 
 
-def known_corpus_defect(name):
-    """What corpus_known_defects.txt says fails today on the corpus file `name`, or None."""
+def known_corpus_defect(kind, name):
+    """What corpus_known_defects.txt says fails today in the `kind` test ("reader" or
+    "pipeline") of the corpus file `name`, or None."""
     for line in open(KNOWN_DEFECTS):
         if not line.strip() or line.startswith("#"):
             continue
-        file, _, why = line.partition("|")
-        if file.strip() == name:
+        test, _, why = line.partition("|")
+        if test.split() == [kind, name]:
             return why.strip()
     return None
 

@@ -52,8 +52,12 @@ if expect == "none":
     c.check(any(path in e for e in msgs.errors), "no error naming the file")
 elif expect == "open":
     c.check(has_output and T.field(data, "NumberOfFaces") > 0, "faces not output")
-    c.check(has_output and T.field(data, "NumberOfFreeEdges") > 0, "free edges not counted")
-    c.check(any("free edge" in w for w in msgs.warnings), "no free-edge warning")
+    # Why no solid: free edges after sewing, or faces that could not be split into solids.
+    c.check(any("free edge" in w or "output as open faces" in w for w in msgs.warnings),
+            "no warning that says why the faces make no solid")
+    if has_output and T.field(data, "NumberOfFreeEdges") == 0:
+        c.check(any("output as open faces" in w for w in msgs.warnings),
+                "no free edges counted and no other reason given")
 elif expect in ("solid", "solid*"):
     c.check(has_output and T.field(data, "NumberOfSolids") >= 1, "no closed solid")
     c.check(has_output and T.field(data, "Volume") > 0, "solid volume is not positive")
@@ -70,4 +74,4 @@ msgs.clear()
 reader.UpdatePipeline()
 c.check(not msgs.errors and T.field(simple.servermanager.Fetch(reader), "NumberOfSolids") == 1,
         "the next file did not load")
-c.close()
+c.close(known_defect=T.known_corpus_defect("reader", name))

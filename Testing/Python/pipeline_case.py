@@ -25,6 +25,33 @@ from paraview.vtk.vtkIOXML import vtkXMLPolyDataWriter
 
 import afm_testing as T
 
+
+def curved_volume(mesh):
+    """The volume the 10-node tetrahedra fill: the integral of det J over each element (det J of a
+    quadratic tetrahedron is cubic: the 5-point Stroud rule is exact); the corner tetrahedra's for
+    linear meshes. meshcheck.py sums corner tetrahedra, which misses the curved boundary's bulge."""
+    points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(mesh.GetCells().GetConnectivityArray()).astype(np.int64)
+    offsets = vtk_to_numpy(mesh.GetCells().GetOffsetsArray()).astype(np.int64)
+    sizes = np.diff(offsets)
+    if len(sizes) == 0 or not (sizes == 10).all():
+        return None
+    x = points[cells.reshape(-1, 10)]  # (tets, 10, 3)
+    # VTK order: corners 0-3, mid-nodes on (0,1), (1,2), (2,0), (0,3), (1,3), (2,3).
+    edges = [(0, 1), (1, 2), (2, 0), (0, 3), (1, 3), (2, 3)]
+    rule = [((0.25, 0.25, 0.25), -4.0 / 5.0)] + [
+        (p, 9.0 / 20.0) for p in ((0.5, 1 / 6, 1 / 6), (1 / 6, 0.5, 1 / 6), (1 / 6, 1 / 6, 0.5),
+                                  (1 / 6, 1 / 6, 1 / 6))]
+    total = 0.0
+    for (r, s_, t), w in rule:
+        lam = np.array([1 - r - s_ - t, r, s_, t])
+        dlam = np.array([[-1, -1, -1], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float)
+        grads = [(4 * lam[i] - 1) * dlam[i] for i in range(4)]
+        grads += [4 * (lam[i] * dlam[j] + lam[j] * dlam[i]) for i, j in edges]
+        J = np.einsum("tkc,kd->tcd", x, np.array(grads))  # (tets, 3, 3)
+        total += w * np.linalg.det(J).sum() / 6.0
+    return float(total)
+
 parser = argparse.ArgumentParser()
 parser.add_argument("file")
 parser.add_argument("--order", type=int, default=2)
@@ -46,7 +73,7 @@ args = parser.parse_args()
 path = args.file
 known_defect = None
 if not os.path.isabs(path):
-    known_defect = T.known_corpus_defect(path)
+    known_defect = T.known_corpus_defect("pipeline", path)
     path = os.path.join(args.corpus, path)
     if not os.path.exists(path):
         print("corpus file %s absent: skipped" % path)
@@ -124,7 +151,9 @@ T.save(mesh_file, simple.OutputPort(tets, 0))
 mesh = simple.servermanager.Fetch(tets)
 c.check(mesh.GetNumberOfCells() > 0, "%s: no tetrahedra" % name)
 report = T.meshcheck(mesh_file, surface_file)
-if report is not None:
+if report is not None and "quality" not in report:
+    c.check(False, "%s: meshcheck could not measure the mesh: %s" % (name, report.get("error")))
+elif report is not None:
     c.check(report["ok"], "%s: meshcheck: %s" % (name, json.dumps(report)[:3000]))
     c.check(report.get("array_max_abs_diff", 1.0) < 1e-9, "%s: S differs from meshcheck's" % name)
     q = report["quality"]
@@ -137,16 +166,18 @@ if report is not None:
         c.check(q["dihedral_min_deg"] >= args.min_dihedral, "%s: min dihedral %.2f deg < %g"
                 % (name, q["dihedral_min_deg"], args.min_dihedral))
     if args.reference_volume:
-        error = report["volume_tets"] / args.reference_volume - 1
-        print("%s: tets fill %.6g, reference volume %.6g (%+.2f%%)"
-              % (name, report["volume_tets"], args.reference_volume, 100 * error))
+        curved = curved_volume(mesh)
+        filled = curved if curved is not None else report["volume_tets"]
+        error = filled / args.reference_volume - 1
+        print("%s: the tets fill %.6g (corner tets %.6g), reference volume %.6g (%+.2f%%)"
+              % (name, filled, report["volume_tets"], args.reference_volume, 100 * error))
         c.check(abs(error) <= 0.02, "%s: the tets fill %.6g, the reference volume is %.6g"
-                % (name, report["volume_tets"], args.reference_volume))
+                % (name, filled, args.reference_volume))
     print("%s: %d tets (order %d), mean S %.3f, min S %.3f, S>=0.8 %.1f%%, min dihedral %.2f, "
           "volume rel. diff %.2g" % (name, report["tets"], report["order"], q["S_mean"], q["S_min"],
                                      100 * q["S_frac_ge_0.8"], q["dihedral_min_deg"],
                                      report["volume_rel_diff"]))
-if mesh.GetCellType(0) == 24:  # 10-node: none inverted anywhere (exact det J bounds)
+if mesh.GetNumberOfCells() and mesh.GetCellType(0) == 24:  # 10-node: none inverted anywhere (exact det J bounds)
     c.check(T.field(mesh, "InvalidCurvedElements") == 0, "%s: inverted 10-node elements" % name)
     c.check(mesh.GetCellData().GetArray("ScaledJacobian").GetRange()[0] > 0,
             "%s: a 10-node element with scaled Jacobian <= 0" % name)
