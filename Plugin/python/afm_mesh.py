@@ -37,6 +37,9 @@ def parse_args(argv):
     p.add_argument("--growth-rate", type=float, default=None,
                    help="largest ratio of neighbouring triangle sizes on the surface (default: the "
                    "B-Rep Surface Mesh filter's, 1.3)")
+    p.add_argument("--elements-across-thickness", type=int, default=None,
+                   help="proximity sizing: elements across a thin wall, 0 = off (default: the B-Rep "
+                   "Surface Mesh filter's, 2)")
     p.add_argument("--volume-growth-rate", type=float, default=None,
                    help="largest ratio of neighbouring tetrahedron sizes inside (default: the "
                    "Advancing Front Tetrahedralize filter's, 1.2)")
@@ -183,6 +186,10 @@ def main(argv):
             print("afm-mesh: %s must be at least %g (got %g)" % (option, least, value),
                   file=sys.stderr)
             return 2
+    if args.elements_across_thickness is not None and not 0 <= args.elements_across_thickness <= 20:
+        print("afm-mesh: --elements-across-thickness must be between 0 and 20 (got %d)"
+              % args.elements_across_thickness, file=sys.stderr)
+        return 2
     for option, value in (("--growth-rate", args.growth_rate),
                           ("--volume-growth-rate", args.volume_growth_rate)):
         if value is not None and not value > 1.0:
@@ -220,6 +227,8 @@ def main(argv):
                               CurvatureElements=args.curvature_elements)
     if args.growth_rate is not None:
         surface.GrowthRate = args.growth_rate
+    if args.elements_across_thickness is not None:
+        surface.ElementsAcrossThickness = args.elements_across_thickness
     surface_messages = MessageCollector(surface)
     t_surface = run_stage(surface, "surface mesh", surface_messages)
     if surface_messages.errors:
