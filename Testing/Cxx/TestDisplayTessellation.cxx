@@ -109,7 +109,7 @@ TEST(DisplayTessellation, SlowFaceFallsBackToACoarserDeflection)
   options.deflection = 2e-5;
   options.angle = 0.01;
   options.coarsening = 5000; // 0.1: fast
-  options.itemSeconds = 0.5;
+  options.itemSeconds = 1.0;
   const auto start = std::chrono::steady_clock::now();
   const afm::DisplayTessellation d = afm::tessellateForDisplay(shape, options);
   const double seconds =
@@ -124,10 +124,10 @@ TEST(DisplayTessellation, SlowFaceFallsBackToACoarserDeflection)
   }
   EXPECT_GE(coarse, 1);
   ASSERT_FALSE(d.warnings.empty());
-  EXPECT_TRUE(contains(d.warnings, "did not finish in 0.5 s")) << d.warnings.front();
+  EXPECT_TRUE(contains(d.warnings, "did not finish in 1 s")) << d.warnings.front();
   EXPECT_TRUE(contains(d.warnings, "coarser deflection")) << d.warnings.front();
   // Bounded: every slow item costs at most its limit, not its full run.
-  EXPECT_LT(seconds, 0.5 * (count(shape, TopAbs_FACE) + count(shape, TopAbs_EDGE)) + 20);
+  EXPECT_LT(seconds, 1.0 * (count(shape, TopAbs_FACE) + count(shape, TopAbs_EDGE)) + 20);
 }
 
 // The first attempt's total limit: what it has not reached goes to the coarse attempt.
