@@ -85,6 +85,7 @@ public:
 
 private:
   void buildSizeField();
+  std::vector<std::array<int, 3>> solidTriangles(int solidId, std::vector<int>* index) const;
   bool addWallSizes();
   bool refineCrossings(bool lastChance);
   void remesh();
@@ -555,6 +556,27 @@ void SurfaceMesher::assembleSolids(const std::vector<FaceTriangles>& faces)
   }
 }
 
+// The corner triangles of one solid's surface; `index`, if given, gets their places in
+// Result.triangles.
+std::vector<std::array<int, 3>> SurfaceMesher::solidTriangles(int solidId,
+                                                              std::vector<int>* index) const
+{
+  std::vector<std::array<int, 3>> triangles;
+  for (size_t t = 0; t < Result.triangles.size(); ++t)
+  {
+    if (Result.triangles[t].solidId == solidId)
+    {
+      const auto& n = Result.triangles[t].nodes;
+      triangles.push_back({ n[0], n[1], n[2] });
+      if (index)
+      {
+        index->push_back(static_cast<int>(t));
+      }
+    }
+  }
+  return triangles;
+}
+
 // Proximity sizing: where a solid's wall is thinner than elementsAcrossThickness elements of the
 // current size, the size there becomes thickness / elementsAcrossThickness; where that is below
 // the minimum size, nothing changes and a warning names the solid. True if any size was added.
@@ -564,10 +586,7 @@ bool SurfaceMesher::addWallSizes()
   bool added = false;
   for (int s = 0; s < Solids.Extent(); ++s)
   {
-    std::vector<std::array<int, 3>> triangles;
-    for (const SurfaceMeshTriangle& t : Result.triangles)
-      if (t.solidId == s)
-        triangles.push_back({ t.nodes[0], t.nodes[1], t.nodes[2] });
+    const std::vector<std::array<int, 3>> triangles = solidTriangles(s, nullptr);
     const NodeList& points = Result.points;
     const std::vector<double> thickness = wallThicknessAtNodes(
       points, triangles, [&](int n) { return layers * Size->size(points[n]); });
@@ -699,16 +718,7 @@ bool SurfaceMesher::refineCrossings(bool lastChance)
   for (int s = 0; s < Solids.Extent(); ++s)
   {
     std::vector<int> index;
-    std::vector<std::array<int, 3>> triangles;
-    for (size_t t = 0; t < Result.triangles.size(); ++t)
-    {
-      if (Result.triangles[t].solidId == s)
-      {
-        const auto& n = Result.triangles[t].nodes;
-        index.push_back(static_cast<int>(t));
-        triangles.push_back({ n[0], n[1], n[2] });
-      }
-    }
+    const std::vector<std::array<int, 3>> triangles = solidTriangles(s, &index);
     const auto pairs = intersectingTriangles(Result.points, triangles, 200);
     if (pairs.empty())
     {

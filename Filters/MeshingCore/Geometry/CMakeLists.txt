@@ -5,7 +5,8 @@ add_library(afm_geometry
   Intersections.cxx
   Distance.cxx
   Quality.cxx
-  AabbTree.cxx)
+  AabbTree.cxx
+  SurfaceIntersections.cxx)
 target_include_directories(afm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(afm_geometry PUBLIC Eigen3::Eigen)
 target_compile_options(afm_geometry PRIVATE ${AFM_WARNING_FLAGS})

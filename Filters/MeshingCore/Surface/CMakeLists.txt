@@ -14,7 +14,6 @@ add_library(afm_surface
   ParametricSurface.cxx
   Predicates2D.cxx
   SizeFunction.cxx
-  SurfaceIntersections.cxx
   SurfaceMetric.cxx
   Triangulation2D.cxx
   TriangleQuality.cxx

@@ -1,8 +1,7 @@
 #include "SurfaceValidation.h"
 
-#include "AabbTree.h"
-#include "Intersections.h"
 #include "Predicates.h"
+#include "SurfaceIntersections.h"
 
 #include <algorithm>
 #include <cmath>
@@ -177,33 +176,14 @@ SurfaceValidation validateSurface(const SurfaceTriangulation& input)
                   std::to_string(use.firstTriangle) + " and " + std::to_string(use.lastTriangle));
   }
 
-  // Self-intersection: every pair of triangles with overlapping boxes.
+  // Self-intersection: the first pair of triangles that meet away from their shared nodes.
+  const auto crossing = intersectingTriangles(P, T, 1);
+  if (!crossing.empty())
   {
-    AabbTree tree;
-    std::vector<Box> boxes(T.size());
-    for (std::size_t t = 0; t < T.size(); ++t)
-    {
-      const Eigen::Vector3d &a = P[T[t][0]], &b = P[T[t][1]], &c = P[T[t][2]];
-      boxes[t] = { a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c) };
-      tree.insert(boxes[t], static_cast<int>(t));
-    }
-    std::vector<int> nearby;
-    for (std::size_t t = 0; t < T.size(); ++t)
-    {
-      nearby.clear();
-      tree.query(boxes[t], nearby);
-      const Triangle t1{ P[T[t][0]], P[T[t][1]], P[T[t][2]] };
-      for (int s : nearby)
-      {
-        if (s <= static_cast<int>(t))
-          continue;
-        const Triangle t2{ P[T[s][0]], P[T[s][1]], P[T[s][2]] };
-        if (trianglesConflict(t1, T[t], t2, T[s]))
-          return fail("surface intersects itself: triangles " + std::to_string(t) + " and " +
-                      std::to_string(s) + " meet away from their shared nodes, near " +
-                      format(t1[0]));
-      }
-    }
+    const auto [first, second] = crossing.front();
+    return fail("surface intersects itself: triangles " + std::to_string(first) + " and " +
+                std::to_string(second) + " meet away from their shared nodes, near " +
+                format(P[T[first][0]]));
   }
 
   // Shells: components connected through edges.

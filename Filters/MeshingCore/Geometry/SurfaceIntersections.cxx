@@ -34,7 +34,8 @@ std::vector<std::pair<int, int>> intersectingTriangles(
     {
       if (s <= static_cast<int>(t))
         continue;
-      const Triangle t2{ points[triangles[s][0]], points[triangles[s][1]],
+      const Triangle t2{ points[triangles[s][0]],
+                         points[triangles[s][1]],
                          points[triangles[s][2]] };
       if (trianglesConflict(t1, triangles[t], t2, triangles[s]))
       {

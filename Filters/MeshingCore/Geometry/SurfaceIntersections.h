@@ -1,7 +1,8 @@
 #pragma once
 // Pairs of triangles of a surface mesh that cross or touch away from their shared nodes: the
-// surface mesher's own check in 3D before it hands a surface on (faces meshed one by one in
-// their parameter planes can cut each other where two faces come close).
+// surface mesher's check in 3D before it hands a surface on (faces meshed one by one in their
+// parameter planes can cut each other where two faces come close), and the tetrahedralizer's
+// check of its input.
 #include <Eigen/Core>
 
 #include <array>
