@@ -45,19 +45,27 @@ TetMeshOutput::TetMeshOutput(vtkDataSet* input, const TriangleSurfaceInput& surf
 {
 }
 
-vtkIdType TetMeshOutput::outputPoint(vtkIdType inputId)
+// The output point of copy `copy` of input point `inputId` (see SolidSurface::pointCopies).
+vtkIdType TetMeshOutput::outputPoint(vtkIdType inputId, int copy)
 {
-  auto it = this->FromInput.find(inputId);
+  const auto key = std::make_pair(inputId, copy);
+  auto it = this->FromInput.find(key);
   if (it != this->FromInput.end())
   {
     return it->second;
   }
+  const vtkIdType id = this->newPoint(inputId);
+  this->FromInput.emplace(key, id);
+  return id;
+}
+
+vtkIdType TetMeshOutput::newPoint(vtkIdType inputId)
+{
   double p[3];
   this->Input->GetPoint(inputId, p);
   const vtkIdType id = static_cast<vtkIdType>(this->Points.size());
   this->Points.emplace_back(p[0], p[1], p[2]);
   this->InputPointIds.push_back(inputId);
-  this->FromInput.emplace(inputId, id);
   return id;
 }
 
@@ -78,7 +86,8 @@ vtkIdType TetMeshOutput::midNode(vtkIdType a, vtkIdType b)
     auto m = this->Surface.edgeMidNodes.find({ std::min(ia, ib), std::max(ia, ib) });
     if (m != this->Surface.edgeMidNodes.end())
     {
-      mid = this->outputPoint(m->second);
+      // One per output edge: solids with their own copies of the corners get their own mid too.
+      mid = this->newPoint(m->second);
     }
   }
   if (mid < 0)
@@ -116,7 +125,7 @@ void TetMeshOutput::addSolid(const SolidSurface& solid,
   {
     if (i < solid.inputIds.size())
     {
-      out[i] = this->outputPoint(solid.inputIds[i]);
+      out[i] = this->outputPoint(solid.inputIds[i], solid.pointCopies[i]);
     }
     else
     {

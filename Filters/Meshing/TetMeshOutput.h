@@ -49,15 +49,16 @@ public:
 
 private:
   void repairCurvedElements();
-  vtkIdType outputPoint(vtkIdType inputId);
+  vtkIdType outputPoint(vtkIdType inputId, int copy);
+  vtkIdType newPoint(vtkIdType inputId);
   vtkIdType midNode(vtkIdType a, vtkIdType b);
 
   vtkDataSet* Input;
   const TriangleSurfaceInput& Surface;
   bool Quadratic;
   std::vector<Eigen::Vector3d> Points;
-  std::vector<vtkIdType> InputPointIds; // per output point, -1 for new nodes
-  std::map<vtkIdType, vtkIdType> FromInput;
+  std::vector<vtkIdType> InputPointIds;                     // per output point, -1 for new nodes
+  std::map<std::pair<vtkIdType, int>, vtkIdType> FromInput; // (input point, copy) -> output
   std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> EdgeMid;
   std::vector<std::array<vtkIdType, 10>> Tets; // corners, then mid-nodes when quadratic
   std::vector<int> TetOperator, TetSolid, TetOptimized;

@@ -1,5 +1,7 @@
 #include "TriangleSurfaceInput.h"
 
+#include "SolidNodeSharing.h"
+
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
@@ -29,6 +31,42 @@ struct PointKeyHash
     return h(k.x) ^ (h(k.y) * 31) ^ (h(k.z) * 131);
   }
 };
+
+// One warning per kind of contact, naming the solid pairs (by SolidId).
+void reportContacts(const std::vector<SolidContact>& contacts,
+                    const std::vector<int>& solidIds,
+                    std::vector<std::string>& warnings)
+{
+  std::ostringstream overlapping, touching;
+  int overlaps = 0, touches = 0;
+  constexpr int listed = 12;
+  for (const SolidContact& c : contacts)
+  {
+    const bool overlap = c.sameSideTriangles > 0;
+    int& count = overlap ? overlaps : touches;
+    std::ostringstream& list = overlap ? overlapping : touching;
+    if (count < listed)
+    {
+      list << (count ? ", " : "") << solidIds[c.solidA] << " and " << solidIds[c.solidB] << " ("
+           << (overlap ? c.sameSideTriangles : c.splitNodes) << ")";
+    }
+    ++count;
+  }
+  auto more = [](int count)
+  { return count > listed ? ", and " + std::to_string(count - listed) + " more pairs" : ""; };
+  if (overlaps)
+  {
+    warnings.push_back("solids " + overlapping.str() + more(overlaps) +
+                       " overlap (in brackets: boundary triangles of both on the same side): each "
+                       "is meshed on its own and their meshes share no nodes there");
+  }
+  if (touches)
+  {
+    warnings.push_back("solids " + touching.str() + more(touches) +
+                       " meet at nodes (in brackets: how many) without a face they share there, "
+                       "along an edge or at a point: their meshes are not joined at those nodes");
+  }
+}
 }
 
 TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
@@ -105,8 +143,32 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
   }
   result.quadratic = quadratic > 0;
 
+  std::vector<std::vector<std::array<std::int64_t, 3>>> solidTriangles;
+  std::vector<int> solidIdOfIndex;
   for (const auto& [solidId, triangles] : trianglesBySolid)
   {
+    solidIdOfIndex.push_back(solidId);
+    auto& list = solidTriangles.emplace_back();
+    for (const auto& t : triangles)
+    {
+      list.push_back({ t[0], t[1], t[2] });
+    }
+  }
+  NodeCopies copies;
+  if (solidTriangles.size() > 1)
+  {
+    std::vector<Eigen::Vector3d> points(static_cast<size_t>(input->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      input->GetPoint(i, points[i].data());
+    }
+    copies = assignNodeCopies(solidTriangles, points);
+    reportContacts(copies.contacts, solidIdOfIndex, result.warnings);
+  }
+
+  for (const auto& [solidId, triangles] : trianglesBySolid)
+  {
+    const size_t index = result.solids.size();
     SolidSurface solid;
     solid.solidId = solidId;
     std::unordered_map<vtkIdType, int> local;
@@ -120,6 +182,7 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
         {
           it = local.emplace(t[k], static_cast<int>(solid.inputIds.size())).first;
           solid.inputIds.push_back(t[k]);
+          solid.pointCopies.push_back(copies.copyOf(index, t[k]));
           double p[3];
           input->GetPoint(t[k], p);
           solid.surface.points.emplace_back(p[0], p[1], p[2]);

@@ -21,6 +21,10 @@ struct SolidSurface
   int solidId = 0;
   SurfaceTriangulation surface;    // core input: corner points of this solid only
   std::vector<vtkIdType> inputIds; // surface.points[i] is input point inputIds[i]
+  // The copy of input point inputIds[i] this solid uses: 0, unless solids meet at the point
+  // without sharing a face through it (then each group of solids joined by faces there gets a
+  // copy of its own, numbered from 0).
+  std::vector<int> pointCopies;
 };
 
 struct TriangleSurfaceInput
@@ -32,12 +36,18 @@ struct TriangleSurfaceInput
   int skippedOpenTriangles = 0; // triangles with SolidId < 0: faces that bound no solid
   // Mid-node of each quadratic boundary edge: (min, max) input corner id -> input mid id.
   std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> edgeMidNodes;
+  // Solids meeting at nodes without a face they share there, and solids overlapping (the same
+  // boundary triangle on the same side of both): one message each.
+  std::vector<std::string> warnings;
 };
 
 // Reads the triangles of `input`, merging points with identical coordinates, and groups them by
 // the cell array "SolidId" when present (triangles with a negative SolidId, faces of no solid,
 // are skipped and counted). Other cell types than (quadratic) triangles, vertices
-// and lines give an error.
+// and lines give an error. Two solids share a node only through a face they both bound from
+// opposite sides (a glued interface): solids that touch along an edge or at a point only, or
+// that overlap, get separate copies of the node, so that each solid's tetrahedra have an
+// edge-manifold boundary and no face is used by tets on its same side twice.
 TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input);
 }
 

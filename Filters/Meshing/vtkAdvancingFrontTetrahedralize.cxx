@@ -53,6 +53,11 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
       << " triangles with a negative SolidId (faces that bound no solid) are ignored");
   }
 
+  for (const std::string& warning : surface.warnings)
+  {
+    vtkWarningWithObjectMacro(self, << warning);
+  }
+
   const auto start = std::chrono::steady_clock::now();
   std::vector<const afm::SurfaceTriangulation*> surfaces;
   for (const afm::SolidSurface& solid : surface.solids)

@@ -141,8 +141,10 @@ tets = AdvancingFrontTetrahedralize(Input=surface)  # noqa: F821
 tet_messages = T.Messages(tets)
 tets.UpdatePipeline()
 c.check(not tet_messages.errors, "%s: tetrahedralization errors %s" % (name, tet_messages.errors))
-# Allowed warnings: faces of no solid are ignored; a curved edge straightened as the last resort.
-c.check(all("no solid" in w or "straightened" in w for w in tet_messages.warnings),
+# Allowed warnings: faces of no solid are ignored; a curved edge straightened as the last resort;
+# solids that overlap or touch along edges only are not joined there (their meshes share no nodes).
+allowed = ("no solid", "straightened", " overlap (in brackets", "without a face they share")
+c.check(all(any(a in w for a in allowed) for w in tet_messages.warnings),
         "%s: warnings %s" % (name, tet_messages.warnings))
 for w in tet_messages.warnings:
     print("warning: " + w.strip().splitlines()[-1])

@@ -1,6 +1,7 @@
 """pvpython: Advancing Front Tetrahedralize on surfaces built from ParaView sources (a sphere,
 a box, a two-shell hollow sphere, an STL file, a quadratic sphere), each checked by the
-independent meshcheck.py; the histogram port and summary; empty, open and non-triangle input."""
+independent meshcheck.py; solids touching along an edge or overlapping; the histogram port and
+summary; empty, open and non-triangle input."""
 import json
 import math
 import os
@@ -136,6 +137,53 @@ msgs2.clear()
 bad2.UpdatePipeline()
 c.check(not msgs2.errors and simple.servermanager.Fetch(bad2).GetNumberOfCells() > 0,
         "a good surface after a bad one failed")
+
+# Solids that touch along an edge only, or overlap, are not joined there: the tets' boundary
+# stays edge-manifold (meshcheck) and a warning says so. Cubes with 4 x 4 squares per side.
+def cube_solids(offsets):
+    from paraview.vtk.vtkCommonCore import vtkIntArray
+    from paraview.vtk.vtkCommonDataModel import vtkPolyData, vtkCellArray
+    points, polys, solid_ids = vtkPoints(), vtkCellArray(), vtkIntArray()
+    solid_ids.SetName("SolidId")
+    n = 4
+    for solid, (ox, oy, oz) in enumerate(offsets):
+        for axis in range(3):
+            for side in (0, 1):
+                base = points.GetNumberOfPoints()
+                for i in range(n + 1):
+                    for j in range(n + 1):
+                        p = [0.0, 0.0, 0.0]
+                        p[axis], p[(axis + 1) % 3], p[(axis + 2) % 3] = side, i / n, j / n
+                        points.InsertNextPoint(p[0] + ox, p[1] + oy, p[2] + oz)
+                for i in range(n):
+                    for j in range(n):
+                        a, b = base + i * (n + 1) + j, base + (i + 1) * (n + 1) + j
+                        quad = [(a, b, b + 1), (a, b + 1, a + 1)]
+                        for t in quad:
+                            polys.InsertNextCell(3, t if side else (t[0], t[2], t[1]))
+                            solid_ids.InsertNextValue(solid)
+    poly = vtkPolyData()
+    poly.SetPoints(points)
+    poly.SetPolys(polys)
+    poly.GetCellData().AddArray(solid_ids)
+    producer = simple.TrivialProducer()
+    producer.GetClientSideObject().SetOutput(poly)
+    return producer
+
+
+for name, offsets, words in (("edge_contact", [(0, 0, 0), (1, 1, 0)], "without a face they share"),
+                             ("coincident", [(0, 0, 0), (0, 0, 0)], "overlap")):
+    solids = cube_solids(offsets)
+    contact = AdvancingFrontTetrahedralize(Input=solids)  # noqa: F821
+    msgs4 = T.Messages(contact)
+    contact.UpdatePipeline()
+    c.check(any(words in w for w in msgs4.warnings), "%s: warnings %s" % (name, msgs4.warnings))
+    mesh_file = os.path.join(tmp, name + ".vtu")
+    T.save(mesh_file, simple.OutputPort(contact, 0))
+    report = T.meshcheck(mesh_file)
+    if report is not None:
+        c.check(report["ok"], "%s: meshcheck failed: %s" % (name, json.dumps(report)[:2000]))
+        c.check(abs(report["volume_tets"] - 2) < 1e-9, "%s: volume %s" % (name, report["volume_tets"]))
 
 # Empty input: empty output, no error.
 empty = simple.Clip(Input=sphere, ClipType="Plane", Invert=0)

@@ -8,6 +8,7 @@ add_library(afm_volume
   MeshState.cxx
   Move.cxx
   OverlapCheck.cxx
+  SolidNodeSharing.cxx
   NodeFaceDistanceCheck.cxx
   EdgeDistanceCheck.cxx
   CornerTet.cxx
