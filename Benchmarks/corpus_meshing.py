@@ -3,6 +3,7 @@ pipeline at default settings (10-node, what afm-mesh does) beside gmsh 4.8.4 on 
 the same size, in one run: how many files each tool meshes validly.
 
     /usr/bin/python3 Benchmarks/corpus_meshing.py [--files a.igs,b.stp] [--timeout 600] [--no-gmsh]
+        [--update]   (--update: measure --files again, keep the other rows of the last run)
 
 Ours: `afm_steps.py cad` (reader without display tessellation -> BRepSurfaceMesh ->
 AdvancingFrontTetrahedralize), seconds per stage. gmsh: `gmsh FILE -3 -order 2 -nt 1` with OCC
@@ -73,61 +74,75 @@ def quality_cells(report, reference):
             "yes" if report["ok"] else "no: " + bl.meshcheck_problems(report)[11:80]]
 
 
+def measure(folder, name, expect, ref_volume, ref_solids, workdir, args):
+    """One file's row: ('solid', row) or ('other', row)."""
+    path = os.path.join(folder, name)
+    corpus = os.path.basename(folder)
+    r = ours(path, workdir, args.timeout)
+    print(name, json.dumps({k: v for k, v in r.items() if k != "report"})[:600], flush=True)
+    if expect not in ("solid", "solid*"):
+        outcome = r.get("failed") or ("; ".join(r["errors"])[:160] if r["errors"] else
+                                       "meshed (%s tets)" % r.get("tets"))
+        return "other", [corpus, "`%s`" % name, expect, outcome, "%.1f" % r["seconds"]]
+    reference = ref_volume or r.get("brep_volume")
+    ours_cells = quality_cells(r.get("report"), reference)
+    if r.get("failed") or r.get("errors"):
+        ours_cells[-1] = "no: " + (r.get("failed") or "; ".join(r["errors"]))[:110]
+    stage = ["%.1f" % r[k] if k in r else "-" for k in
+             ("read_seconds", "surface_seconds", "volume_seconds")]
+    row = [corpus, "`%s`" % name, "%s/%s" % (r.get("solids", "-"), ref_solids or "?")]
+    row += stage + ours_cells
+    if not args.no_gmsh:
+        g = gmsh(path, r.get("element_size"), workdir, args.timeout)
+        g_cells = quality_cells(g.get("report"), reference)
+        if g.get("failed"):
+            g_cells[-1] = "no: " + g["failed"][:80]
+        row += ["%.1f" % g["seconds"], g_cells[0], g_cells[1], g_cells[3], g_cells[4],
+                g_cells[5]]
+        print("  gmsh", g_cells, flush=True)
+    return "solid", row
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--files", default="", help="comma-separated file names (default: all)")
     parser.add_argument("--timeout", type=float, default=600)
     parser.add_argument("--no-gmsh", action="store_true")
+    parser.add_argument("--update", action="store_true",
+                        help="measure only --files again and keep the other rows of the last run "
+                             "(Benchmarks/results/OUT.json)")
     parser.add_argument("--out", default="corpus_meshing")
     args = parser.parse_args()
     wanted = set(filter(None, args.files.split(",")))
     workdir = tempfile.mkdtemp(prefix="afm_corpus_bench_")
-    solid_rows, other_rows = [], []
-    counts = {"files": 0, "ours": 0, "gmsh": 0}
+    rows_file = os.path.join(bl.RESULTS, args.out + ".json")
+    rows = {}  # file name -> [kind, row], in corpus order
+    if args.update and os.path.exists(rows_file):
+        rows = json.load(open(rows_file))
+    os.makedirs(bl.RESULTS, exist_ok=True)
+    order = []
     for folder, name, expect, ref_volume, ref_solids in bl.corpus_rows():
+        order.append(name)
         if wanted and name not in wanted:
             continue
-        path = os.path.join(folder, name)
-        corpus = os.path.basename(folder)
-        r = ours(path, workdir, args.timeout)
-        print(name, json.dumps({k: v for k, v in r.items() if k != "report"})[:600], flush=True)
-        if expect not in ("solid", "solid*"):
-            outcome = r.get("failed") or ("; ".join(r["errors"])[:160] if r["errors"] else
-                                           "meshed (%s tets)" % r.get("tets"))
-            other_rows.append([corpus, "`%s`" % name, expect, outcome, "%.1f" % r["seconds"]])
-            continue
-        counts["files"] += 1
-        reference = ref_volume or r.get("brep_volume")
-        ours_cells = quality_cells(r.get("report"), reference)
-        ours_ok = ours_cells[-1] == "yes"
-        if r.get("failed") or r.get("errors"):
-            ours_cells[-1] = "no: " + (r.get("failed") or "; ".join(r["errors"]))[:110]
-        counts["ours"] += ours_ok
-        stage = ["%.1f" % r[k] if k in r else "-" for k in
-                 ("read_seconds", "surface_seconds", "volume_seconds")]
-        row = [corpus, "`%s`" % name, "%s/%s" % (r.get("solids", "-"), ref_solids or "?")]
-        row += stage + ours_cells
-        if not args.no_gmsh:
-            g = gmsh(path, r.get("element_size"), workdir, args.timeout)
-            g_cells = quality_cells(g.get("report"), reference)
-            if g.get("failed"):
-                g_cells[-1] = "no: " + g["failed"][:80]
-            counts["gmsh"] += g_cells[-1] == "yes"
-            row += ["%.1f" % g["seconds"], g_cells[0], g_cells[1], g_cells[3], g_cells[4],
-                    g_cells[5]]
-            print("  gmsh", g_cells, flush=True)
-        solid_rows.append(row)
+        rows[name] = list(measure(folder, name, expect, ref_volume, ref_solids, workdir, args))
+        with open(rows_file, "w") as f:  # after every file: a long run keeps what it measured
+            json.dump(rows, f, indent=0)
+    solid_rows = [rows[n][1] for n in order if n in rows and rows[n][0] == "solid"]
+    other_rows = [rows[n][1] for n in order if n in rows and rows[n][0] == "other"]
+    with_gmsh = bool(solid_rows) and len(solid_rows[0]) > 12
     headers = ["corpus", "file", "solids ours/ref", "read s", "surface s", "volume s", "tets",
                "mean S", "min S", "min dihedral", "volume vs ref", "valid"]
-    if not args.no_gmsh:
+    if with_gmsh:
         headers += ["gmsh s", "gmsh tets", "gmsh mean S", "gmsh min dihedral", "gmsh volume",
                     "gmsh valid"]
     summary = "Solid files: %d; meshed validly by ours: %d%s." % (
-        counts["files"], counts["ours"],
-        "" if args.no_gmsh else ", by gmsh: %d" % counts["gmsh"])
+        len(solid_rows), sum(r[11] == "yes" for r in solid_rows),
+        ", by gmsh: %d" % sum(r[-1] == "yes" for r in solid_rows) if with_gmsh else "")
     notes = [summary,
-             "Ours at default settings, 10-node (afm-mesh's defaults); gmsh at our element size, "
-             "second order, OCC healing and sewing. Volume vs the corpus2 README's reference "
+             "Ours at default settings, 10-node (afm-mesh's defaults, threads: all cores, used "
+             "across solids); gmsh at our element size, second order, OCC healing and sewing, "
+             "one thread. Volume vs the corpus2 README's reference "
              "(corpus: OCCT's volume of our reader's B-Rep). 'valid' is meshcheck.py's verdict "
              "(positive, conforming, closed, tet volume = enclosed volume)."]
     tables = [("Solid files", bl.markdown_table(headers, solid_rows))]

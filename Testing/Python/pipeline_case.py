@@ -100,6 +100,7 @@ c.check(good >= args.min_good_angle_fraction, "%s: only %.2f%% of triangles have
 c.check(ratio.mean() >= args.min_mean_radius_ratio, "%s: mean 2r/R %.3f < %.3f"
         % (name, ratio.mean(), args.min_mean_radius_ratio))
 
+points = vtk_to_numpy(surf.GetPoints().GetData())
 # Each solid's triangles: every edge once in each direction (closed and consistently oriented).
 triangles = [[surf.GetCell(i).GetPointId(k) for k in range(3)] for i in range(surf.GetNumberOfCells())]
 for sid in sorted(set(solid_ids.tolist()) - {-1}):
@@ -112,7 +113,6 @@ for sid in sorted(set(solid_ids.tolist()) - {-1}):
     c.check(not bad, "%s: solid %d surface not closed/oriented at %d edges" % (name, sid, len(bad)))
 
 # The linear surface of the solids encloses the exact B-Rep volume (divergence theorem).
-points = vtk_to_numpy(surf.GetPoints().GetData())
 enclosed = 0.0
 for t, s_ in zip(triangles, solid_ids):
     if s_ >= 0:
@@ -124,10 +124,25 @@ print("%s: linear surface volume %.6g, B-Rep volume %.6g (%+.2f%%)"
 c.check(exact and abs(enclosed - exact) <= args.max_volume_error * abs(exact),
         "%s: the surface encloses %.6g, the B-Rep volume is %s" % (name, enclosed, exact))
 
-# The boundary the tetrahedra must have: solid triangles, minus faces shared by two solids.
+# The boundary the tetrahedra must have: solid triangles, minus the faces two solids share
+# from opposite sides (by position: the filter merges points with equal coordinates, so touching
+# solids whose face meshes coincide are joined there too).
+position = {}
+node = [position.setdefault(tuple(p), i) for i, p in enumerate(points.tolist())]
 solid_tris = [tuple(t) for t, s in zip(triangles, solid_ids) if s >= 0]
-keys = Counter(frozenset(t) for t in solid_tris)
-boundary = [t for t in solid_tris if keys[frozenset(t)] == 1]
+uses = {}
+for t, s_ in zip(triangles, solid_ids):
+    if s_ >= 0:
+        a, b, cc = (node[v] for v in t)
+        m = min(range(3), key=lambda k: (a, b, cc)[k])
+        ring = (a, b, cc)[m:] + (a, b, cc)[:m]
+        uses.setdefault((ring[0],) + tuple(sorted(ring[1:])), []).append((s_, ring[1] < ring[2]))
+interface = {k for k, u in uses.items()
+             if len(u) == 2 and u[0][0] != u[1][0] and u[0][1] != u[1][1]}
+def key_of(t):
+    ids = [node[v] for v in t]
+    return (min(ids),) + tuple(sorted(ids)[1:])
+boundary = [t for t in solid_tris if key_of(t) not in interface]
 poly = vtkPolyData()
 poly.SetPoints(surf.GetPoints())
 cells = vtkCellArray()
