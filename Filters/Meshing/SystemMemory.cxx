@@ -1,5 +1,7 @@
 #include "SystemMemory.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -32,5 +34,15 @@ double totalMemoryBytes()
 double availableMemoryBytes()
 {
   return meminfo("MemAvailable");
+}
+
+double reservedMemoryBytes(double total)
+{
+  const char* mb = std::getenv("AFM_MEMORY_RESERVE_MB");
+  if (mb && *mb)
+  {
+    return std::atof(mb) * 1024 * 1024;
+  }
+  return std::max(256.0 * 1024 * 1024, 0.03 * total);
 }
 }

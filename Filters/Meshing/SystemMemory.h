@@ -7,6 +7,9 @@ namespace afm
 {
 double totalMemoryBytes();     // MemTotal; -1 if unknown
 double availableMemoryBytes(); // MemAvailable; -1 if unknown
+// Below this much free memory meshing stops with a message rather than risk the OOM killer:
+// AFM_MEMORY_RESERVE_MB, or by default 3% of `total` and at least 256 MB.
+double reservedMemoryBytes(double total);
 }
 
 #endif

@@ -127,7 +127,10 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
       for (int e = 0; e < 3; ++e)
       {
         const vtkIdType a = corners[e], b = corners[(e + 1) % 3];
-        result.edgeMidNodes[{ std::min(a, b), std::max(a, b) }] = canonical[ids->GetId(3 + e)];
+        const vtkIdType mid = canonical[ids->GetId(3 + e)];
+        InputMidNode& node = result.volume.edgeMidNodes[{ std::min(a, b), std::max(a, b) }];
+        node.inputId = mid;
+        input->GetPoint(mid, node.position.data());
       }
     }
     else
@@ -168,8 +171,8 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
 
   for (const auto& [solidId, triangles] : trianglesBySolid)
   {
-    const size_t index = result.solids.size();
-    SolidSurface solid;
+    const size_t index = result.volume.solids.size();
+    SolidInput solid;
     solid.solidId = solidId;
     std::unordered_map<vtkIdType, int> local;
     for (const auto& t : triangles)
@@ -191,7 +194,7 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
       }
       solid.surface.triangles.push_back(tri);
     }
-    result.solids.push_back(std::move(solid));
+    result.volume.solids.push_back(std::move(solid));
   }
   result.ok = true;
   return result;

@@ -3,39 +3,24 @@
 #ifndef afm_TriangleSurfaceInput_h
 #define afm_TriangleSurfaceInput_h
 
-#include "Tetrahedralizer.h"
+#include "VolumePipeline.h"
 
 #include "vtkType.h"
 
-#include <map>
 #include <string>
-#include <utility>
 #include <vector>
 
 class vtkDataSet;
 
 namespace afm
 {
-struct SolidSurface
-{
-  int solidId = 0;
-  SurfaceTriangulation surface;    // core input: corner points of this solid only
-  std::vector<vtkIdType> inputIds; // surface.points[i] is input point inputIds[i]
-  // The copy of input point inputIds[i] this solid uses: 0, unless solids meet at the point
-  // without sharing a face through it (then each group of solids joined by faces there gets a
-  // copy of its own, numbered from 0).
-  std::vector<int> pointCopies;
-};
-
 struct TriangleSurfaceInput
 {
   bool ok = false;
   std::string error;
-  bool quadratic = false; // every triangle is VTK_QUADRATIC_TRIANGLE
-  std::vector<SolidSurface> solids;
+  bool quadratic = false;       // every triangle is VTK_QUADRATIC_TRIANGLE
+  VolumeMeshingInput volume;    // one closed surface per solid; curved edge mid-nodes
   int skippedOpenTriangles = 0; // triangles with SolidId < 0: faces that bound no solid
-  // Mid-node of each quadratic boundary edge: (min, max) input corner id -> input mid id.
-  std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> edgeMidNodes;
   // Solids meeting at nodes without a face they share there, and solids overlapping (the same
   // boundary triangle on the same side of both): one message each.
   std::vector<std::string> warnings;

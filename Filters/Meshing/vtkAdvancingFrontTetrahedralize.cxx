@@ -1,7 +1,7 @@
 #include "vtkAdvancingFrontTetrahedralize.h"
 
-#include "ParallelSolidMesher.h"
 #include "SolidDistribution.h"
+#include "SystemMemory.h"
 #include "TetMeshOutput.h"
 #include "TriangleSurfaceInput.h"
 
@@ -59,11 +59,6 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   }
 
   const auto start = std::chrono::steady_clock::now();
-  std::vector<const afm::SurfaceTriangulation*> surfaces;
-  for (const afm::SolidSurface& solid : surface.solids)
-  {
-    surfaces.push_back(&solid.surface);
-  }
   afm::SolidMeshingOptions options;
   options.elementSize = self->GetElementSize();
   options.growthRate = self->GetGrowthRate();
@@ -72,7 +67,10 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   options.threads = self->GetNumberOfThreads();
   options.progress = [self](double f) { self->UpdateProgress(0.98 * f); };
   options.abortRequested = [self]() { return self->CheckAbort(); };
-  afm::SolidMeshingRun run = afm::meshSolids(surfaces, options);
+  options.availableMemoryBytes = afm::availableMemoryBytes;
+  options.memoryTotalBytes = afm::totalMemoryBytes();
+  options.memoryReserveBytes = afm::reservedMemoryBytes(options.memoryTotalBytes);
+  const afm::VolumeMeshingResult run = afm::meshVolume(surface.volume, options, local.quadratic);
   if (run.aborted)
   {
     output->Initialize();
@@ -84,71 +82,47 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
     local.error = "Advancing front " + run.memoryError;
     return local;
   }
-
-  afm::TetMeshOutput mesh(input, surface, local.quadratic);
-  std::string failures;
-  double frontSeconds = 0, optimizationSeconds = 0;
-  for (size_t i = 0; i < surface.solids.size(); ++i)
+  for (const std::string& warning : run.warnings)
   {
-    const afm::SolidSurface& solid = surface.solids[i];
-    const afm::MeshedSolid& meshed = run.solids[i];
-    frontSeconds += meshed.frontSeconds;
-    optimizationSeconds += meshed.optimizationSeconds;
-    if (meshed.result.status != afm::TetrahedralizeResult::Status::Success)
-    {
-      failures += "solid " + std::to_string(solid.solidId) + ": " + meshed.result.message + "\n";
-    }
-    else if (!meshed.result.warning.empty())
-    {
-      vtkWarningWithObjectMacro(self,
-                                << "solid " << solid.solidId << ": " << meshed.result.warning);
-    }
-    if (meshed.optimized)
-    {
-      mesh.addSolid(solid, meshed.result, meshed.origin, meshed.pointsBefore);
-    }
-    else
-    {
-      mesh.addSolid(solid, meshed.result);
-    }
-    run.solids[i] = afm::MeshedSolid(); // copied into the output: free it now
+    vtkWarningWithObjectMacro(self, << warning);
   }
-  local.summary = mesh.finish(output);
-  local.summary.frontSeconds = frontSeconds;
-  local.summary.optimizationSeconds = optimizationSeconds;
+  local.summary = afm::writeTetMesh(*run.mesh, output);
+  local.summary.frontSeconds = run.frontSeconds;
+  local.summary.optimizationSeconds = run.optimizationSeconds;
   local.summary.seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (mesh.StraightenedEdges > 0)
+  const afm::CurvedRepairReport& repair = run.mesh->repair;
+  if (repair.straightenedEdges > 0)
   {
     vtkWarningWithObjectMacro(
       self,
-      << mesh.StraightenedEdges
+      << repair.straightenedEdges
       << " curved boundary edge(s) had to be straightened to keep 10-node elements valid"
-      << (mesh.StraightenedElements > 0
-            ? "; " + std::to_string(mesh.StraightenedElements) +
+      << (repair.straightenedElements > 0
+            ? "; " + std::to_string(repair.straightenedElements) +
                 " element(s) were made straight-sided (field StraightSidedElements)"
             : std::string()));
   }
-  else if (mesh.StraightenedElements > 0)
+  else if (repair.straightenedElements > 0)
   {
     vtkWarningWithObjectMacro(
       self,
-      << mesh.StraightenedElements
+      << repair.straightenedElements
       << " 10-node element(s) were straightened (all mid-nodes "
          "at edge midpoints, field StraightSidedElements) to keep them valid");
   }
-  if (mesh.InvalidCurvedAfter > 0)
+  if (repair.invalidAfter > 0)
   {
-    local.error = std::to_string(mesh.InvalidCurvedAfter) +
+    local.error = std::to_string(repair.invalidAfter) +
                   " 10-node element(s) remain inverted after the curved-element repair (cell array "
                   "ScaledJacobian <= 0)";
   }
-  else if (!failures.empty())
+  else if (!run.failures.empty())
   {
     local.error =
       "Advancing front could not mesh every solid (the remaining front is in the output as "
       "triangles with Operator -1):\n" +
-      failures;
+      run.failures;
   }
   return local;
 }

@@ -46,3 +46,7 @@ endif()
 add_subdirectory(HighOrder)
 # Optimization/: quality smoothing and 2-3 / 3-2 swaps of tetrahedral meshes.
 add_subdirectory(Optimization)
+# Pipeline/: the whole volume step (solids -> tets -> optimize -> 10-node -> repair, threads).
+if(AFM_WITH_VOLUME)
+  add_subdirectory(Pipeline)
+endif()

@@ -8,7 +8,6 @@ add_library(afm_volume
   MeshState.cxx
   Move.cxx
   OverlapCheck.cxx
-  SolidNodeSharing.cxx
   NodeFaceDistanceCheck.cxx
   EdgeDistanceCheck.cxx
   CornerTet.cxx

@@ -15,7 +15,6 @@ target_link_libraries(afm_volume_fixtures PUBLIC afm_volume_testing)
 target_compile_options(afm_volume_fixtures PRIVATE ${AFM_WARNING_FLAGS})
 afm_add_gtest(afm_volume_operator_tests SOURCES TestOperators.cxx TestChecks.cxx TestRecovery.cxx LIBS afm_volume_fixtures)
 afm_add_gtest(afm_volume_interface_tests SOURCES TestInterface.cxx LIBS afm_volume_testing)
-afm_add_gtest(afm_volume_node_sharing_tests SOURCES TestSolidNodeSharing.cxx LIBS afm_volume_testing)
 # 500 random closed surfaces from a fixed seed (issue 7); prints the outcome per family.
 afm_add_gtest(afm_volume_property_tests SOURCES TestProperty.cxx RandomSurfaces.cxx
   LIBS afm_volume_testing)

@@ -1,6 +1,5 @@
 #include "ParallelSolidMesher.h"
 
-#include "SystemMemory.h"
 #include "TetMeshOptimizer.h"
 
 #include <algorithm>
@@ -8,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -19,18 +17,6 @@ namespace afm
 {
 namespace
 {
-// Below this much free memory the run stops with a message rather than risk the OOM killer:
-// AFM_MEMORY_RESERVE_MB, or by default 3% of the machine's memory and at least 256 MB.
-double reservedMemoryBytes(double total)
-{
-  const char* mb = std::getenv("AFM_MEMORY_RESERVE_MB");
-  if (mb && *mb)
-  {
-    return std::atof(mb) * 1024 * 1024;
-  }
-  return std::max(256.0 * 1024 * 1024, 0.03 * total);
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -164,8 +150,8 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
       });
   }
 
-  const double memoryTotal = totalMemoryBytes();
-  const double memoryReserve = reservedMemoryBytes(memoryTotal);
+  const double memoryTotal = options.memoryTotalBytes;
+  const double memoryReserve = options.memoryReserveBytes;
   std::unique_lock<std::mutex> lock(mutex);
   while (running > 0)
   {
@@ -185,7 +171,7 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
       run.aborted = true;
       stop = true;
     }
-    const double available = availableMemoryBytes();
+    const double available = options.availableMemoryBytes ? options.availableMemoryBytes() : -1.0;
     if (!stop && available >= 0 && available < memoryReserve)
     {
       const auto mb = [](double bytes) { return std::to_string(std::llround(bytes / 1048576)); };

@@ -22,6 +22,11 @@ struct SolidMeshingOptions
   int threads = 0;                      // 0: one per core
   std::function<void(double)> progress; // called on the calling thread only
   std::function<bool()> abortRequested; // called on the calling thread only
+  // The memory watchdog: below memoryReserveBytes of availableMemoryBytes() (-1: unknown) the
+  // run stops with a message rather than risk the OOM killer. No function: no watchdog.
+  std::function<double()> availableMemoryBytes;
+  double memoryReserveBytes = 0;
+  double memoryTotalBytes = -1; // for the message
 };
 
 struct MeshedSolid
