@@ -230,6 +230,14 @@
         <Documentation>Threads that mesh solids in parallel, each solid on one thread from start
           to end, so the mesh is the same whatever the number. 0: one per core.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MemoryReserve" command="SetMemoryReserve"
+        number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="-1"/>
+        <Documentation>Free memory (MB) below which meshing stops with an error rather than
+          risk the kernel's out-of-memory killer. -1: the environment variable
+          AFM_MEMORY_RESERVE_MB, else 3% of the machine's memory and at least 256 MB; 0: no
+          guard.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Quality Histogram" index="1"/>
       <Hints>

@@ -7,6 +7,8 @@
 
 #include <TopoDS_Shape.hxx>
 
+#include "SizeFunction.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -19,10 +21,10 @@ namespace afm
 struct BRepSurfaceMeshOptions
 {
   int order = 2;                 // 1: 3-node triangles, 2: 6-node with mid-nodes on the geometry
-  double elementSize = 0;        // 0: automatic, 1/25 of the bounding-box diagonal
+  double elementSize = 0;        // 0: automatic, 1/20 of the bounding-box diagonal
   double minElementSize = 0;     // 0: elementSize / 100
   double curvatureElements = 12; // elements per 2*pi radians of curvature; 0 = off
-  double growthRate = 1.3;       // largest ratio of neighbouring sizes
+  double growthRate = defaultSurfaceGrowthRate; // largest ratio of neighbouring sizes
   // Proximity sizing: a solid's wall gets at least this many elements across its thickness
   // (down to minElementSize); 0 = off.
   double elementsAcrossThickness = 2;

@@ -6,15 +6,17 @@
 #include "TriangleSurfaceInput.h"
 
 #include "vtkDataSet.h"
-#include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <chrono>
+#include <cstdlib>
+#include <mutex>
 #include <new>
 #include <string>
 
@@ -67,9 +69,24 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   options.threads = self->GetNumberOfThreads();
   options.progress = [self](double f) { self->UpdateProgress(0.98 * f); };
   options.abortRequested = [self]() { return self->CheckAbort(); };
+  // The advancing front's trace (totals and recovery steps) with Debug on or AFM_VOLUME_TRACE.
+  if (self->GetDebug() || std::getenv("AFM_VOLUME_TRACE"))
+  {
+    options.verbosity = 2;
+    options.message = [&surface](size_t solid, int, const std::string& text)
+    {
+      static std::mutex mutex;
+      const std::lock_guard<std::mutex> lock(mutex);
+      const std::string line =
+        "solid " + std::to_string(surface.volume.solids[solid].solidId) + ": " + text + "\n";
+      vtkOutputWindowDisplayText(line.c_str());
+    };
+  }
   options.availableMemoryBytes = afm::availableMemoryBytes;
   options.memoryTotalBytes = afm::totalMemoryBytes();
-  options.memoryReserveBytes = afm::reservedMemoryBytes(options.memoryTotalBytes);
+  options.memoryReserveBytes = self->GetMemoryReserve() >= 0
+                                 ? self->GetMemoryReserve() * 1024 * 1024
+                                 : afm::reservedMemoryBytes(options.memoryTotalBytes);
   const afm::VolumeMeshingResult run = afm::meshVolume(surface.volume, options, local.quadratic);
   if (run.aborted)
   {
@@ -129,6 +146,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
 }
 
 vtkAdvancingFrontTetrahedralize::vtkAdvancingFrontTetrahedralize()
+  : GrowthRate(afm::defaultVolumeGrowthRate)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
@@ -144,19 +162,12 @@ int vtkAdvancingFrontTetrahedralize::FillInputPortInformation(int, vtkInformatio
 
 int vtkAdvancingFrontTetrahedralize::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
-  return 1;
-}
-
-int vtkAdvancingFrontTetrahedralize::ProcessRequest(vtkInformation* request,
-                                                    vtkInformationVector** inputVector,
-                                                    vtkInformationVector* outputVector)
-{
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  if (port == 1)
   {
-    return this->RequestData(request, inputVector, outputVector);
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
   }
-  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+  return this->Superclass::FillOutputPortInformation(port, info);
 }
 
 int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
@@ -210,4 +221,5 @@ void vtkAdvancingFrontTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Optimize: " << this->Optimize << "\n";
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "MemoryReserve: " << this->MemoryReserve << "\n";
 }

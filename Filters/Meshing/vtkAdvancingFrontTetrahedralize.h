@@ -28,13 +28,13 @@
 
 #include "afmFiltersMeshingModule.h"
 
-#include "vtkAlgorithm.h"
+#include "vtkUnstructuredGridAlgorithm.h"
 
-class AFMFILTERSMESHING_EXPORT vtkAdvancingFrontTetrahedralize : public vtkAlgorithm
+class AFMFILTERSMESHING_EXPORT vtkAdvancingFrontTetrahedralize : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkAdvancingFrontTetrahedralize* New();
-  vtkTypeMacro(vtkAdvancingFrontTetrahedralize, vtkAlgorithm);
+  vtkTypeMacro(vtkAdvancingFrontTetrahedralize, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Orders
@@ -71,7 +71,11 @@ public:
   vtkSetClampMacro(NumberOfThreads, int, 0, 256);
   vtkGetMacro(NumberOfThreads, int);
 
-  int ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Free memory (MB) below which meshing stops with an error rather than risk the kernel's
+  /// OOM killer. -1 (default): the environment variable AFM_MEMORY_RESERVE_MB, else 3% of the
+  /// machine's memory and at least 256 MB; 0: no guard.
+  vtkSetClampMacro(MemoryReserve, double, -1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MemoryReserve, double);
 
 protected:
   vtkAdvancingFrontTetrahedralize();
@@ -79,7 +83,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  virtual int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   vtkAdvancingFrontTetrahedralize(const vtkAdvancingFrontTetrahedralize&) = delete;
@@ -87,10 +91,11 @@ private:
 
   int Order = ORDER_FROM_INPUT;
   double ElementSize = 0.0;
-  double GrowthRate = 1.2;
+  double GrowthRate; // afm::defaultVolumeGrowthRate
   bool Optimize = true;
   int OptimizationPasses = 3;
   int NumberOfThreads = 0;
+  double MemoryReserve = -1.0;
 };
 
 #endif

@@ -2,6 +2,7 @@
 
 #include "BRepSurfaceMesher.h"
 #include "OCCT/BRepModel.h"
+#include "SizeFunction.h"
 #include "TriangleQuality.h"
 
 #include "vtkCellData.h"
@@ -23,7 +24,10 @@
 
 vtkStandardNewMacro(vtkBRepSurfaceMesh);
 
-vtkBRepSurfaceMesh::vtkBRepSurfaceMesh() = default;
+vtkBRepSurfaceMesh::vtkBRepSurfaceMesh()
+  : GrowthRate(afm::defaultSurfaceGrowthRate)
+{
+}
 
 int vtkBRepSurfaceMesh::FillInputPortInformation(int, vtkInformation* info)
 {

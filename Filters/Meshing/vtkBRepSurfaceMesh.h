@@ -70,7 +70,7 @@ private:
   double ElementSize = 0.0;
   double MinElementSize = 0.0;
   double CurvatureElements = 12.0;
-  double GrowthRate = 1.3;
+  double GrowthRate; // afm::defaultSurfaceGrowthRate
   int ElementsAcrossThickness = 2;
 };
 

@@ -47,6 +47,21 @@ if total is None:
     raise SystemExit(T.SKIP)
 run("reserve", {"AFM_MEMORY_RESERVE_MB": str(total + 1)})
 
+# The same reserve as the filter's property (what the GUI and state files see), over the
+# environment's: a reserve of 0 there would switch the guard off.
+reserve_script = os.path.join(tmp, "reserve.py")
+with open(reserve_script, "w") as f:
+    f.write("import afm_testing as T\nT.load_plugin(globals())\n"
+            "s = BRepSurfaceMesh(Input=IGESBRepReader(FileName=%r), ElementSize=0.15, Order=1)\n"
+            "t = AdvancingFrontTetrahedralize(Input=s, Optimize=0, MemoryReserve=%d)\n"
+            "m = T.Messages(t)\nt.UpdatePipeline()\nprint('ERRORS', m.errors)\n"
+            % (model, total + 1))
+prop = subprocess.run([sys.argv[1], reserve_script], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                      text=True, timeout=900, env=dict(os.environ, AFM_MEMORY_RESERVE_MB="0"))
+print("property", prop.stdout[-800:])
+c.check("out of memory" in prop.stdout and "Advancing front" in prop.stdout,
+        "MemoryReserve property: no out-of-memory error: %s" % prop.stdout[-500:])
+
 # The address space afm-mesh's pvpython needs before meshing (ParaView, OCCT, the model and its
 # surface mesh, about 1 GB), measured on the same model at its default size.
 probe_script = os.path.join(tmp, "probe.py")

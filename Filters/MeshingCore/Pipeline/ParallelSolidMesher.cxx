@@ -22,7 +22,8 @@ double secondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void meshOne(const SurfaceTriangulation& surface,
+void meshOne(size_t index,
+             const SurfaceTriangulation& surface,
              const SolidMeshingOptions& options,
              std::atomic<double>& progress,
              const std::atomic<bool>& stop,
@@ -37,6 +38,12 @@ void meshOne(const SurfaceTriangulation& surface,
   const double frontShare = options.optimize ? 0.7 : 1.0;
   af.progress = [&progress, frontShare](double f) { progress.store(frontShare * f); };
   af.abortRequested = [&stop]() { return stop.load(); };
+  if (options.message)
+  {
+    af.verbosity = options.verbosity;
+    af.message = [&options, index](int level, const std::string& text)
+    { options.message(index, level, text); };
+  }
   try
   {
     const auto start = std::chrono::steady_clock::now();
@@ -132,7 +139,8 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
       {
         for (size_t i = next++; i < n; i = next++)
         {
-          meshOne(*surfaces[i],
+          meshOne(i,
+                  *surfaces[i],
                   options,
                   progress[i],
                   stop,

@@ -16,7 +16,7 @@ namespace afm
 struct SolidMeshingOptions
 {
   double elementSize = 0;
-  double growthRate = 1.2;
+  double growthRate = defaultVolumeGrowthRate;
   bool optimize = true;
   int optimizationPasses = 3;
   int threads = 0;                      // 0: one per core
@@ -27,6 +27,10 @@ struct SolidMeshingOptions
   std::function<double()> availableMemoryBytes;
   double memoryReserveBytes = 0;
   double memoryTotalBytes = -1; // for the message
+  // The advancing front's diagnostics (see TetrahedralizeOptions::verbosity), with the index of
+  // the solid; called on the worker threads.
+  int verbosity = 0;
+  std::function<void(size_t solid, int level, const std::string&)> message;
 };
 
 struct MeshedSolid

@@ -33,13 +33,17 @@ private:
   double h_;
 };
 
+/// The surface growth rate every layer defaults to (the B-Rep Surface Mesh's GrowthRate too).
+constexpr double defaultSurfaceGrowthRate = 1.3;
+
 /// The user's size settings (the filter's properties).
 struct SizeParameters
 {
   double elementSize = 1.0;     ///< largest edge length
   double minElementSize = 0.0;  ///< smallest edge length curvature may ask for
   double curvatureElements = 0; ///< elements per 2*pi radians of curvature; 0 = off
-  double growthRate = 1.3;      ///< largest ratio of neighbouring sizes (clamped to >= 1.01)
+  double growthRate =
+    defaultSurfaceGrowthRate; ///< largest ratio of neighbouring sizes (clamped to >= 1.01)
 };
 
 /// h(x) = clamp(min(elementSize, min_i h_i + (growthRate - 1) |x - x_i|), minElementSize),
@@ -84,8 +88,8 @@ private:
   {
     Eigen::AlignedBox3d box;
     double minH;
-    int left, right;  // children, -1 for a leaf
-    int begin, end;   // a leaf's range of order_
+    int left, right; // children, -1 for a leaf
+    int begin, end;  // a leaf's range of order_
   };
   // Puts every source into the tree (they are indexed in batches as they come).
   void rebuild();

@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -184,7 +182,12 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
   int sinceSmallest = 0;
   int stalled = 0;
   std::string reason;
-  Recovery recovery(State, Sizes);
+  std::function<void(const std::string&)> trace;
+  if (Options.message && Options.verbosity >= 2)
+  {
+    trace = [this](const std::string& m) { Options.message(2, m); };
+  }
+  Recovery recovery(State, Sizes, trace);
   pushAllEdges();
   lastPassStart[0] = static_cast<int>(State.tets.size());
   while (State.front.faceCount() > 0)
@@ -280,13 +283,13 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
     }
   }
   reportProgress();
-  if (std::getenv("AFM_VOLUME_TRACE"))
-    std::fprintf(stderr,
-                 "driver: %lld steps, %d tets, %d recoveries, front %d\n",
-                 steps,
-                 State.liveTetCount(),
-                 recoveries,
-                 State.front.faceCount());
+  if (Options.message && Options.verbosity >= 1)
+  {
+    std::ostringstream text;
+    text << "driver: " << steps << " steps, " << State.liveTetCount() << " tets, " << recoveries
+         << " recoveries, front " << State.front.faceCount();
+    Options.message(1, text.str());
+  }
   if (State.front.faceCount() == 0)
     return Status::Success;
   const int stuck = recovery.stuckNode();

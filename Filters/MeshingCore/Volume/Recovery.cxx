@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdio>
-#include <cstdlib>
+#include <sstream>
+#include <utility>
 
 namespace afm
 {
@@ -82,9 +82,12 @@ std::vector<int> smallestComponent(const Front& front)
 }
 } // namespace
 
-Recovery::Recovery(MeshState& state, const VolumeSizeField& sizes)
+Recovery::Recovery(MeshState& state,
+                   const VolumeSizeField& sizes,
+                   std::function<void(const std::string&)> trace)
   : State(state)
   , Sizes(sizes)
+  , Trace(std::move(trace))
 {
 }
 
@@ -106,14 +109,13 @@ bool Recovery::recover(bool stalled)
               (++step, rebuildAroundSmallestComponent()) ||
               (++step, removeElementsNearStuckPlace());
   }
-  if (std::getenv("AFM_VOLUME_TRACE"))
-    std::fprintf(stderr,
-                 "recovery%s: step %d, front %d -> %d faces, %d tets\n",
-                 stalled ? " (stalled)" : "",
-                 step,
-                 before,
-                 State.front.faceCount(),
-                 State.liveTetCount());
+  if (Trace)
+  {
+    std::ostringstream text;
+    text << "recovery" << (stalled ? " (stalled)" : "") << ": step " << step << ", front " << before
+         << " -> " << State.front.faceCount() << " faces, " << State.liveTetCount() << " tets";
+    Trace(text.str());
+  }
   return changed;
 }
 

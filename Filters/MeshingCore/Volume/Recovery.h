@@ -8,6 +8,9 @@
 // Every step keeps the mesh valid: elements are only added through the exact checks.
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "MeshState.h"
 #include "VolumeSizeField.h"
 
@@ -17,7 +20,10 @@ namespace afm
 class Recovery
 {
 public:
-  Recovery(MeshState& state, const VolumeSizeField& sizes);
+  /// `trace`, when set, is told every recovery step.
+  Recovery(MeshState& state,
+           const VolumeSizeField& sizes,
+           std::function<void(const std::string&)> trace = {});
 
   /// Runs the steps above until one changes the mesh; false when none could. `stalled`: the
   /// front got stuck again without getting smaller than before; then step 3 (joining faces to
@@ -35,6 +41,7 @@ public:
 private:
   MeshState& State;
   const VolumeSizeField& Sizes;
+  std::function<void(const std::string&)> Trace;
   double RemovalRadius = 1.5; // in local sizes; grows with every removal
 };
 

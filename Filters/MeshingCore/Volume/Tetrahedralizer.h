@@ -34,13 +34,21 @@ enum class Operator : int
 constexpr int operatorCount = 7;
 const char* operatorName(Operator);
 
+// The interior growth rate every layer defaults to (the filter's GrowthRate property too).
+constexpr double defaultVolumeGrowthRate = 1.2;
+
 struct TetrahedralizeOptions
 {
-  double elementSize = 0;               // 0: from the surface only; >0 caps the interior size
-  double growthRate = 1.2;              // largest ratio of neighbouring sizes into the interior
+  double elementSize = 0; // 0: from the surface only; >0 caps the interior size
+  double growthRate =
+    defaultVolumeGrowthRate;            // largest ratio of neighbouring sizes into the interior
   std::function<void(double)> progress; // fraction 0..1, may be empty
   std::function<bool()> abortRequested; // polled; true => stop with status Aborted
   bool fallbackSizings = true;          // retry a stuck front with other sizings (see below)
+  // Diagnostics: message(level, text) for every level <= verbosity (1: the driver's totals per
+  // run, 2: also each recovery step); called on the meshing thread, may be empty.
+  int verbosity = 0;
+  std::function<void(int, const std::string&)> message;
 };
 
 struct TetrahedralizeResult

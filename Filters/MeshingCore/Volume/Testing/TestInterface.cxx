@@ -278,3 +278,23 @@ TEST(Interface, TinyHugeAndFarOffModels)
       EXPECT_GT(report.meanQuality, 0.6);
     }
 }
+
+// Diagnostics go to the message callback, at the levels asked for, and nowhere else.
+TEST(Interface, TraceMessagesGoToTheCallbackAtTheirLevel)
+{
+  std::vector<std::pair<int, std::string>> messages;
+  TetrahedralizeOptions options;
+  options.message = [&messages](int level, const std::string& text)
+  { messages.emplace_back(level, text); };
+  const SurfaceTriangulation cube = subdividedCube(2);
+  ASSERT_EQ(tetrahedralize(cube, options).status, Status::Success);
+  EXPECT_TRUE(messages.empty()); // verbosity 0
+  options.verbosity = 1;
+  ASSERT_EQ(tetrahedralize(cube, options).status, Status::Success);
+  ASSERT_FALSE(messages.empty());
+  for (const auto& [level, text] : messages)
+  {
+    EXPECT_EQ(level, 1);
+    EXPECT_EQ(text.rfind("driver: ", 0), 0u) << text;
+  }
+}
