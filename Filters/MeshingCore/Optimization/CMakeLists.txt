@@ -4,6 +4,7 @@ add_library(afm_optimization
   QualitySmoothing.cxx
   EdgeFaceSwaps.cxx
   NodeCollapse.cxx
+  SliverNodeInsertion.cxx
   TetMeshOptimizer.cxx)
 target_include_directories(afm_optimization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(afm_optimization PUBLIC afm_geometry Eigen3::Eigen Threads::Threads)

@@ -4,6 +4,7 @@
 #include "NodeCollapse.h"
 #include "Quality.h"
 #include "QualitySmoothing.h"
+#include "SliverNodeInsertion.h"
 
 #include <algorithm>
 #include <chrono>
@@ -217,11 +218,31 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     improveWorstElements(points, tets, fixed, moved, smoothing, options, report, aborted);
     report.worstElementSeconds = since(start);
   }
+  if (options.sliverSweeps > 0 && !aborted())
+  {
+    double minS = 0, meanS = 0;
+    qualityStats(points, tets, minS, meanS);
+    SliverInsertionOptions insertion;
+    insertion.dihedralCutoff = options.sliverDihedralCutoff;
+    insertion.minRadiusRatio = minS; // the mesh-wide minimum S never drops
+    for (int sweep = 0; sweep < options.sliverSweeps && !aborted(); ++sweep)
+    {
+      const int added = insertNodesAtSlivers(points, tets, origin, insertion);
+      report.sliverInsertions += added;
+      if (added == 0)
+        break;
+    }
+    removed.resize(points.size(), 0);
+    moved.resize(points.size(), true);
+  }
   for (std::size_t i = 0; i < n; ++i)
     if (removed[i])
       moved[i] = false;
   report.nodesMoved = static_cast<int>(std::count(moved.begin(), moved.end(), true));
   report.nodeOrigin = compactNodes(points, tets, removed);
+  for (int& from : report.nodeOrigin)
+    if (from >= static_cast<int>(n))
+      from = -1; // inserted at a sliver
   qualityStats(points, tets, report.minSAfter, report.meanSAfter);
   return report;
 }

@@ -1,6 +1,6 @@
 // Quality optimization of a tetrahedral mesh: smoothing of free nodes, 2-3 / 3-2 swaps, removal
 // of interior edges with 4..6 tets and removal of free interior nodes by edge collapse, all driven
-// by S = 3r/R of the elements they touch.
+// by S = 3r/R of the elements they touch; last, node insertion at slivers (small dihedral angles).
 #pragma once
 
 #include <Eigen/Dense>
@@ -52,6 +52,13 @@ struct TetOptimizationOptions
   /// Infinity lets the max-min moves trade the mean (mean S 0.809 -> 0.808 on a mesh whose
   /// worst tets are forced by the surface); 4 leaves forging_die's minimum at 0.498.
   double worstElementSumLoss = 8;
+  /// Last, sweeps of sliver removal by node insertion (SliverNodeInsertion.h) on the tets whose
+  /// smallest dihedral angle is below sliverDihedralCutoff: the only step that reaches slivers
+  /// with four fixed nodes. Each new tet keeps S >= the mesh's minimum S. More than 2 sweeps
+  /// cascade where the surface forces slivers (a cone tip's cap triangles: mean S -0.003 per
+  /// sweep, no gain in min dihedral). 0: off.
+  int sliverSweeps = 2;
+  double sliverDihedralCutoff = 15; ///< degrees
   /// Polled between sweeps; true stops early (the mesh is valid after every sweep).
   std::function<bool()> abortRequested;
   /// Called after each pass with the fraction of `passes` done.
@@ -68,11 +75,12 @@ struct TetOptimizationReport
   std::vector<double> passMeanS;                ///< mean S after each pass
   double smoothingSeconds = 0, swapSeconds = 0; ///< wall time of the two kinds of step
   double collapseSeconds = 0;                   ///< wall time of the collapse sweeps
+  int sliverInsertions = 0;                     ///< nodes inserted at slivers
   int worstElementSweeps = 0;     ///< smoothing sweeps run by the worst-elements phase
   double worstElementSeconds = 0; ///< wall time of the worst-elements phase
   /// For each output node, its index in the input `points` (ascending: surviving nodes keep
   /// their order, so the nodes before the first removed one, e.g. fixed nodes the caller put
-  /// first, keep their indices); -1 would mark an inserted node (none are inserted today).
+  /// first, keep their indices); -1 marks a node inserted at a sliver (they come last).
   std::vector<int> nodeOrigin;
 };
 
@@ -85,9 +93,10 @@ struct TetOptimizationReport
 /// takes a tet below the mesh's worst S at the start of its sweep, nor the node's worst S below
 /// min(where it was, smoothingRelaxedFloor)), and every tet stays positively oriented (exact
 /// orient3d). After the passes, the worst-elements phase (worstElementSweeps) moves free nodes of
-/// the poorest tets only where their worst S strictly rises. Deterministic, and the same for every
-/// thread count. A free node on the boundary would move off the surface: the caller fixes every
-/// node that must stay where it is.
+/// the poorest tets only where their worst S strictly rises; then free nodes may be inserted at
+/// slivers (sliverSweeps; every new tet keeps S >= the mesh's minimum). Deterministic, and the same
+/// for every thread count. A free node on the boundary would move off the surface: the caller fixes
+/// every node that must stay where it is.
 TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
                                       std::vector<std::array<int, 4>>& tets,
                                       std::vector<int>& origin,

@@ -1,5 +1,5 @@
 afm_add_gtest(afm_optimization_tests
-  SOURCES TestTetMeshOptimizer.cxx TestEdgeFaceSwaps.cxx
+  SOURCES TestTetMeshOptimizer.cxx TestEdgeFaceSwaps.cxx TestSliverNodeInsertion.cxx
   LIBS afm_optimization afm_geometry)
 
 # Meshes of the synthetic surfaces need the volume mesher and its test surfaces.

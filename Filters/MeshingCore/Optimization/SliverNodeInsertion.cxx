@@ -1,0 +1,320 @@
+#include "SliverNodeInsertion.h"
+
+#include "Predicates.h"
+#include "Quality.h"
+#include "TetAdjacency.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace afm
+{
+namespace
+{
+
+using Tet = std::array<int, 4>;
+constexpr double kInfeasible = -std::numeric_limits<double>::infinity();
+
+double minDihedral(const std::vector<Eigen::Vector3d>& points, const Tet& t)
+{
+  return dihedralAngles(points[static_cast<std::size_t>(t[0])],
+                        points[static_cast<std::size_t>(t[1])],
+                        points[static_cast<std::size_t>(t[2])],
+                        points[static_cast<std::size_t>(t[3])])
+    .minDegrees;
+}
+
+// An outer face of the cavity as the tet it forms with the new node: the face's tet with the
+// opposite node replaced by the new node's index (positive when the node is on that node's side).
+struct Cavity
+{
+  std::vector<int> tets;
+  std::vector<Tet> cone; // slot `apexSlot[i]` of cone[i] is the new node
+  std::vector<int> apexSlot;
+  double minDihedral = 0;
+};
+
+// The tets of the sliver's cavity of kind `kind`: 0, the sliver and its face neighbours; 1..6, the
+// tets around the sliver's edge kind-1; 7, every tet sharing an edge with the sliver.
+void cavityTets(const std::vector<Tet>& tets,
+                const NodeTets& adj,
+                int sliver,
+                int kind,
+                std::vector<int>& out)
+{
+  out.clear();
+  const Tet& s = tets[static_cast<std::size_t>(sliver)];
+  const auto around = [&](int a, int b, int c)
+  {
+    const int* ia = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a)];
+    const int* ea = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a) + 1];
+    for (const int* it = ia; it != ea; ++it)
+    {
+      const Tet& t = tets[static_cast<std::size_t>(*it)];
+      if (std::find(t.begin(), t.end(), b) != t.end() &&
+          (c < 0 || std::find(t.begin(), t.end(), c) != t.end()))
+        out.push_back(*it);
+    }
+  };
+  constexpr int kEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+  if (kind == 0)
+    for (int k = 0; k < 4; ++k)
+      around(s[static_cast<std::size_t>((k + 1) % 4)],
+             s[static_cast<std::size_t>((k + 2) % 4)],
+             s[static_cast<std::size_t>((k + 3) % 4)]);
+  for (int e = 0; e < 6; ++e)
+    if (kind == 7 || kind == e + 1)
+      around(
+        s[static_cast<std::size_t>(kEdges[e][0])], s[static_cast<std::size_t>(kEdges[e][1])], -1);
+  out.push_back(sliver);
+}
+
+// The cavity of the given tets: its outer faces (used by one of them) as cone tets. False when
+// it swallows a node (a cavity node on no outer face) or a tet is busy.
+bool buildCavity(const std::vector<Eigen::Vector3d>& points,
+                 const std::vector<Tet>& tets,
+                 const std::vector<char>& touched,
+                 const std::vector<int>& members,
+                 Cavity& cavity)
+{
+  cavity = Cavity();
+  cavity.tets = members;
+  for (int t : cavity.tets)
+    if (touched[static_cast<std::size_t>(t)])
+      return false;
+  std::sort(cavity.tets.begin(), cavity.tets.end());
+  cavity.tets.erase(std::unique(cavity.tets.begin(), cavity.tets.end()), cavity.tets.end());
+  std::vector<int> nodes, faceNodes;
+  cavity.minDihedral = std::numeric_limits<double>::infinity();
+  for (int t : cavity.tets)
+  {
+    const Tet& tt = tets[static_cast<std::size_t>(t)];
+    cavity.minDihedral = std::min(cavity.minDihedral, minDihedral(points, tt));
+    nodes.insert(nodes.end(), tt.begin(), tt.end());
+    for (int k = 0; k < 4; ++k)
+    {
+      // The face opposite slot k is outer when no other cavity tet has its three nodes.
+      bool shared = false;
+      for (int r : cavity.tets)
+      {
+        if (r == t)
+          continue;
+        const Tet& rr = tets[static_cast<std::size_t>(r)];
+        int common = 0;
+        for (int m = 0; m < 4; ++m)
+          if (m != k &&
+              std::find(rr.begin(), rr.end(), tt[static_cast<std::size_t>(m)]) != rr.end())
+            ++common;
+        shared = shared || common == 3;
+      }
+      if (shared)
+        continue;
+      cavity.cone.push_back(tt);
+      cavity.apexSlot.push_back(k);
+      for (int m = 0; m < 4; ++m)
+        if (m != k)
+          faceNodes.push_back(tt[static_cast<std::size_t>(m)]);
+    }
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  std::sort(faceNodes.begin(), faceNodes.end());
+  faceNodes.erase(std::unique(faceNodes.begin(), faceNodes.end()), faceNodes.end());
+  return nodes == faceNodes;
+}
+
+// Smallest over the cone faces of the signed distance of x from the face plane (positive on the
+// cavity side), relative to the face's longest edge: concave in x, positive inside the kernel.
+double clearance(const std::vector<Eigen::Vector3d>& points,
+                 const Cavity& c,
+                 const Eigen::Vector3d& x)
+{
+  double worst = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.cone.size(); ++i)
+  {
+    const Tet& t = c.cone[i];
+    const int k = c.apexSlot[i];
+    const Eigen::Vector3d& a =
+      points[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 4)])];
+    const Eigen::Vector3d& b =
+      points[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 2) % 4)])];
+    const Eigen::Vector3d& d =
+      points[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 3) % 4)])];
+    const Eigen::Vector3d& inside =
+      points[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
+    Eigen::Vector3d n = (b - a).cross(d - a);
+    const double len = n.norm();
+    const double scale = std::max({ (b - a).norm(), (d - a).norm(), (d - b).norm() });
+    if (!(len > 0) || !(scale > 0))
+      return kInfeasible;
+    n /= len;
+    if (n.dot(inside - a) < 0)
+      n = -n;
+    worst = std::min(worst, n.dot(x - a) / scale);
+  }
+  return worst;
+}
+
+// The cone from x: its smallest dihedral angle; kInfeasible when a tet is not positive (exact);
+// below its S floor, a negative value that rises with the cone's smallest S (the search climbs
+// to the floor first).
+double coneQuality(std::vector<Eigen::Vector3d>& points,
+                   const Cavity& c,
+                   int apex,
+                   const Eigen::Vector3d& x,
+                   double minRadiusRatio)
+{
+  points[static_cast<std::size_t>(apex)] = x;
+  double worst = std::numeric_limits<double>::infinity(), worstS = 1;
+  for (std::size_t i = 0; i < c.cone.size(); ++i)
+  {
+    Tet t = c.cone[i];
+    t[static_cast<std::size_t>(c.apexSlot[i])] = apex;
+    const Eigen::Vector3d& p0 = points[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d& p1 = points[static_cast<std::size_t>(t[1])];
+    const Eigen::Vector3d& p2 = points[static_cast<std::size_t>(t[2])];
+    const Eigen::Vector3d& p3 = points[static_cast<std::size_t>(t[3])];
+    const double s = normalizedRadiusRatio(p0, p1, p2, p3);
+    if (!(s > 0) || !(orient3d(p0, p1, p2, p3) > 0))
+      return kInfeasible;
+    worstS = std::min(worstS, s);
+    worst = std::min(worst, dihedralAngles(p0, p1, p2, p3).minDegrees);
+  }
+  if (worstS < minRadiusRatio)
+    return -1 - (minRadiusRatio - worstS) / minRadiusRatio;
+  return worst;
+}
+
+// Compass search on f from x with initial step h: the best point found.
+template<class F>
+Eigen::Vector3d compassSearch(const F& f, Eigen::Vector3d x, double h, int maxEvaluations)
+{
+  static const Eigen::Vector3d kDirections[] = { { 1, 0, 0 },   { -1, 0, 0 },   { 0, 1, 0 },
+                                                 { 0, -1, 0 },  { 0, 0, 1 },    { 0, 0, -1 },
+                                                 { 1, 1, 1 },   { -1, -1, -1 }, { 1, -1, 1 },
+                                                 { -1, 1, -1 }, { 1, 1, -1 },   { -1, -1, 1 },
+                                                 { -1, 1, 1 },  { 1, -1, -1 } };
+  double fx = f(x);
+  int evaluations = 1;
+  const double hMin = h * 1e-4;
+  while (h > hMin && evaluations < maxEvaluations)
+  {
+    bool improved = false;
+    for (const Eigen::Vector3d& d : kDirections)
+    {
+      const Eigen::Vector3d y = x + h * d.normalized();
+      const double fy = f(y);
+      ++evaluations;
+      if (fy > fx)
+      {
+        x = y;
+        fx = fy;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved)
+      h *= 0.5;
+  }
+  return x;
+}
+
+} // namespace
+
+int insertNodesAtSlivers(std::vector<Eigen::Vector3d>& points,
+                         std::vector<std::array<int, 4>>& tets,
+                         std::vector<int>& origin,
+                         const SliverInsertionOptions& options)
+{
+  std::vector<std::pair<double, int>> slivers;
+  for (int t = 0; t < static_cast<int>(tets.size()); ++t)
+  {
+    const double d = minDihedral(points, tets[static_cast<std::size_t>(t)]);
+    if (d < options.dihedralCutoff)
+      slivers.emplace_back(d, t);
+  }
+  if (slivers.empty())
+    return 0;
+  std::sort(slivers.begin(), slivers.end());
+  const NodeTets adj = buildNodeTets(static_cast<int>(points.size()), tets);
+  std::vector<char> touched(tets.size(), 0);
+  std::vector<Tet> created;
+  int inserted = 0;
+  Cavity cavity, best;
+  std::vector<int> members;
+  for (const auto& entry : slivers)
+  {
+    if (touched[static_cast<std::size_t>(entry.second)])
+      continue;
+    const int apex = static_cast<int>(points.size());
+    points.push_back(Eigen::Vector3d::Zero());
+    double bestQ = kInfeasible;
+    Eigen::Vector3d bestX = Eigen::Vector3d::Zero();
+    for (int kind = 0; kind < 8; ++kind)
+    {
+      cavityTets(tets, adj, entry.second, kind, members);
+      if (!buildCavity(points, tets, touched, members, cavity))
+        continue;
+      // Start at the most interior point (from the centroid of the outer faces' nodes), then
+      // maximize the cone's smallest dihedral angle.
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      double size = 0;
+      for (const Tet& t : cavity.cone)
+        for (int v : t)
+          centre += points[static_cast<std::size_t>(v)];
+      centre /= static_cast<double>(4 * cavity.cone.size());
+      for (const Tet& t : cavity.cone)
+        for (int v : t)
+          size = std::max(size, (points[static_cast<std::size_t>(v)] - centre).norm());
+      const auto inner = [&](const Eigen::Vector3d& y) { return clearance(points, cavity, y); };
+      Eigen::Vector3d x = compassSearch(inner, centre, 0.25 * size, 400);
+      if (!(inner(x) > 0))
+        continue;
+      const auto quality = [&](const Eigen::Vector3d& y)
+      { return coneQuality(points, cavity, apex, y, options.minRadiusRatio); };
+      x = compassSearch(quality, x, 0.1 * size, 600);
+      const double q = quality(x);
+      if (q > cavity.minDihedral + options.minGain && q > bestQ)
+      {
+        bestQ = q;
+        bestX = x;
+        best = cavity;
+      }
+    }
+    if (bestQ == kInfeasible)
+    {
+      points.pop_back();
+      continue;
+    }
+    points.back() = bestX;
+    for (int t : best.tets)
+      touched[static_cast<std::size_t>(t)] = 1;
+    for (std::size_t i = 0; i < best.cone.size(); ++i)
+    {
+      Tet t = best.cone[i];
+      t[static_cast<std::size_t>(best.apexSlot[i])] = apex;
+      created.push_back(t);
+    }
+    ++inserted;
+  }
+  if (inserted == 0)
+    return 0;
+  std::vector<Tet> outTets;
+  std::vector<int> outOrigin;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (!touched[t])
+    {
+      outTets.push_back(tets[t]);
+      outOrigin.push_back(origin[t]);
+    }
+  for (const Tet& t : created)
+  {
+    outTets.push_back(t);
+    outOrigin.push_back(-1);
+  }
+  tets.swap(outTets);
+  origin.swap(outOrigin);
+  return inserted;
+}
+
+} // namespace afm
