@@ -233,7 +233,7 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
         break;
     }
     removed.resize(points.size(), 0);
-    moved.resize(points.size(), true);
+    moved.resize(points.size(), false); // an inserted node had no position to move from
   }
   for (std::size_t i = 0; i < n; ++i)
     if (removed[i])

@@ -82,18 +82,21 @@ inline bool bitwiseEqual(const Points& a, const Points& b)
          (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Eigen::Vector3d)) == 0);
 }
 
-/// True when `nodeOrigin` (TetOptimizationReport::nodeOrigin of an optimization that removes
-/// but does not insert nodes) maps `outputSize` nodes to strictly ascending input indices below
-/// `inputSize`.
+/// True when `nodeOrigin` (TetOptimizationReport::nodeOrigin) maps `outputSize` nodes to strictly
+/// ascending input indices below `inputSize`, followed only by -1 (nodes inserted at slivers).
 inline bool nodeOriginAscending(const std::vector<int>& nodeOrigin,
                                 std::size_t inputSize,
                                 std::size_t outputSize)
 {
   if (nodeOrigin.size() != outputSize)
     return false;
+  std::size_t kept = 0;
+  while (kept < nodeOrigin.size() && nodeOrigin[kept] >= 0)
+    ++kept;
   for (std::size_t i = 0; i < nodeOrigin.size(); ++i)
-    if (nodeOrigin[i] < 0 || static_cast<std::size_t>(nodeOrigin[i]) >= inputSize ||
-        (i > 0 && nodeOrigin[i] <= nodeOrigin[i - 1]))
+    if (i < kept ? static_cast<std::size_t>(nodeOrigin[i]) >= inputSize ||
+                     (i > 0 && nodeOrigin[i] <= nodeOrigin[i - 1])
+                 : nodeOrigin[i] != -1)
       return false;
   return true;
 }

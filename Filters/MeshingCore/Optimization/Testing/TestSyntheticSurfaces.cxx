@@ -59,7 +59,9 @@ void expectValidOptimization(const AfMesh& before,
   // Collapses remove free nodes: the surviving ones keep their order, so the surface nodes (the
   // first ones, all fixed) keep their indices and positions.
   ASSERT_TRUE(nodeOriginAscending(r.nodeOrigin, before.points.size(), after.points.size()));
-  EXPECT_EQ(before.points.size() - after.points.size(), static_cast<std::size_t>(r.collapses));
+  EXPECT_EQ(before.points.size() + static_cast<std::size_t>(r.sliverInsertions) -
+              after.points.size(),
+            static_cast<std::size_t>(r.collapses));
   int movedFixed = 0;
   for (std::size_t i = 0; i < before.surface.points.size(); ++i)
     if (r.nodeOrigin[i] != static_cast<int>(i) || before.points[i] != after.points[i])
@@ -69,7 +71,8 @@ void expectValidOptimization(const AfMesh& before,
   EXPECT_EQ(boundaryFaces(before.tets), sortedTriangles(before.surface));
   EXPECT_EQ(boundaryFaces(after.tets), sortedTriangles(before.surface));
   for (std::size_t i = 0; i < after.points.size(); ++i)
-    EXPECT_FALSE(r.nodeOrigin[i] < static_cast<int>(before.surface.points.size()) &&
+    EXPECT_FALSE(r.nodeOrigin[i] >= 0 &&
+                 r.nodeOrigin[i] < static_cast<int>(before.surface.points.size()) &&
                  r.nodeOrigin[i] != static_cast<int>(i));
   const double v0 = totalVolume(before.points, before.tets);
   EXPECT_NEAR(totalVolume(after.points, after.tets), v0, 1e-12 * v0);
@@ -197,6 +200,8 @@ TEST(OptimizeSyntheticSurfaces, CollapsesKeepTheContract)
     EXPECT_GT(r.collapses, 0);
     for (std::size_t i = 0; i < with.points.size(); ++i)
     {
+      if (r.nodeOrigin[i] < 0)
+        continue; // inserted at a sliver
       const std::size_t from = static_cast<std::size_t>(r.nodeOrigin[i]);
       EXPECT_TRUE(!before.fixed[from] || with.points[i] == before.points[from]);
     }

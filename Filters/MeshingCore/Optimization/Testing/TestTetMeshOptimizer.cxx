@@ -236,13 +236,17 @@ void expectInvariants(const Mesh& before, const Mesh& after, const TetOptimizati
   EXPECT_TRUE(allPositive(after.points, after.tets));
   EXPECT_TRUE(facesUsedAtMostTwice(after.tets));
   ASSERT_TRUE(nodeOriginAscending(r.nodeOrigin, before.points.size(), after.points.size()));
-  EXPECT_EQ(before.points.size() - after.points.size(), static_cast<std::size_t>(r.collapses));
+  EXPECT_EQ(before.points.size() + static_cast<std::size_t>(r.sliverInsertions) -
+              after.points.size(),
+            static_cast<std::size_t>(r.collapses));
   const Tets inInput = inInputNumbering(after.tets, r.nodeOrigin);
   EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(inInput));
   // Every fixed node is still there, where it was.
   std::size_t fixedAfter = 0;
   for (std::size_t i = 0; i < after.points.size(); ++i)
   {
+    if (r.nodeOrigin[i] < 0)
+      continue; // inserted at a sliver
     const std::size_t from = static_cast<std::size_t>(r.nodeOrigin[i]);
     if (before.fixed[from])
     {
@@ -376,7 +380,10 @@ TEST(TetMeshOptimizer, FixedNodesOnlyAllowSwaps)
   std::printf("fixed BCC: swaps %d\n", r.swaps);
   EXPECT_GT(r.swaps, 0);
   EXPECT_EQ(r.nodesMoved, 0);
-  EXPECT_EQ(m.points, before.points);
+  // Fixed nodes stay; nodes inserted at slivers come after them.
+  ASSERT_GE(m.points.size(), before.points.size());
+  EXPECT_EQ(Points(m.points.begin(), m.points.begin() + static_cast<long>(before.points.size())),
+            before.points);
   expectInvariants(before, m, r);
 }
 
