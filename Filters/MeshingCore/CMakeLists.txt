@@ -19,19 +19,26 @@ find_package(Threads REQUIRED)
 
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/AFMWarnings.cmake)
 
-# Adds a GoogleTest executable NAME from SOURCES linked to LIBS, registered with ctest.
+include(GoogleTest)
+# Adds a GoogleTest executable NAME (afm_<module>_<what>_tests) from SOURCES linked to LIBS, and
+# one ctest per test case, named core.<module>.<what>.<Suite>.<Test>, so that they run side by
+# side and a failure names its case.
 function(afm_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${AFM_WARNING_FLAGS})
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS "core" TIMEOUT 600)
+  string(REGEX REPLACE "^afm_(.*)_tests$" "\\1" prefix "${name}")
+  string(REPLACE "_" "." prefix "core.${prefix}.")
+  gtest_discover_tests(${name} TEST_PREFIX "${prefix}" DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "core" TIMEOUT 600)
 endfunction()
 
 option(AFM_WITH_VOLUME "Build the advancing-front tetrahedralizer core" ON)
 option(AFM_WITH_SURFACE "Build the parametric surface (2D) mesher core" ON)
 
+# Threads/: parallelFor and thread counts, shared by the optimizer and the pipeline.
+add_subdirectory(Threads)
 # Geometry/ (predicates, quality measures, spatial search) is shared by both meshers.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Geometry/CMakeLists.txt)
   add_subdirectory(Geometry)

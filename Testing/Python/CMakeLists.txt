@@ -31,9 +31,9 @@ afm_add_python_test(tetrahedralize.determinism LABEL tetrahedralize
 afm_add_python_test(pipeline.abort LABEL pipeline
   COMMAND ${AFM_PVPYTHON} ${here}/test_abort.py)
 afm_add_python_test(tetrahedralize.memory LABEL tetrahedralize
-  COMMAND /usr/bin/python3 ${here}/test_memory_limit.py ${AFM_PVPYTHON})
+  COMMAND ${AFM_PYTHON} ${here}/test_memory_limit.py ${AFM_PVPYTHON})
 afm_add_python_test(example.mesh_part LABEL pipeline
-  COMMAND /usr/bin/python3 ${here}/test_example.py ${AFM_PVPYTHON})
+  COMMAND ${AFM_PYTHON} ${here}/test_example.py ${AFM_PVPYTHON})
 afm_add_python_test(plugin.proxies LABEL pipeline
   COMMAND ${AFM_PVPYTHON} ${here}/test_plugin_proxies.py)
 afm_add_python_test(main.job LABEL reader
@@ -62,7 +62,7 @@ find_program(AFM_PVBATCH pvbatch)
 if(AFM_MPIRUN AND AFM_PVBATCH)
   afm_add_python_test(reader.mpi LABEL mpi
     COMMAND ${AFM_MPIRUN} --allow-run-as-root --oversubscribe -np 2 ${AFM_PVBATCH} ${here}/mpi_reader.py)
-  afm_add_python_test(pipeline.mpi LABEL mpi COMMAND /usr/bin/python3 ${here}/test_mpi_pipeline.py)
+  afm_add_python_test(pipeline.mpi LABEL mpi COMMAND ${AFM_PYTHON} ${here}/test_mpi_pipeline.py)
 endif()
 
 afm_add_python_test(reader.gui LABEL gui COMMAND ${AFM_PVPYTHON} ${here}/test_gui.py)

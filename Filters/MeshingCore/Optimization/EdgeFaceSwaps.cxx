@@ -282,23 +282,7 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
   if (s.created.empty())
     return counts;
 
-  std::vector<Tet> outTets;
-  std::vector<int> outOrigin;
-  outTets.reserve(tets.size() + s.created.size());
-  outOrigin.reserve(tets.size() + s.created.size());
-  for (std::size_t t = 0; t < tets.size(); ++t)
-    if (!s.touched[t])
-    {
-      outTets.push_back(tets[t]);
-      outOrigin.push_back(origin[t]);
-    }
-  for (const Tet& n : s.created)
-  {
-    outTets.push_back(n);
-    outOrigin.push_back(-1);
-  }
-  tets.swap(outTets);
-  origin.swap(outOrigin);
+  replaceTouchedTets(tets, origin, s.touched, s.created);
   return counts;
 }
 

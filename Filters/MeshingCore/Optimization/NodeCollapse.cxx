@@ -203,23 +203,7 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
   if (created.empty())
     return count;
 
-  std::vector<Tet> outTets;
-  std::vector<int> outOrigin;
-  outTets.reserve(tets.size());
-  outOrigin.reserve(tets.size());
-  for (std::size_t t = 0; t < tets.size(); ++t)
-    if (!c.touched[t])
-    {
-      outTets.push_back(tets[t]);
-      outOrigin.push_back(origin[t]);
-    }
-  for (const Tet& n : created)
-  {
-    outTets.push_back(n);
-    outOrigin.push_back(-1);
-  }
-  tets.swap(outTets);
-  origin.swap(outOrigin);
+  replaceTouchedTets(tets, origin, c.touched, created);
   return count;
 }
 

@@ -1,5 +1,6 @@
 #include "QualitySmoothing.h"
 
+#include "ParallelFor.h"
 #include "Predicates.h"
 #include "Quality.h"
 #include "TetAdjacency.h"
@@ -7,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace afm
 {
@@ -322,22 +322,7 @@ int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
         result[i] = smoothNode(points, tets, adj, group[i], options, meshMin);
     };
     const std::size_t n = group.size();
-    // Threads only pay for themselves on large groups.
-    const std::size_t useThreads = std::min<std::size_t>(
-      static_cast<std::size_t>(threads),
-      std::max<std::size_t>(1,
-                            n / static_cast<std::size_t>(std::max(1, options.minNodesPerThread))));
-    if (useThreads <= 1)
-      work(0, n);
-    else
-    {
-      std::vector<std::thread> pool;
-      for (std::size_t k = 1; k < useThreads; ++k)
-        pool.emplace_back(work, n * k / useThreads, n * (k + 1) / useThreads);
-      work(0, n / useThreads);
-      for (std::thread& t : pool)
-        t.join();
-    }
+    parallelFor(n, threads, static_cast<std::size_t>(std::max(1, options.minNodesPerThread)), work);
     for (std::size_t i = 0; i < n; ++i)
     {
       const std::size_t v = static_cast<std::size_t>(group[i]);

@@ -299,21 +299,7 @@ int insertNodesAtSlivers(std::vector<Eigen::Vector3d>& points,
   }
   if (inserted == 0)
     return 0;
-  std::vector<Tet> outTets;
-  std::vector<int> outOrigin;
-  for (std::size_t t = 0; t < tets.size(); ++t)
-    if (!touched[t])
-    {
-      outTets.push_back(tets[t]);
-      outOrigin.push_back(origin[t]);
-    }
-  for (const Tet& t : created)
-  {
-    outTets.push_back(t);
-    outOrigin.push_back(-1);
-  }
-  tets.swap(outTets);
-  origin.swap(outOrigin);
+  replaceTouchedTets(tets, origin, touched, created);
   return inserted;
 }
 

@@ -21,4 +21,28 @@ NodeTets buildNodeTets(int numNodes, const std::vector<std::array<int, 4>>& tets
   return a;
 }
 
+void replaceTouchedTets(std::vector<std::array<int, 4>>& tets,
+                        std::vector<int>& origin,
+                        const std::vector<char>& touched,
+                        const std::vector<std::array<int, 4>>& created)
+{
+  std::vector<std::array<int, 4>> outTets;
+  std::vector<int> outOrigin;
+  outTets.reserve(tets.size() + created.size());
+  outOrigin.reserve(tets.size() + created.size());
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (!touched[t])
+    {
+      outTets.push_back(tets[t]);
+      outOrigin.push_back(origin[t]);
+    }
+  for (const auto& t : created)
+  {
+    outTets.push_back(t);
+    outOrigin.push_back(-1);
+  }
+  tets.swap(outTets);
+  origin.swap(outOrigin);
+}
+
 } // namespace afm

@@ -1,4 +1,5 @@
-// Node -> incident tets in compressed (CSR) form, shared by smoothing and swaps.
+// Node -> incident tets in compressed (CSR) form, shared by smoothing and swaps; and the one way
+// the local operations (swaps, collapses, sliver insertion) write their result back.
 #pragma once
 
 #include <array>
@@ -15,5 +16,12 @@ struct NodeTets
 };
 
 NodeTets buildNodeTets(int numNodes, const std::vector<std::array<int, 4>>& tets);
+
+/// Keeps the tets not `touched`, in order, then appends `created` (origin -1: made by the
+/// optimizer); `origin` follows `tets`.
+void replaceTouchedTets(std::vector<std::array<int, 4>>& tets,
+                        std::vector<int>& origin,
+                        const std::vector<char>& touched,
+                        const std::vector<std::array<int, 4>>& created);
 
 } // namespace afm

@@ -2,6 +2,7 @@
 
 #include "EdgeFaceSwaps.h"
 #include "NodeCollapse.h"
+#include "ParallelFor.h"
 #include "Quality.h"
 #include "QualitySmoothing.h"
 #include "SliverNodeInsertion.h"
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
-#include <thread>
 
 namespace afm
 {
@@ -126,9 +126,7 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
   smoothing.logIterations = options.smoothingIterations;
   smoothing.minNodesPerThread = options.minNodesPerThread;
   smoothing.relaxedFloor = options.smoothingRelaxedFloor;
-  smoothing.threads = options.threads > 0
-                        ? options.threads
-                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  smoothing.threads = resolveThreadCount(options.threads);
   // A bound on swap sweeps per pass; after the first, a sweep only visits where the last one
   // changed something.
   constexpr int kMaxSwapSweeps = 8;

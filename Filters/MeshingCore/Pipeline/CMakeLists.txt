@@ -6,8 +6,8 @@ add_library(afm_pipeline
   TetMeshAssembly.cxx
   VolumePipeline.cxx)
 target_include_directories(afm_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(afm_pipeline PUBLIC afm_volume afm_optimization afm_highorder
-  Eigen3::Eigen Threads::Threads)
+target_link_libraries(afm_pipeline PUBLIC afm_volume afm_optimization afm_highorder afm_threads
+  Eigen3::Eigen)
 target_compile_options(afm_pipeline PRIVATE ${AFM_WARNING_FLAGS})
 
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)

@@ -1,5 +1,6 @@
 #include "ParallelSolidMesher.h"
 
+#include "ParallelFor.h"
 #include "TetMeshOptimizer.h"
 
 #include <algorithm>
@@ -106,8 +107,7 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
   {
     return run;
   }
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const size_t allThreads = options.threads > 0 ? unsigned(options.threads) : cores;
+  const size_t allThreads = static_cast<size_t>(resolveThreadCount(options.threads));
   const size_t threads = std::min(n, allThreads);
   // Fewer solids than threads: the optimizer of each uses the spare ones (same result).
   const int optimizerThreads = static_cast<int>(std::max<size_t>(1, allThreads / threads));

@@ -15,6 +15,13 @@ namespace afm
 /// already on the front). Trimming, wedging, splitting and local finishing all build it.
 Tet cornerTet(const FrontEdge& edge);
 
+/// The move that builds the corner tetrahedron with `op` when it consumes exactly
+/// `consumedFaces` front faces (none when LF and RF share their far node, c = d).
+std::optional<Move> cornerTetMove(const MeshState& state,
+                                  const FrontEdge& edge,
+                                  Operator op,
+                                  int consumedFaces);
+
 /// Trimming: the corner tetrahedron also consumes a third front face (LF, RF and a surrounding
 /// face coincide on the node where only three edges meet). E -3, F -2, V -1.
 std::optional<Move> trimmingMove(const MeshState& state, const FrontEdge& edge);

@@ -5,17 +5,7 @@ namespace afm
 
 std::optional<Move> trimmingMove(const MeshState& state, const FrontEdge& edge)
 {
-  if (edge.c == edge.d)
-    return std::nullopt;
-  const Tet tet = cornerTet(edge);
-  if (state.consumedFaceCount(tet) != 3)
-    return std::nullopt;
-  Move move;
-  move.op = Operator::Trimming;
-  move.tets = { tet };
-  move.quality = moveQuality(state.points, move);
-  move.score = move.quality;
-  return move;
+  return cornerTetMove(state, edge, Operator::Trimming, 3);
 }
 
 } // namespace afm

@@ -33,13 +33,15 @@ if(EXISTS "${AFM_MESHCHECK}" AND EXISTS "${AFM_PYTHON}")
   if(afm_python_has_vtk EQUAL 0)
     set(mesh_dir "${CMAKE_CURRENT_BINARY_DIR}/meshes")
     file(MAKE_DIRECTORY "${mesh_dir}")
-    add_test(NAME afm_write_test_meshes COMMAND afm_write_test_meshes "${mesh_dir}")
-    set_tests_properties(afm_write_test_meshes PROPERTIES FIXTURES_SETUP afm_meshes LABELS "core")
+    add_test(NAME core.volume.write_test_meshes COMMAND afm_write_test_meshes "${mesh_dir}")
+    set_tests_properties(core.volume.write_test_meshes PROPERTIES FIXTURES_SETUP afm_meshes
+      LABELS "core")
     foreach(mesh cube icosphere torus box3holes hollowsphere schonhardt thinplate poortriangles)
-      add_test(NAME afm_meshcheck_${mesh}
+      add_test(NAME core.volume.meshcheck.${mesh}
         COMMAND "${AFM_PYTHON}" "${AFM_MESHCHECK}" "${mesh_dir}/${mesh}.vtk"
           --surface "${mesh_dir}/${mesh}_surface.vtk" --array NormalizedRadiusRatio)
-      set_tests_properties(afm_meshcheck_${mesh} PROPERTIES FIXTURES_REQUIRED afm_meshes LABELS "core")
+      set_tests_properties(core.volume.meshcheck.${mesh} PROPERTIES FIXTURES_REQUIRED afm_meshes
+        LABELS "core")
     endforeach()
   else()
     message(STATUS "meshcheck tests skipped: ${AFM_PYTHON} has no vtkmodules/numpy")

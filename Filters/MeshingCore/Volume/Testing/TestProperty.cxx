@@ -154,15 +154,29 @@ struct Tally
 };
 } // namespace
 
-TEST(RandomSurfaces, FiveHundredCases)
+// One test per family (500 cases in all), so that ctest runs the families side by side.
+class RandomSurfaceFamily : public ::testing::TestWithParam<std::string>
 {
-  std::string onlyFamily;
+};
+
+std::vector<std::string> familyNames()
+{
+  std::vector<std::string> names;
+  for (const RandomFamily& family : randomFamilies())
+    names.emplace_back(family.name);
+  return names;
+}
+
+TEST_P(RandomSurfaceFamily, EveryCaseMeshesValidly)
+{
+  std::string onlyFamily = GetParam();
   int onlyIndex = -1;
   if (const char* only = std::getenv("AFM_PROPERTY_CASE"))
   {
     const std::string s(only);
     const auto colon = s.find(':');
-    onlyFamily = s.substr(0, colon);
+    if (s.substr(0, colon) != onlyFamily)
+      GTEST_SKIP() << "AFM_PROPERTY_CASE selects another family";
     onlyIndex = colon == std::string::npos ? -1 : std::atoi(s.c_str() + colon + 1);
   }
   std::uint64_t seed = propertySeed;
@@ -180,7 +194,7 @@ TEST(RandomSurfaces, FiveHundredCases)
   const std::clock_t cpuStart = std::clock();
   for (const RandomFamily& family : randomFamilies())
   {
-    if (!onlyFamily.empty() && onlyFamily != family.name)
+    if (onlyFamily != family.name)
       continue;
     for (int i = 0; i < family.cases; ++i)
     {
@@ -208,7 +222,7 @@ TEST(RandomSurfaces, FiveHundredCases)
       t.cpuSeconds += o.cpuSeconds;
       t.maxSeconds = std::max(t.maxSeconds, o.seconds);
       t.tets += o.report.tets;
-      if (!onlyFamily.empty())
+      if (onlyIndex >= 0)
         std::cout << name << ": " << statusName(o.status) << " in " << o.seconds
                   << " s: " << o.message << "; " << o.report.summary() << std::endl;
       if (o.status != Status::Success)
@@ -270,6 +284,12 @@ TEST(RandomSurfaces, FiveHundredCases)
     std::cout << "  " << p << "\n";
   std::cout << std::flush;
 }
+
+INSTANTIATE_TEST_SUITE_P(RandomSurfaces,
+                         RandomSurfaceFamily,
+                         ::testing::ValuesIn(familyNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info)
+                         { return info.param; });
 
 // The checker used above must be able to fail: every kind of defect in a small mesh is caught.
 TEST(MeshChecker, RejectsBrokenMeshes)

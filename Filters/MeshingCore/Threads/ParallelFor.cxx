@@ -1,0 +1,57 @@
+#include "ParallelFor.h"
+
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+namespace afm
+{
+namespace
+{
+void stdThreads(std::size_t n, int threads, const RangeBody& body)
+{
+  const std::size_t t = static_cast<std::size_t>(threads);
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < t; ++k)
+    pool.emplace_back(body, n * k / t, n * (k + 1) / t);
+  body(0, n / t);
+  for (std::thread& thread : pool)
+    thread.join();
+}
+
+ParallelBackend& backend()
+{
+  static ParallelBackend installed;
+  return installed;
+}
+} // namespace
+
+int resolveThreadCount(int requested)
+{
+  return requested > 0 ? requested
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+void parallelFor(std::size_t n, int threads, std::size_t minItemsPerThread, const RangeBody& body)
+{
+  const std::size_t useful =
+    std::max<std::size_t>(1, n / std::max<std::size_t>(1, minItemsPerThread));
+  const int use =
+    static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), useful));
+  if (use <= 1 || n < 2)
+  {
+    body(0, n);
+    return;
+  }
+  if (backend())
+    backend()(n, use, body);
+  else
+    stdThreads(n, use, body);
+}
+
+void setParallelBackend(ParallelBackend b)
+{
+  backend() = std::move(b);
+}
+
+} // namespace afm

@@ -1,0 +1,29 @@
+// The core's one way of running work on threads, and of choosing how many. Results must not
+// depend on how a range is split: every caller's items are independent. The VTK layer may back
+// parallelFor with vtkSMPTools (setParallelBackend); the default splits the range into equal
+// chunks on std::threads, the calling thread taking the first.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace afm
+{
+
+// body(begin, end) handles items [begin, end).
+using RangeBody = std::function<void(std::size_t begin, std::size_t end)>;
+// Runs body over [0, n) on at most `threads` threads (>= 1), returning when all is done.
+using ParallelBackend = std::function<void(std::size_t n, int threads, const RangeBody& body)>;
+
+// Threads to use for a request: `requested` when > 0, else one per core (at least 1).
+int resolveThreadCount(int requested);
+
+// Runs body over [0, n) on up to `threads` threads, fewer when there are fewer than
+// `minItemsPerThread` items per thread (starting threads costs more than small chunks gain).
+void parallelFor(std::size_t n, int threads, std::size_t minItemsPerThread, const RangeBody& body);
+
+// Replaces the default backend (an empty function restores it). Not thread-safe: set it before
+// meshing starts.
+void setParallelBackend(ParallelBackend backend);
+
+} // namespace afm

@@ -1,0 +1,69 @@
+// parallelFor: every item exactly once for any thread count; small ranges stay on the calling
+// thread; an installed backend is the one used.
+#include "ParallelFor.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+#include <vector>
+
+using namespace afm;
+
+TEST(ParallelFor, EveryItemExactlyOnceForAnyThreadCount)
+{
+  for (const std::size_t n : { 0u, 1u, 7u, 1000u })
+  {
+    for (const int threads : { 1, 2, 3, 8 })
+    {
+      std::vector<std::atomic<int>> seen(n);
+      parallelFor(n,
+                  threads,
+                  1,
+                  [&](std::size_t begin, std::size_t end)
+                  {
+                    for (std::size_t i = begin; i < end; ++i)
+                      ++seen[i];
+                  });
+      for (std::size_t i = 0; i < n; ++i)
+        EXPECT_EQ(seen[i].load(), 1) << "n " << n << " threads " << threads << " item " << i;
+    }
+  }
+}
+
+TEST(ParallelFor, SmallRangesStayOnTheCallingThread)
+{
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> elsewhere{ 0 };
+  parallelFor(100,
+              4,
+              256,
+              [&](std::size_t, std::size_t)
+              {
+                if (std::this_thread::get_id() != caller)
+                  ++elsewhere;
+              });
+  EXPECT_EQ(elsewhere.load(), 0);
+}
+
+TEST(ParallelFor, AnInstalledBackendIsUsed)
+{
+  int calls = 0;
+  setParallelBackend(
+    [&calls](std::size_t n, int, const RangeBody& body)
+    {
+      ++calls;
+      body(0, n);
+    });
+  std::size_t covered = 0;
+  parallelFor(1000, 2, 1, [&](std::size_t begin, std::size_t end) { covered += end - begin; });
+  setParallelBackend({});
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(covered, 1000u);
+}
+
+TEST(ParallelFor, ThreadCountZeroMeansOnePerCore)
+{
+  EXPECT_EQ(resolveThreadCount(3), 3);
+  EXPECT_GE(resolveThreadCount(0), 1);
+}
