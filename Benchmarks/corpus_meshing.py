@@ -8,7 +8,8 @@ the same size, in one run: how many files each tool meshes validly.
 Ours: `afm_steps.py cad` (reader without display tessellation -> BRepSurfaceMesh ->
 AdvancingFrontTetrahedralize), seconds per stage. gmsh: `gmsh FILE -3 -order 2 -nt 1` with OCC
 healing and sewing (Geometry.OCCFixDegenerated, OCCFixSmallEdges, OCCFixSmallFaces,
-OCCSewFaces, OCCMakeSolids, Geometry.Tolerance = 1e-3 of the diagonal, as our sewing),
+OCCSewFaces, OCCMakeSolids, Geometry.Tolerance = 1e-3 of the diagonal, as our sewing; in the
+file's unit, Geometry.OCCTargetUnit),
 Delaunay (Mesh.Algorithm3D 1, Mesh.Optimize 1), -clmax = our ElementSizeUsed, -clmin = 1/100
 of it, Mesh.MeshSizeFromCurvature 12 (our CurvatureElements); seconds = its 1D+2D+3D wall times
 plus the rest of its run (import, second order). Every mesh goes through meshcheck.py; the volume
@@ -42,7 +43,13 @@ def ours(path, workdir, timeout):
     return result
 
 
-def gmsh(path, h, workdir, timeout):
+# Our unit names -> OCCT's (xstep.cascade.unit): gmsh then works in the file's unit, as ours does
+# and as the reference volumes are (OCCT's default would convert every file to millimetres).
+OCCT_UNITS = {"MM": "MM", "CM": "CM", "M": "M", "IN": "INCH", "FT": "FT", "MI": "MI", "KM": "KM",
+              "MIL": "MIL", "UM": "UM", "UIN": "UIN"}
+
+
+def gmsh(path, h, unit, workdir, timeout):
     out = os.path.join(workdir, os.path.basename(path) + "_gmsh.vtk")
     cmd = ["gmsh", path, "-3", "-order", "2", "-nt", "1", "-bin", "-o", out,
            "-setnumber", "Mesh.MeshSizeFromCurvature", "12",
@@ -50,6 +57,8 @@ def gmsh(path, h, workdir, timeout):
     for option in ("OCCFixDegenerated", "OCCFixSmallEdges", "OCCFixSmallFaces", "OCCSewFaces",
                    "OCCMakeSolids"):
         cmd += ["-setnumber", "Geometry." + option, "1"]
+    if unit in OCCT_UNITS:
+        cmd += ["-setstring", "Geometry.OCCTargetUnit", OCCT_UNITS[unit]]
     if h:
         # Our default size is 1/20 of the diagonal; our sewing tolerance 1e-3 of it.
         cmd += ["-clmax", repr(h), "-clmin", repr(0.01 * h),
@@ -93,7 +102,7 @@ def measure(folder, name, expect, ref_volume, ref_solids, workdir, args):
     row = [corpus, "`%s`" % name, "%s/%s" % (r.get("solids", "-"), ref_solids or "?")]
     row += stage + ours_cells
     if not args.no_gmsh:
-        g = gmsh(path, r.get("element_size"), workdir, args.timeout)
+        g = gmsh(path, r.get("element_size"), r.get("unit"), workdir, args.timeout)
         g_cells = quality_cells(g.get("report"), reference)
         if g.get("failed"):
             g_cells[-1] = "no: " + g["failed"][:80]
