@@ -120,28 +120,33 @@ def main():
     parser.add_argument("--update", action="store_true",
                         help="measure only --files again and keep the other rows of the last run "
                              "(Benchmarks/results/OUT.json)")
+    parser.add_argument("--render", action="store_true",
+                        help="measure nothing: write the table again from OUT.json")
     parser.add_argument("--out", default="corpus_meshing")
     args = parser.parse_args()
     wanted = set(filter(None, args.files.split(",")))
     workdir = tempfile.mkdtemp(prefix="afm_corpus_bench_")
     rows_file = os.path.join(bl.RESULTS, args.out + ".json")
     rows = {}  # file name -> [kind, row], in corpus order
-    if args.update and os.path.exists(rows_file):
+    if (args.update or args.render) and os.path.exists(rows_file):
         rows = json.load(open(rows_file))
     os.makedirs(bl.RESULTS, exist_ok=True)
     order = []
     for folder, name, expect, ref_volume, ref_solids in bl.corpus_rows():
         order.append(name)
-        if wanted and name not in wanted:
+        if args.render or (wanted and name not in wanted):
             continue
         rows[name] = list(measure(folder, name, expect, ref_volume, ref_solids, workdir, args))
         with open(rows_file, "w") as f:  # after every file: a long run keeps what it measured
             json.dump(rows, f, indent=0)
-    solid_rows = [rows[n][1] for n in order if n in rows and rows[n][0] == "solid"]
-    other_rows = [rows[n][1] for n in order if n in rows and rows[n][0] == "other"]
+    # One line per cell: messages with line breaks would break the Markdown table.
+    def cells(row):
+        return [str(v).replace("\n", " ").replace("|", "/") for v in row]
+    solid_rows = [cells(rows[n][1]) for n in order if n in rows and rows[n][0] == "solid"]
+    other_rows = [cells(rows[n][1]) for n in order if n in rows and rows[n][0] == "other"]
     with_gmsh = bool(solid_rows) and len(solid_rows[0]) > 12
     headers = ["corpus", "file", "solids ours/ref", "read s", "surface s", "volume s", "tets",
-               "mean S", "min S", "min dihedral", "volume vs ref", "valid"]
+               "mean S", "min S", "min dihedral", "corner-tet volume vs ref", "valid"]
     if with_gmsh:
         headers += ["gmsh s", "gmsh tets", "gmsh mean S", "gmsh min dihedral", "gmsh volume",
                     "gmsh valid"]
@@ -152,7 +157,9 @@ def main():
              "Ours at default settings, 10-node (afm-mesh's defaults, threads: all cores, used "
              "across solids); gmsh at our element size, second order, OCC healing and sewing, "
              "one thread. Volume vs the corpus2 README's reference "
-             "(corpus: OCCT's volume of our reader's B-Rep). 'valid' is meshcheck.py's verdict "
+             "(corpus: OCCT's volume of our reader's B-Rep), of the corner tetrahedra for both tools "
+             "(a 10-node mesh fills the curved volume; the corpus test checks that within 2%). "
+             "'valid' is meshcheck.py's verdict "
              "(positive, conforming, closed, tet volume = enclosed volume)."]
     tables = [("Solid files", bl.markdown_table(headers, solid_rows))]
     if other_rows:
