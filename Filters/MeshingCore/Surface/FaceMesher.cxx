@@ -24,45 +24,100 @@ namespace
 {
 constexpr int kFirstBoundaryVertex = 3; // vertices 0..2: the CDT's bounding triangle
 
-// Number of uv pieces for a degenerate segment (a, b) (one 3D point): as many as the target
-// size fits along the parallel segment one element height inside the face, so that the fan
-// of triangles around the pole is well shaped.
-int degenerateSubdivisions(const SurfaceMetric& metric,
-                           const Eigen::Vector2d& a,
-                           const Eigen::Vector2d& b,
-                           double uvExtent)
+// How a degenerate segment (a, b) (one 3D point, a pole or apex) is split into uv pieces, and
+// where the fan around it is pinned.
+struct DegenerateSplit
+{
+  int pieces = 1;
+  /// Interior points, one above the middle of each piece, when the size alone would leave a fan
+  /// triangle spanning more than a quarter turn around the pole (see splitDegenerateSegment).
+  std::vector<Eigen::Vector2d> fanPoints;
+};
+
+// Largest sagitta-to-chord ratio of a fan triangle's outer edge around a pole: tan(theta / 4) / 2
+// for a turn theta, 0.25 at about 106 degrees.
+constexpr double kMaxFanSagitta = 0.25;
+
+// The pieces of a degenerate segment (a, b): as many as the target size fits along the parallel
+// segment one element height inside the face, so that the fan of triangles around the pole is
+// well shaped; and at least so many that no piece turns more than about a quarter turn around
+// the pole. Where the size field is floored at a sharp apex the size alone can give a single
+// piece over a half turn: its fan triangle then joins two nodes half a turn apart through the
+// axis, the same flat triangle the face's other half (a cone split in two along its lines)
+// makes from the other side. There the frontal mesher is not asked to find the fan nodes: a
+// point above the middle of each piece, as far from the pole as the nearest other boundary node
+// (or one element height), pins the fan.
+DegenerateSplit splitDegenerateSegment(const SurfaceMetric& metric,
+                                       const Eigen::Vector2d& a,
+                                       const Eigen::Vector2d& b,
+                                       double uvExtent,
+                                       double nearestBoundaryDistance)
 {
   const Eigen::Vector2d d = b - a;
   const Eigen::Vector2d inward = Eigen::Vector2d(-d.y(), d.x()).normalized();
-  const Eigen::Vector2d mid = 0.5 * (a + b);
   const Eigen::Vector3d pole = metric.point(a);
   const double h = metric.size(pole);
   const double height = 0.5 * std::sqrt(3.0) * h;
-  auto distance = [&](double offset)
-  { return (metric.point(metric.clamp(mid + offset * inward)) - pole).norm(); };
-  double lo = 0, hi = 1e-9 * uvExtent;
-  for (int i = 0; i < 80 && distance(hi) < height && hi < uvExtent; ++i)
+  // The uv offset inward from the segment's middle at which the surface is `distance` from the
+  // pole.
+  auto offsetAt = [&](double wanted)
   {
-    lo = hi;
-    hi *= 2;
-  }
-  hi = std::min(hi, uvExtent);
-  for (int i = 0; i < 50; ++i)
-  {
-    const double m = 0.5 * (lo + hi);
-    (distance(m) < height ? lo : hi) = m;
-  }
+    const Eigen::Vector2d mid = 0.5 * (a + b);
+    auto distance = [&](double offset)
+    { return (metric.point(metric.clamp(mid + offset * inward)) - pole).norm(); };
+    double lo = 0, hi = 1e-9 * uvExtent;
+    for (int i = 0; i < 80 && distance(hi) < wanted && hi < uvExtent; ++i)
+    {
+      lo = hi;
+      hi *= 2;
+    }
+    hi = std::min(hi, uvExtent);
+    for (int i = 0; i < 50; ++i)
+    {
+      const double m = 0.5 * (lo + hi);
+      (distance(m) < wanted ? lo : hi) = m;
+    }
+    return hi;
+  };
+  auto ring = [&](double t, double offset)
+  { return metric.point(metric.clamp(a + d * t + offset * inward)); };
+
+  const double heightOffset = offsetAt(height);
   const int samples = 64;
   double length = 0;
-  Eigen::Vector3d previous = metric.point(metric.clamp(a + hi * inward));
+  Eigen::Vector3d previous = ring(0, heightOffset);
   for (int i = 1; i <= samples; ++i)
   {
-    const Eigen::Vector3d x =
-      metric.point(metric.clamp(a + d * (double(i) / samples) + hi * inward));
+    const Eigen::Vector3d x = ring(double(i) / samples, heightOffset);
     length += (x - previous).norm();
     previous = x;
   }
-  return std::clamp(static_cast<int>(std::lround(length / h)), 1, 1000);
+  DegenerateSplit split;
+  split.pieces = std::clamp(static_cast<int>(std::lround(length / h)), 1, 1000);
+
+  const double fanOffset = offsetAt(std::min(height, nearestBoundaryDistance));
+  auto turnsTooFar = [&](int pieces)
+  {
+    for (int k = 0; k < pieces; ++k)
+    {
+      const Eigen::Vector3d x0 = ring(double(k) / pieces, fanOffset);
+      const Eigen::Vector3d x1 = ring(double(k + 1) / pieces, fanOffset);
+      const Eigen::Vector3d xm = ring((k + 0.5) / pieces, fanOffset);
+      if ((xm - 0.5 * (x0 + x1)).norm() > kMaxFanSagitta * (x1 - x0).norm())
+        return true;
+    }
+    return false;
+  };
+  int fanPieces = split.pieces;
+  while (fanPieces < 64 && turnsTooFar(fanPieces))
+    ++fanPieces;
+  if (fanPieces > split.pieces)
+  {
+    split.pieces = fanPieces;
+    for (int k = 0; k < fanPieces; ++k)
+      split.fanPoints.push_back(metric.clamp(a + d * ((k + 0.5) / fanPieces) + fanOffset * inward));
+  }
+  return split;
 }
 
 struct BoundaryPoints
@@ -71,6 +126,7 @@ struct BoundaryPoints
   std::vector<int> id;
   std::vector<std::array<int, 2>> segments;
   std::vector<Eigen::Vector2d> degenerateDirection; // zero off degenerate edges
+  std::vector<Eigen::Vector2d> fanPoints;           // interior points pinning pole fans
 };
 
 // True when the whole uv segment maps to the 3D point of its ends (a pole or apex), as opposed
@@ -134,6 +190,20 @@ void simplifyDegenerateRuns(std::vector<BoundaryLoop>& loops, const SurfaceMetri
   }
 }
 
+// Distance from node's 3D point to the nearest boundary node with another id.
+double nearestOtherNode(const std::vector<BoundaryLoop>& loops,
+                        const SurfaceMetric& metric,
+                        const BoundaryNode& node)
+{
+  const Eigen::Vector3d x = metric.point(node.uv);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const BoundaryLoop& loop : loops)
+    for (const BoundaryNode& other : loop)
+      if (other.id != node.id)
+        nearest = std::min(nearest, (metric.point(other.uv) - x).norm());
+  return nearest;
+}
+
 bool collectBoundary(const std::vector<BoundaryLoop>& loops,
                      const SurfaceMetric& metric,
                      BoundaryPoints& result,
@@ -167,7 +237,11 @@ bool collectBoundary(const std::vector<BoundaryLoop>& loops,
         message = out.str();
         return false;
       }
-      const int pieces = degenerateSubdivisions(metric, a.uv, b.uv, extent);
+      const DegenerateSplit split =
+        splitDegenerateSegment(metric, a.uv, b.uv, extent, nearestOtherNode(loops, metric, a));
+      const int pieces = split.pieces;
+      result.fanPoints.insert(
+        result.fanPoints.end(), split.fanPoints.begin(), split.fanPoints.end());
       for (int k = 1; k < pieces; ++k)
       {
         result.uv.push_back(a.uv + (b.uv - a.uv) * (double(k) / pieces));
@@ -229,6 +303,40 @@ int constrainPinches(const BoundaryPoints& boundary,
         }
       }
   return pinches;
+}
+
+// Inserts the points that pin the fans around poles (splitDegenerateSegment), fixed: the
+// smoother must not pull them back into a fan over half a turn. A point outside the face or on
+// an existing vertex is left out.
+void insertFanPoints(const std::vector<Eigen::Vector2d>& points,
+                     const SurfaceMetric& metric,
+                     FaceTriangulation& mesh)
+{
+  for (const Eigen::Vector2d& p : points)
+  {
+    int containing = -1;
+    for (int t = 0; t < mesh.tri.triangleCount() && containing < 0; ++t)
+    {
+      const Triangulation2D::Triangle& tr = mesh.tri.triangle(t);
+      if (!tr.alive || tr.v[0] < kFirstBoundaryVertex || tr.v[1] < kFirstBoundaryVertex ||
+          tr.v[2] < kFirstBoundaryVertex)
+        continue;
+      const Eigen::Vector2d& a = mesh.tri.point(tr.v[0]);
+      const Eigen::Vector2d& b = mesh.tri.point(tr.v[1]);
+      const Eigen::Vector2d& c = mesh.tri.point(tr.v[2]);
+      if (orient2dDeterminant(a, b, p) > 0 && orient2dDeterminant(b, c, p) > 0 &&
+          orient2dDeterminant(c, a, p) > 0)
+        containing = t;
+    }
+    if (containing < 0)
+      continue;
+    Triangulation2D::Insertion insertion;
+    if (!mesh.tri.insert(
+          p, containing, [](int) { return false; }, insertion))
+      continue;
+    mesh.registerVertex(insertion.vertex, metric);
+    mesh.movable[static_cast<std::size_t>(insertion.vertex)] = false;
+  }
 }
 
 // The size the boundary spacing implies: each node asks for the mean 3D length of its segments,
@@ -354,6 +462,7 @@ FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
     mesh.sharedKey.push_back(false);
   }
   mesh.markSharedKeys();
+  insertFanPoints(boundary.fanPoints, metric, mesh);
   FrontalMesher2D frontal(mesh, metric, options.frontal);
   const FrontalMesherReport report = frontal.run();
   if (report.reachedPointLimit)

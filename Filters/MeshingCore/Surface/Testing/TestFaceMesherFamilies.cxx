@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 #include <iostream>
+#include <map>
 
 namespace afm::test
 {
@@ -193,6 +194,58 @@ TEST(FaceMesherFamilies, HoleTouchingTheOuterLoopAtAVertex)
         touchingTriangles += mesh.nodes[static_cast<std::size_t>(n)].boundaryId == touch ? 1 : 0;
     EXPECT_GE(touchingTriangles, 2);
   }
+}
+
+// A cone split into two half faces along two generating lines (CAD systems write cones so),
+// each face with its own degenerate apex edge over half a turn, at the default curvature
+// sizing, whose minimum size rules near the apex. The last nodes of the two lines before the
+// apex lie half a turn apart: a fan triangle joining them through the apex is the flat
+// triangle through the axis, the same for both halves, so the two faces would claim one 3D
+// triangle from opposite sides and the closed surface would be broken there.
+TEST(FaceMesherFamilies, HalfConesMeetOnlyAlongTheirLines)
+{
+  const double halfAngle = std::atan(0.5), slant = 100 / std::cos(halfAngle);
+  Cone cone(halfAngle);
+  SizeParameters parameters;
+  parameters.elementSize = 18;
+  parameters.minElementSize = 0.4; // the size near the apex: the curvature asks for less
+  parameters.curvatureElements = 12;
+  GradedSizeField size(parameters);
+  size.addSurfaceCurvature(cone, 0, 2 * M_PI, 0, slant);
+  NodeRegistry ids;
+  std::map<std::pair<int, int>, int> directedEdges;
+  int nextInteriorId = 1000000;
+  for (const double u0 : { 0.0, M_PI })
+  {
+    const double u1 = u0 + M_PI;
+    BoundaryLoop loop;
+    appendSegment(loop, cone, size, ids, V2(u0, slant), V2(u0, 0));
+    const int apex = ids.idFor(cone.point(u0, 0));
+    loop.push_back({ V2(u0, 0), apex }); // the degenerate apex edge, (u0, 0) to (u1, 0)
+    appendSegment(loop, cone, size, ids, V2(u1, 0), V2(u1, slant));
+    appendSegment(loop, cone, size, ids, V2(u1, slant), V2(u0, slant));
+    const FaceMesh mesh = meshFace(cone, size, { loop });
+    expectValidMesh(mesh, cone, { loop });
+    std::vector<int> id(mesh.nodes.size());
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+      id[n] = mesh.nodes[n].boundaryId >= 0 ? mesh.nodes[n].boundaryId : nextInteriorId++;
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k)
+        ++directedEdges[{ id[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])],
+                          id[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 3)])] }];
+  }
+  // The two halves together: every edge once each way, except along the base circle.
+  int bad = 0;
+  for (const auto& [edge, uses] : directedEdges)
+  {
+    const auto back = directedEdges.find({ edge.second, edge.first });
+    const bool onBase = edge.first < 1000000 && edge.second < 1000000 &&
+                        std::abs(ids.point(edge.first).z() - 100) < 1e-9 &&
+                        std::abs(ids.point(edge.second).z() - 100) < 1e-9;
+    if (uses != 1 || (!onBase && (back == directedEdges.end() || back->second != 1)))
+      ++bad;
+  }
+  EXPECT_EQ(bad, 0) << "edges of the two half cones not used once each way";
 }
 
 } // namespace
