@@ -448,6 +448,7 @@ FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
     surface, sizeField, options.boundaryGrowthRate > 1 ? &boundarySizes : nullptr);
 
   FaceTriangulation mesh;
+  mesh.surface = &surface;
   if (!buildConstrainedDelaunay(boundary.uv, boundary.segments, mesh.tri, message))
     return failure(FaceMeshStatus::InvalidInput, message);
   constrainPinches(boundary, boundaryMetric, mesh.tri);

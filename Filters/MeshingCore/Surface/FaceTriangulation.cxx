@@ -57,9 +57,27 @@ double FaceTriangulation::quality(int a, int b, int c) const
 {
   if (repeatsNode(a, b, c))
     return 0.0;
-  return normalizedRadiusRatio(xyz[static_cast<std::size_t>(a)],
-                               xyz[static_cast<std::size_t>(b)],
-                               xyz[static_cast<std::size_t>(c)]);
+  const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];
+  const Eigen::Vector3d& xb = xyz[static_cast<std::size_t>(b)];
+  const Eigen::Vector3d& xc = xyz[static_cast<std::size_t>(c)];
+  if (surface && turnsAwayFromSurface(a, b, c))
+    return 0.0;
+  return normalizedRadiusRatio(xa, xb, xc);
+}
+
+bool FaceTriangulation::turnsAwayFromSurface(int a, int b, int c) const
+{
+  constexpr double kMinNormalCosine = 0.35;
+  const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];
+  const Eigen::Vector3d normal =
+    (xyz[static_cast<std::size_t>(b)] - xa).cross(xyz[static_cast<std::size_t>(c)] - xa);
+  const Eigen::Vector2d centroid = (tri.point(a) + tri.point(b) + tri.point(c)) / 3.0;
+  const SurfaceDerivatives d = surface->derivatives(centroid.x(), centroid.y());
+  const Eigen::Vector3d surfaceNormal = d.su.cross(d.sv);
+  const double scale = normal.norm() * surfaceNormal.norm();
+  if (!(surfaceNormal.norm() > 1e-9 * d.su.norm() * d.sv.norm()) || !(scale > 0))
+    return false; // a pole, or a triangle without area: nothing to compare
+  return normal.dot(surfaceNormal) < kMinNormalCosine * scale;
 }
 
 double FaceTriangulation::quality(int t) const

@@ -21,6 +21,9 @@ struct FaceTriangulation
   /// Vertices whose node id occurs on more than one vertex (seam and degenerate-edge nodes): the
   /// only ones that can form collapsed or tangled triangles. Set by markSharedKeys.
   std::vector<char> sharedKey;
+  /// The surface the uv plane maps onto; when set, quality() is 0 for a triangle that turns
+  /// away from it (see quality).
+  const ParametricSurface* surface = nullptr;
 
   /// Fills sharedKey from key (call once the boundary vertices have their ids).
   void markSharedKeys();
@@ -33,7 +36,10 @@ struct FaceTriangulation
   bool collapsed(int t) const;
   /// True when two corners share a node id.
   bool repeatsNode(int a, int b, int c) const;
-  /// 3D normalized radius ratio of the triangle on vertices a, b, c; 0 when a node repeats.
+  /// 3D normalized radius ratio of the triangle on vertices a, b, c; 0 when a node repeats, or
+  /// when its 3D normal is more than about 70 degrees off the surface normal at its uv centroid
+  /// (a uv sliver through three nodes of one curved edge whose pcurve is a uv line: in 3D a flat
+  /// triangle across the surface, e.g. a half disc across a coarsely meshed hole).
   double quality(int a, int b, int c) const;
   double quality(int t) const;
 
@@ -53,6 +59,7 @@ struct FaceTriangulation
 
 private:
   bool shared(int v) const { return sharedKey[static_cast<std::size_t>(v)]; }
+  bool turnsAwayFromSurface(int a, int b, int c) const;
   std::uint64_t keyEdge(int a, int b) const;
   std::unordered_map<std::uint64_t, int> keyEdgeCount_;
 };

@@ -248,5 +248,45 @@ TEST(FaceMesherFamilies, HalfConesMeetOnlyAlongTheirLines)
   EXPECT_EQ(bad, 0) << "edges of the two half cones not used once each way";
 }
 
+// A half cylinder (a hole of radius 5 through a plate, written as two half faces) meshed far
+// below the minimum size: its arcs have two segments each and its lines one. The arc's pcurve is
+// a uv line, its nodes collinear but for rounding (1e-15), so a uv sliver through three
+// consecutive arc nodes is a valid uv triangle; in 3D it is the flat half disc across the hole,
+// which the other half's sliver covers too. No triangle may turn away from the surface so.
+TEST(FaceMesherFamilies, CoarseArcIsNotBridgedByAFlatTriangle)
+{
+  Cylinder cylinder(5.0);
+  SizeParameters parameters;
+  parameters.elementSize = 14850;
+  parameters.minElementSize = 148.5;
+  parameters.curvatureElements = 12;
+  GradedSizeField size(parameters);
+  size.addSurfaceCurvature(cylinder, 0, M_PI, 0, 20);
+  for (const double noise : { 3.5527136788005009e-15, -3.5527136788005009e-15 })
+  {
+    SCOPED_TRACE("noise " + std::to_string(noise));
+    const BoundaryLoop loop{ { V2(0, 20), 5 },
+                             { V2(0, noise), 0 },
+                             { V2(1.5707963267707223, 0), 1 },
+                             { V2(3.1415926535857914, -noise / 32), 2 },
+                             { V2(3.1415926535817902, 20), 3 },
+                             { V2(1.5707963267908935, 20), 4 } };
+    const FaceMesh mesh = meshFace(cylinder, size, { loop });
+    expectValidMesh(mesh, cylinder, { loop });
+    for (const auto& t : mesh.triangles)
+    {
+      const FaceMeshNode& a = mesh.nodes[static_cast<std::size_t>(t[0])];
+      const FaceMeshNode& b = mesh.nodes[static_cast<std::size_t>(t[1])];
+      const FaceMeshNode& c = mesh.nodes[static_cast<std::size_t>(t[2])];
+      const Eigen::Vector3d normal = (b.point - a.point).cross(c.point - a.point).normalized();
+      const Eigen::Vector2d centroid = (a.uv + b.uv + c.uv) / 3;
+      const SurfaceDerivatives d = cylinder.derivatives(centroid.x(), centroid.y());
+      EXPECT_GT(normal.dot(d.su.cross(d.sv).normalized()), 0.5)
+        << "triangle " << a.boundaryId << " " << b.boundaryId << " " << c.boundaryId
+        << " turns away from the surface";
+    }
+  }
+}
+
 } // namespace
 } // namespace afm::test
