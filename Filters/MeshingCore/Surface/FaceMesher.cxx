@@ -597,6 +597,20 @@ void projectLoop(const BoundaryLoop& loop,
   }
 }
 
+// True when the surface between loop[i] and another copy `other` of its node stays within a
+// hundredth of its shorter segment's 3D length of the node.
+bool oneSpotOnSurface(const ParametricSurface& surface,
+                      const BoundaryLoop& loop,
+                      std::size_t i,
+                      const Eigen::Vector2d& other)
+{
+  auto at = [&](const Eigen::Vector2d& uv) { return surface.point(uv.x(), uv.y()); };
+  const Eigen::Vector3d x = at(loop[i].uv);
+  const double shortest = std::min((at(loop[(i + loop.size() - 1) % loop.size()].uv) - x).norm(),
+                                   (at(loop[(i + 1) % loop.size()].uv) - x).norm());
+  return (at(0.5 * (loop[i].uv + other)) - x).norm() <= 1e-2 * shortest;
+}
+
 // Two copies of one node, not neighbours along a loop, on (nearly) one spot of the plane: a
 // loop through one vertex twice, or a hole touching the outer loop at a shared vertex, where
 // the vertex tolerance may even make the loops cross. The later copy is put next to the first,
@@ -604,7 +618,12 @@ void projectLoop(const BoundaryLoop& loop,
 // side of its own loop: the loops then neither cross nor touch, and the pinch between the two
 // copies (one 3D point) is constrained like a degenerate segment (constrainPinches). This
 // changes the mesher's copy of the loops only; ids, hence 3D nodes, stay.
-bool separateCoincidentNodes(std::vector<BoundaryLoop>& loops)
+// "One spot" is judged in uv against the copies' segments, and, given the surface, also in 3D:
+// on a stretched uv plane (a cylinder of radius 4000 is 2 pi by 4000 wide) the two copies of
+// a seam node are a period apart yet close against a long seam segment, but the surface between
+// them goes round the cylinder.
+bool separateCoincidentNodes(std::vector<BoundaryLoop>& loops,
+                             const ParametricSurface* surface = nullptr)
 {
   bool moved = false;
   for (BoundaryLoop& loop : loops)
@@ -635,6 +654,8 @@ bool separateCoincidentNodes(std::vector<BoundaryLoop>& loops)
         const double shortest = std::min(arms(li, ni, ai, bi), arms(lj, nj, aj, bj));
         const Eigen::Vector2d first = loops[li][ni].uv;
         if (!(shortest > 0) || (loops[lj][nj].uv - first).norm() > 1e-2 * shortest)
+          continue;
+        if (surface && !oneSpotOnSurface(*surface, loops[li], ni, loops[lj][nj].uv))
           continue;
         Eigen::Vector2d bisector = aj.normalized() + bj.normalized();
         if (!(bisector.norm() > 1e-9))
@@ -883,7 +904,7 @@ FaceMesh meshFace(const ParametricSurface& surface,
   if (mesh.status == FaceMeshStatus::Ok || !options.fallbacks || loops.empty())
     return mesh;
   std::vector<BoundaryLoop> separated = loops;
-  if (separateCoincidentNodes(separated))
+  if (separateCoincidentNodes(separated, &surface))
   {
     FaceMesh retried = meshOnParameterPlane(surface, sizeField, separated, options);
     if (retried.status == FaceMeshStatus::Ok)
