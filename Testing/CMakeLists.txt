@@ -21,6 +21,17 @@ target_compile_options(TestAssemblySolids PRIVATE ${AFM_WARNING_FLAGS})
 add_test(NAME reader.assemblies COMMAND TestAssemblySolids)
 set_tests_properties(reader.assemblies PROPERTIES LABELS "reader")
 
+# The B-Rep surface mesher on shapes made with OCCT (its sources are private to the VTK module).
+add_executable(TestBRepSurfaceMesher Cxx/TestBRepSurfaceMesher.cxx
+  ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepSurfaceMesher.cxx
+  ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepFaceSurface.cxx)
+target_include_directories(TestBRepSurfaceMesher PRIVATE ${PROJECT_SOURCE_DIR}/Filters/Meshing)
+target_link_libraries(TestBRepSurfaceMesher PRIVATE
+  afm_surface afm_geometry afm_occt_brep TKPrim GTest::gtest_main)
+target_compile_options(TestBRepSurfaceMesher PRIVATE ${AFM_WARNING_FLAGS})
+add_test(NAME surface.brep COMMAND TestBRepSurfaceMesher)
+set_tests_properties(surface.brep PROPERTIES LABELS "surface")
+
 # The crash and time guards around OCCT.
 add_executable(TestOCCTGuard Cxx/TestOCCTGuard.cxx)
 target_link_libraries(TestOCCTGuard PRIVATE afm_occt_brep TKPrim GTest::gtest_main)

@@ -98,7 +98,7 @@ private:
 
   const TopoDS_Shape& Shape;
   const BRepSurfaceMeshOptions& Options;
-  TopTools_IndexedMapOfShape Faces, Edges, Vertices, Solids;
+  TopTools_IndexedMapOfShape Faces, Edges, Vertices, Solids, FacesInSolids;
   std::unique_ptr<GradedSizeField> Size;
   double MinSize = 0;
   std::vector<EdgeMesh> EdgeMeshes;
@@ -276,6 +276,28 @@ std::vector<TopoDS_Edge> wireEdges(const TopoDS_Wire& wire, const TopoDS_Face& f
     current = next;
   }
   return chained;
+}
+
+// Where a wire of the face does not close (its last edge ends elsewhere than its first
+// begins: a corrupted file's face bounded by a quarter circle alone), a description of the gap;
+// empty when every wire closes. Such a face encloses nothing: there is nothing to mesh.
+std::string openWireGap(const TopoDS_Face& face)
+{
+  for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next())
+  {
+    TopoDS_Vertex first, last;
+    TopExp::Vertices(TopoDS::Wire(wires.Current()), first, last);
+    if (first.IsNull() || last.IsNull() || first.IsSame(last))
+      continue;
+    const gp_Pnt a = BRep_Tool::Pnt(first), b = BRep_Tool::Pnt(last);
+    if (a.Distance(b) <= BRep_Tool::Tolerance(first) + BRep_Tool::Tolerance(last))
+      continue;
+    std::ostringstream out;
+    out << "its boundary wire is open, from (" << a.X() << ", " << a.Y() << ", " << a.Z()
+        << ") to (" << b.X() << ", " << b.Y() << ", " << b.Z() << ")";
+    return out.str();
+  }
+  return std::string();
 }
 
 void SurfaceMesher::meshEdges()
@@ -643,17 +665,39 @@ bool SurfaceMesher::meshEdgesAndFaces(double progressStart, double progressEnd)
     }
     std::string error;
     bool ok = false;
-    try
+    const std::string gap = openWireGap(TopoDS::Face(Faces(f)));
+    const bool enclosesNothing = !gap.empty() && !FacesInSolids.Contains(Faces(f));
+    if (enclosesNothing)
     {
-      ok = meshFace(f, faces[f - 1], error);
+      // A face of no solid that encloses nothing: skipped, and said (once over the passes).
+      const std::string warning = "face " + std::to_string(f - 1) +
+                                  " is not meshed: it belongs to no solid and " + gap +
+                                  ", so it encloses nothing";
+      if (std::find(Result.warnings.begin(), Result.warnings.end(), warning) ==
+          Result.warnings.end())
+      {
+        Result.warnings.push_back(warning);
+      }
+      ok = true;
     }
-    catch (const Standard_Failure& failure)
+    else
     {
-      error = std::string("OpenCASCADE failed: ") + failure.GetMessageString();
+      try
+      {
+        ok = meshFace(f, faces[f - 1], error);
+      }
+      catch (const Standard_Failure& failure)
+      {
+        error = std::string("OpenCASCADE failed: ") + failure.GetMessageString();
+      }
+      catch (const std::exception& e)
+      {
+        error = e.what();
+      }
     }
-    catch (const std::exception& e)
+    if (!ok && !gap.empty())
     {
-      error = e.what();
+      error = gap + ": " + error;
     }
     if (!ok)
     {
@@ -677,6 +721,10 @@ BRepSurfaceMeshResult SurfaceMesher::run()
   TopExp::MapShapes(Shape, TopAbs_EDGE, Edges);
   TopExp::MapShapes(Shape, TopAbs_VERTEX, Vertices);
   TopExp::MapShapes(Shape, TopAbs_SOLID, Solids);
+  for (int s = 1; s <= Solids.Extent(); ++s)
+  {
+    TopExp::MapShapes(Solids(s), TopAbs_FACE, FacesInSolids);
+  }
   buildSizeField();
   const bool proximity = Options.elementsAcrossThickness > 0 && Solids.Extent() > 0;
   if (!meshEdgesAndFaces(0, proximity ? 0.5 : 1))
