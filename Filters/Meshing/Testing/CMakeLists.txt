@@ -8,3 +8,14 @@ target_link_libraries(TestAdvancingFrontTetrahedralize PRIVATE AFM::FiltersMeshi
 target_compile_options(TestAdvancingFrontTetrahedralize PRIVATE ${AFM_WARNING_FLAGS})
 gtest_discover_tests(TestAdvancingFrontTetrahedralize TEST_PREFIX "tetrahedralize.cxx."
   DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "tetrahedralize" TIMEOUT 300)
+
+# The B-Rep surface mesher on shapes made with OCCT (its sources are private to the module).
+add_executable(TestBRepSurfaceMesher TestBRepSurfaceMesher.cxx
+  ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepSurfaceMesher.cxx
+  ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepFaceSurface.cxx)
+target_include_directories(TestBRepSurfaceMesher PRIVATE ${PROJECT_SOURCE_DIR}/Filters/Meshing)
+target_link_libraries(TestBRepSurfaceMesher PRIVATE
+  afm_surface afm_geometry afm_occt_brep TKPrim GTest::gtest_main)
+target_compile_options(TestBRepSurfaceMesher PRIVATE ${AFM_WARNING_FLAGS})
+gtest_discover_tests(TestBRepSurfaceMesher TEST_PREFIX "surface.brep." DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS "surface")

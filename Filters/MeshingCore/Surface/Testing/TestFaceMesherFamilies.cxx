@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 #include <iostream>
+#include <map>
 
 namespace afm::test
 {
@@ -193,6 +194,170 @@ TEST(FaceMesherFamilies, HoleTouchingTheOuterLoopAtAVertex)
         touchingTriangles += mesh.nodes[static_cast<std::size_t>(n)].boundaryId == touch ? 1 : 0;
     EXPECT_GE(touchingTriangles, 2);
   }
+}
+
+// A cone split into two half faces along two generating lines (CAD systems write cones so),
+// each face with its own degenerate apex edge over half a turn, at the default curvature
+// sizing, whose minimum size rules near the apex. The last nodes of the two lines before the
+// apex lie half a turn apart: a fan triangle joining them through the apex is the flat
+// triangle through the axis, the same for both halves, so the two faces would claim one 3D
+// triangle from opposite sides and the closed surface would be broken there.
+TEST(FaceMesherFamilies, HalfConesMeetOnlyAlongTheirLines)
+{
+  const double halfAngle = std::atan(0.5), slant = 100 / std::cos(halfAngle);
+  Cone cone(halfAngle);
+  SizeParameters parameters;
+  parameters.elementSize = 18;
+  parameters.minElementSize = 0.4; // the size near the apex: the curvature asks for less
+  parameters.curvatureElements = 12;
+  GradedSizeField size(parameters);
+  size.addSurfaceCurvature(cone, 0, 2 * M_PI, 0, slant);
+  NodeRegistry ids;
+  std::map<std::pair<int, int>, int> directedEdges;
+  int nextInteriorId = 1000000;
+  for (const double u0 : { 0.0, M_PI })
+  {
+    const double u1 = u0 + M_PI;
+    BoundaryLoop loop;
+    appendSegment(loop, cone, size, ids, V2(u0, slant), V2(u0, 0));
+    const int apex = ids.idFor(cone.point(u0, 0));
+    loop.push_back({ V2(u0, 0), apex }); // the degenerate apex edge, (u0, 0) to (u1, 0)
+    appendSegment(loop, cone, size, ids, V2(u1, 0), V2(u1, slant));
+    appendSegment(loop, cone, size, ids, V2(u1, slant), V2(u0, slant));
+    const FaceMesh mesh = meshFace(cone, size, { loop });
+    expectValidMesh(mesh, cone, { loop });
+    std::vector<int> id(mesh.nodes.size());
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+      id[n] = mesh.nodes[n].boundaryId >= 0 ? mesh.nodes[n].boundaryId : nextInteriorId++;
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k)
+        ++directedEdges[{ id[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])],
+                          id[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 3)])] }];
+  }
+  // The two halves together: every edge once each way, except along the base circle.
+  int bad = 0;
+  for (const auto& [edge, uses] : directedEdges)
+  {
+    const auto back = directedEdges.find({ edge.second, edge.first });
+    const bool onBase = edge.first < 1000000 && edge.second < 1000000 &&
+                        std::abs(ids.point(edge.first).z() - 100) < 1e-9 &&
+                        std::abs(ids.point(edge.second).z() - 100) < 1e-9;
+    if (uses != 1 || (!onBase && (back == directedEdges.end() || back->second != 1)))
+      ++bad;
+  }
+  EXPECT_EQ(bad, 0) << "edges of the two half cones not used once each way";
+}
+
+// A half cylinder (a hole of radius 5 through a plate, written as two half faces) meshed far
+// below the minimum size: its arcs have two segments each and its lines one. The arc's pcurve is
+// a uv line, its nodes collinear but for rounding (1e-15), so a uv sliver through three
+// consecutive arc nodes is a valid uv triangle; in 3D it is the flat half disc across the hole,
+// which the other half's sliver covers too. No triangle may turn away from the surface so.
+TEST(FaceMesherFamilies, CoarseArcIsNotBridgedByAFlatTriangle)
+{
+  Cylinder cylinder(5.0);
+  SizeParameters parameters;
+  parameters.elementSize = 14850;
+  parameters.minElementSize = 148.5;
+  parameters.curvatureElements = 12;
+  GradedSizeField size(parameters);
+  size.addSurfaceCurvature(cylinder, 0, M_PI, 0, 20);
+  for (const double noise : { 3.5527136788005009e-15, -3.5527136788005009e-15 })
+  {
+    SCOPED_TRACE("noise " + std::to_string(noise));
+    const BoundaryLoop loop{ { V2(0, 20), 5 },
+                             { V2(0, noise), 0 },
+                             { V2(1.5707963267707223, 0), 1 },
+                             { V2(3.1415926535857914, -noise / 32), 2 },
+                             { V2(3.1415926535817902, 20), 3 },
+                             { V2(1.5707963267908935, 20), 4 } };
+    const FaceMesh mesh = meshFace(cylinder, size, { loop });
+    expectValidMesh(mesh, cylinder, { loop });
+    for (const auto& t : mesh.triangles)
+    {
+      const FaceMeshNode& a = mesh.nodes[static_cast<std::size_t>(t[0])];
+      const FaceMeshNode& b = mesh.nodes[static_cast<std::size_t>(t[1])];
+      const FaceMeshNode& c = mesh.nodes[static_cast<std::size_t>(t[2])];
+      const Eigen::Vector3d normal = (b.point - a.point).cross(c.point - a.point).normalized();
+      const Eigen::Vector2d centroid = (a.uv + b.uv + c.uv) / 3;
+      const SurfaceDerivatives d = cylinder.derivatives(centroid.x(), centroid.y());
+      EXPECT_GT(normal.dot(d.su.cross(d.sv).normalized()), 0.5)
+        << "triangle " << a.boundaryId << " " << b.boundaryId << " " << c.boundaryId
+        << " turns away from the surface";
+    }
+  }
+}
+
+// A cylinder of radius 4000 with two notches cut from its top edge (as1_motor face 120), the
+// loop as the filter gives it: its uv rectangle is 2 pi by 4000 wide. The plain parameter plane
+// cannot recover a seam segment there; the scaled plane can, but the two copies of a seam node,
+// 2 pi apart in uv, were taken for one spot against the 947-long seam segments and moved onto
+// each other (then the loops touched). The surface between them goes round the cylinder.
+TEST(FaceMesherFamilies, SeamCopiesOfAWideCylinderAreNotOneSpot)
+{
+  Cylinder cylinder(4000.0);
+  UniformSizeField size(1200);
+  const BoundaryLoop loop{
+    { V2(0, 1000), 179 },
+    { V2(0.31984566388922464, 1000), 14758 },
+    { V2(0.64001036999489769, 1000), 14759 },
+    { V2(1.0411222074535988, 1000), 14760 },
+    { V2(1.4454684956268355, 1000), 180 },
+    { V2(1.4454684956268355, 2066.6942386068608), 14765 },
+    { V2(1.4454684956268333, 2900), 181 },
+    { V2(1.6961241579629593, 2900), 182 },
+    { V2(1.6961241579629593, 2066.6942386068608), 14769 },
+    { V2(1.69612415796296, 1000), 183 },
+    { V2(2.0973518927601793, 1000), 14772 },
+    { V2(2.5584941254786044, 1000), 14773 },
+    { V2(2.9600627322540265, 1000), 14774 },
+    { V2(3.3098751671629194, 1000), 14775 },
+    { V2(3.7217473494333801, 1000), 14776 },
+    { V2(4.185833414422194, 1000), 14777 },
+    { V2(4.5870611492166269, 1000), 184 },
+    { V2(4.5870611492166269, 2066.6942386068608), 14785 },
+    { V2(4.5870611492166233, 2900), 185 },
+    { V2(4.8377168115527525, 2900), 186 },
+    { V2(4.8377168115527525, 2066.6942386068608), 14789 },
+    { V2(4.8377168115502398, 1000), 187 },
+    { V2(5.1863504711175121, 1000), 14792 },
+    { V2(5.5827036894411197, 1000), 14793 },
+    { V2(5.9637250872870959, 1000), 14794 },
+    { V2(6.2831853071795862, 1000), 179 },
+    { V2(6.2831853071795862, 2193.0763734989587), 14799 },
+    { V2(6.2831853071795862, 3140.4974311720066), 14800 },
+    { V2(6.2831853071795862, 3999.6170658856763), 14801 },
+    { V2(6.2831853071795898, 5000), 188 },
+    { V2(6.0308702996526629, 5000), 14822 },
+    { V2(5.7126457097586236, 5000), 14821 },
+    { V2(5.3157682713989516, 5000), 14820 },
+    { V2(4.9242146647693001, 5000), 14819 },
+    { V2(4.5513960037614565, 5000), 14818 },
+    { V2(4.1639625215813458, 5000), 14817 },
+    { V2(3.7603439686867066, 5000), 14816 },
+    { V2(3.3567178960106934, 5000), 14815 },
+    { V2(2.9532521981382556, 5000), 14814 },
+    { V2(2.5500460439579573, 5000), 14813 },
+    { V2(2.1468309249281323, 5000), 14812 },
+    { V2(1.7573692366632703, 5000), 14811 },
+    { V2(1.3846087930274833, 5000), 14810 },
+    { V2(1.0028090114213752, 5000), 14809 },
+    { V2(0.68801619478583509, 5000), 14808 },
+    { V2(0.45254970507159231, 5000), 14807 },
+    { V2(0.23879002035942626, 5000), 14806 },
+    { V2(0, 5000), 188 },
+    { V2(0, 3999.6170658856763), 14801 },
+    { V2(0, 3140.4974311720066), 14800 },
+    { V2(0, 2193.0763734989587), 14799 },
+  };
+  const FaceMesh plain = meshFace(cylinder, size, { loop }, parameterPlaneOnly());
+  EXPECT_NE(plain.status, FaceMeshStatus::Ok);
+  const FaceMesh mesh = meshFace(cylinder, size, { loop });
+  ASSERT_EQ(mesh.status, FaceMeshStatus::Ok) << mesh.message;
+  expectValidMesh(mesh, cylinder, { loop });
+  const double notch = 1900 * 4000 * (1.6961241579629593 - 1.4454684956268355);
+  const double exact = 2 * M_PI * 4000 * 4000 - 2 * notch;
+  EXPECT_NEAR(meshArea(mesh), exact, 0.01 * exact);
 }
 
 } // namespace
