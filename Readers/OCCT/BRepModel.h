@@ -1,25 +1,24 @@
-// Loading a CAD file into an exact OCCT B-Rep shape: read, sew, build solids, heal.
-// Private to the project's VTK modules; OCCT types stay behind this header.
+// Loading a CAD file into an exact OCCT B-Rep shape: read, sew, build solids, heal, in a worker
+// process where that is safe. Private to the project's VTK modules; OCCT types stay behind this
+// header. The stages live in their own files: CADFileReaders (IGES, STEP, BRep), SolidBuilder
+// (sewing, solids, orientation), LengthUnits, ShapeSummary, ShapeText (the shape as text) and
+// IsolatedLoad (the worker's side of a load).
 #ifndef afm_BRepModel_h
 #define afm_BRepModel_h
 
+#include "CADFileReaders.h"
+#include "LengthUnits.h"
+#include "ShapeSummary.h"
+#include "ShapeText.h"
+
 #include <TopoDS_Shape.hxx>
 
-#include <array>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace afm
 {
-enum class CADFormat
-{
-  Auto = 0, // from the file extension
-  IGES = 1,
-  STEP = 2,
-  BRep = 3
-};
-
 struct BRepLoadOptions
 {
   CADFormat format = CADFormat::Auto;
@@ -37,24 +36,11 @@ struct BRepLoadOptions
   // Load in a forked worker process and take the shape back as BRep text, so that what OCCT
   // does wrong on a malformed file (heap corruption, an abort, a hang in a stage that cannot be
   // interrupted) ends the worker, not the caller: the load fails with "OCCT crashed while
-  // transferring ..." or "timed out ..." (the worker is killed 30 s after the budget). Without it (or if fork() fails) crashes that raise a
-  // signal are still caught in-process (OCCTGuard.h), but memory corruption is not.
+  // transferring ..." or "timed out ..." (the worker is killed 30 s after the budget). Where no
+  // worker can be started (fork() fails, or forkUnsafeReason() says this process must not fork,
+  // as in a rank of a multi-process MPI job) the load runs in this process: crashes that raise
+  // a signal are still caught there (OCCTGuard.h), memory corruption is not.
   bool isolate = true;
-};
-
-struct BRepSummary
-{
-  int solids = 0;
-  int shells = 0;
-  int closedShells = 0;
-  int faces = 0;
-  int edges = 0;
-  int freeEdges = 0;
-  double volume = 0; // sum of the solids' volumes, each counted positive
-  std::array<double, 6> bounds{ { 0, 0, 0, 0, 0, 0 } }; // xmin,xmax,ymin,ymax,zmin,zmax
-  std::string unit;                                     // output length unit name
-  std::string fileUnit;                                 // unit written in the file
-  double sewingToleranceUsed = 0;                       // absolute; 0 if no sewing
 };
 
 struct BRepLoadResult
@@ -68,27 +54,8 @@ struct BRepLoadResult
   BRepSummary summary;
 };
 
-// Returns the format implied by the file name's extension (any case), or Auto if unknown.
-CADFormat formatFromExtension(const std::string& fileName);
-
 // Never throws and never lets a crash inside OCCT end the process (see OCCTGuard.h).
 BRepLoadResult loadBRepFile(const std::string& fileName, const BRepLoadOptions& options);
-
-// Topology counts, volume and bounds of a shape (the unit fields are left empty). Throws
-// std::runtime_error (OCCTStageError) if OCCT fails or crashes on the shape.
-BRepSummary summarizeShape(const TopoDS_Shape& shape);
-
-// The exact shape as BRepTools ASCII text (geometry and topology, no triangulation) and back.
-// shapeToText returns "" if OCCT fails or crashes; the three-argument form says why.
-std::string shapeToText(const TopoDS_Shape& shape);
-bool shapeToText(const TopoDS_Shape& shape, std::string& text, std::string& error);
-bool shapeFromText(const std::string& text, TopoDS_Shape& shape, std::string& error);
-
-// The short IGES name of a length unit ("INCH" -> "IN", "millimetre" -> "MM").
-std::string canonicalUnitName(const std::string& unitName);
-
-// Millimetres per unit for an IGES/STEP length unit name ("MM", "INCH", "M", ...); 0 if unknown.
-double millimetresPerUnit(const std::string& unitName);
 }
 
 #endif

@@ -1,7 +1,8 @@
 # OCCT 7.6's imported targets carry no include directories: add them here.
 add_library(afm_occt_brep STATIC
-  BRepModel.cxx AssemblyGlue.cxx DisplayTessellation.cxx IsolatedWorker.cxx OCCTGuard.cxx
-  OCCTMessages.cxx)
+  BRepModel.cxx CADFileReaders.cxx SolidBuilder.cxx AssemblyGlue.cxx LengthUnits.cxx
+  ShapeSummary.cxx ShapeText.cxx IsolatedLoad.cxx IsolatedWorker.cxx DisplayTessellation.cxx
+  OCCTGuard.cxx OCCTMessages.cxx)
 set_target_properties(afm_occt_brep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(afm_occt_brep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(afm_occt_brep SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})

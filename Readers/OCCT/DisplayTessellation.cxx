@@ -314,6 +314,7 @@ private:
                    DisplayLevel level,
                    const OCCTDeadline& deadline)
   {
+    const InProcessOCCTScope inProcess;
     for (; next < items.size() && !deadline.expired() && !abortRequested(); ++next)
     {
       std::vector<double> points;

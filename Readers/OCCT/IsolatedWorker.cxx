@@ -6,9 +6,11 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <mutex>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -33,6 +35,12 @@ void putBytes(int fd, const void* data, size_t size)
     p += n;
     size -= static_cast<size_t>(n);
   }
+}
+
+std::recursive_mutex& inProcessOCCTMutex()
+{
+  static std::recursive_mutex mutex;
+  return mutex;
 }
 
 using Clock = std::chrono::steady_clock;
@@ -71,6 +79,30 @@ void WorkerChannel::put(char type, const std::string& payload)
   putBytes(Fd, payload.data(), payload.size());
 }
 
+std::string forkUnsafeReason()
+{
+  // The variables OpenMPI, MPICH/Intel MPI (Hydra, PMI) and MVAPICH launchers give each rank.
+  for (const char* name :
+       { "OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS", "MV2_COMM_WORLD_SIZE" })
+  {
+    const char* value = std::getenv(name);
+    if (value != nullptr && std::atoi(value) > 1)
+      return std::string("this process is a rank of an MPI job of ") + value + " processes (" +
+             name + "), where fork() is unsafe";
+  }
+  return std::string();
+}
+
+InProcessOCCTScope::InProcessOCCTScope()
+{
+  inProcessOCCTMutex().lock();
+}
+
+InProcessOCCTScope::~InProcessOCCTScope()
+{
+  inProcessOCCTMutex().unlock();
+}
+
 std::string WorkerOutcome::endDescription() const
 {
   if (signal != 0)
@@ -104,16 +136,28 @@ WorkerOutcome runInWorker(const std::function<void(WorkerChannel&)>& work,
                           const WorkerLimits& limits)
 {
   WorkerOutcome outcome;
+  outcome.notStartedReason = forkUnsafeReason();
+  if (!outcome.notStartedReason.empty())
+    return outcome;
   int fds[2];
   if (::pipe(fds) != 0)
+  {
+    outcome.notStartedReason = std::string("the pipe could not be made: ") + std::strerror(errno);
     return outcome;
+  }
   // Buffered output would otherwise be written twice, once by the worker.
   std::fflush(nullptr);
   std::cout.flush();
   std::cerr.flush();
+  // Not while another thread runs OCCT here (InProcessOCCTScope). The child's copy of the mutex
+  // stays locked: it runs only its work, never such a scope.
+  inProcessOCCTMutex().lock();
   const pid_t pid = ::fork();
+  if (pid != 0)
+    inProcessOCCTMutex().unlock();
   if (pid < 0)
   {
+    outcome.notStartedReason = std::string("fork() failed: ") + std::strerror(errno);
     ::close(fds[0]);
     ::close(fds[1]);
     return outcome;

@@ -38,3 +38,13 @@ target_compile_options(TestReaderMutations PRIVATE ${AFM_WARNING_FLAGS})
 target_compile_definitions(TestReaderMutations PRIVATE AFM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 add_test(NAME reader.mutations COMMAND TestReaderMutations)
 set_tests_properties(reader.mutations PROPERTIES LABELS "reader" TIMEOUT 900)
+
+# Where the worker process may be forked: not in a multi-process MPI rank, never while another
+# thread runs OCCT in this process.
+add_executable(TestWorkerForkSafety Cxx/TestWorkerForkSafety.cxx)
+target_link_libraries(TestWorkerForkSafety PRIVATE afm_occt_brep GTest::gtest_main)
+target_compile_options(TestWorkerForkSafety PRIVATE ${AFM_WARNING_FLAGS})
+target_compile_definitions(TestWorkerForkSafety PRIVATE AFM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  AFM_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions")
+add_test(NAME reader.fork_safety COMMAND TestWorkerForkSafety)
+set_tests_properties(reader.fork_safety PROPERTIES LABELS "reader" TIMEOUT 300)
