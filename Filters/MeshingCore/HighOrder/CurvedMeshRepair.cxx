@@ -1,5 +1,6 @@
 #include "CurvedMeshRepair.h"
 
+#include "ParallelFor.h"
 #include "QuadraticTetJacobian.h"
 
 #include <algorithm>
@@ -33,7 +34,8 @@
 //     all its mid-nodes at their straight midpoints, spreading to the elements that breaks.
 // Mid-nodes shared by two different edges (or used as a corner) are broken input: never moved, and
 // their elements are left invalid rather than distorting the mesh around them.
-// Deterministic: every loop runs in index order, all work is bounded.
+// Deterministic: every loop runs in index order, all work is bounded; the verdicts on the whole
+// mesh (at the start and the end) are computed per element on `threads` threads.
 
 namespace afm
 {
@@ -55,8 +57,10 @@ class Repairer
 public:
   Repairer(std::vector<Vector3d>& points,
            const std::vector<std::array<int, 10>>& tets,
-           const std::vector<bool>& fixed)
-    : points_(points)
+           const std::vector<bool>& fixed,
+           int threads)
+    : threads_(threads)
+    , points_(points)
     , input_(points)
     , tets_(tets)
     , fixed_(fixed)
@@ -116,12 +120,20 @@ public:
     }
     valid_.resize(tets.size());
     score_.resize(tets.size());
-    for (int t = 0; t < int(tets.size()); ++t)
-    {
-      evaluate(t, valid_[t], score_[t]);
-      if (!valid_[t] && isValidElement(gather(t)))
-        valid_[t] = 1, score_[t] = std::max(scaledJacobian(gather(t), 4), 1e-300);
-    }
+    // Every element's verdict on its own: the one part of the repair that sees the whole mesh.
+    parallelFor(tets.size(),
+                threads_,
+                kMinTetsPerThread,
+                [this](size_t begin, size_t end)
+                {
+                  for (size_t t = begin; t < end; ++t)
+                  {
+                    evaluate(int(t), valid_[t], score_[t]);
+                    if (!valid_[t] && isValidElement(gather(int(t))))
+                      valid_[t] = 1,
+                      score_[t] = std::max(scaledJacobian(gather(int(t)), 4), 1e-300);
+                  }
+                });
   }
 
   bool isMidNode(int n) const { return edgeEnds_[n][0] >= 0; }
@@ -357,10 +369,16 @@ public:
   // Fresh verdicts with the full subdivision budget (the search uses a smaller one).
   int finalInvalidCount() const
   {
-    int n = 0;
-    for (int t = 0; t < int(tets_.size()); ++t)
-      n += isValidElement(gather(t)) ? 0 : 1;
-    return n;
+    std::vector<char> invalid(tets_.size(), 0);
+    parallelFor(tets_.size(),
+                threads_,
+                kMinTetsPerThread,
+                [&](size_t begin, size_t end)
+                {
+                  for (size_t t = begin; t < end; ++t)
+                    invalid[t] = isValidElement(gather(int(t))) ? 0 : 1;
+                });
+    return int(std::count(invalid.begin(), invalid.end(), char(1)));
   }
 
 private:
@@ -569,6 +587,8 @@ private:
     return movedAny;
   }
 
+  static constexpr size_t kMinTetsPerThread = 2048;
+  const int threads_;
   std::vector<Vector3d>& points_;
   const std::vector<Vector3d> input_;
   const std::vector<std::array<int, 10>>& tets_;
@@ -587,10 +607,11 @@ private:
 CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
                                     const std::vector<std::array<int, 10>>& tets,
                                     const std::vector<bool>& fixed,
-                                    bool allowStraightening)
+                                    bool allowStraightening,
+                                    int threads)
 {
   CurvedRepairReport report;
-  Repairer repairer(points, tets, fixed);
+  Repairer repairer(points, tets, fixed, std::max(1, threads));
   report.invalidBefore = repairer.invalidCount();
   if (report.invalidBefore == 0)
     return report;

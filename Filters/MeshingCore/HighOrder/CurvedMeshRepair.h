@@ -27,10 +27,12 @@ struct CurvedRepairReport
 /// fixed mid-node may be moved to its edge's straight midpoint (counted), and what is still invalid
 /// after that is made straight-sided (counted), so that with it no element whose corner
 /// tetrahedron is positive stays invalid (only elements with broken mid-nodes can). No element that
-/// is valid everywhere on input is invalid on output; the result is deterministic.
+/// is valid everywhere on input is invalid on output; the result is deterministic and the same for
+/// any number of `threads` (>= 1; they check the elements' validity, the repair itself is local).
 CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
                                     const std::vector<std::array<int, 10>>& tets,
                                     const std::vector<bool>& fixed,
-                                    bool allowStraightening = true);
+                                    bool allowStraightening = true,
+                                    int threads = 1);
 
 } // namespace afm

@@ -120,14 +120,14 @@ void TetMeshAssembly::addSolid(const SolidInput& solid,
   }
 }
 
-void TetMeshAssembly::repairCurvedElements()
+void TetMeshAssembly::repairCurvedElements(int threads)
 {
   std::vector<bool> fixed(this->points.size());
   for (size_t i = 0; i < this->points.size(); ++i)
   {
     fixed[i] = this->inputPointIds[i] >= 0;
   }
-  this->repair = repairCurvedTets(this->points, this->tets, fixed, true);
+  this->repair = repairCurvedTets(this->points, this->tets, fixed, true, threads);
 }
 
 } // namespace afm

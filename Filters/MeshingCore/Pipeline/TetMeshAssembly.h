@@ -64,7 +64,8 @@ public:
   // Curved boundary mid-nodes can invert thin boundary elements: moves the free nodes (interior
   // corners and interior mid-nodes) until every 10-node tet is valid everywhere, straightening
   // a boundary edge only as the last resort (see CurvedMeshRepair.h). Surface nodes never move.
-  void repairCurvedElements();
+  // The same result for any number of threads.
+  void repairCurvedElements(int threads = 1);
 
   bool quadratic() const { return this->Quadratic; }
 

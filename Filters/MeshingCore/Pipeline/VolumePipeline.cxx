@@ -1,5 +1,7 @@
 #include "VolumePipeline.h"
 
+#include "ParallelFor.h"
+
 namespace afm
 {
 
@@ -48,7 +50,7 @@ VolumeMeshingResult meshVolume(const VolumeMeshingInput& input,
   }
   if (quadratic)
   {
-    out.mesh->repairCurvedElements();
+    out.mesh->repairCurvedElements(resolveThreadCount(options.threads));
   }
   return out;
 }

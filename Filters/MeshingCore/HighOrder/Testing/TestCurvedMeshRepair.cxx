@@ -179,6 +179,27 @@ TEST(CurvedMeshRepair, IsDeterministic)
   EXPECT_EQ(a.points, b.points);
 }
 
+TEST(CurvedMeshRepair, SameResultOnOneTwoAndThreeThreads)
+{
+  const CurvedMesh input = afm::testing::sphereCavity(3, 0.002, 1.5);
+  ASSERT_GT(input.tets.size(), 3u * 2048u); // enough elements for three threads to share
+  CurvedMesh one = input;
+  const afm::CurvedRepairReport expected =
+    afm::repairCurvedTets(one.points, one.tets, one.fixed, true, 1);
+  ASSERT_GT(expected.invalidBefore, 0);
+  for (const int threads : { 2, 3 })
+  {
+    CurvedMesh many = input;
+    const afm::CurvedRepairReport report =
+      afm::repairCurvedTets(many.points, many.tets, many.fixed, true, threads);
+    EXPECT_EQ(many.points, one.points) << threads;
+    EXPECT_EQ(report.invalidBefore, expected.invalidBefore);
+    EXPECT_EQ(report.repairedByInteriorMoves, expected.repairedByInteriorMoves);
+    EXPECT_EQ(report.straightenedEdges, expected.straightenedEdges);
+    EXPECT_EQ(report.invalidAfter, expected.invalidAfter);
+  }
+}
+
 TEST(CurvedMeshRepair, MidNodeSharedByTwoEdgesIsNeverMoved)
 {
   // Broken input seen on a real sphere (a pole's mid-node index reused for the opposite pole's
