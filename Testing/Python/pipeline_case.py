@@ -52,6 +52,33 @@ def curved_volume(mesh):
         total += w * np.linalg.det(J).sum() / 6.0
     return float(total)
 
+def curved_enclosed_volume(surface, solid_ids):
+    """The volume the 6-node triangles of the solids enclose: (1/3) of the integral of x . n over
+    each curved triangle (x . (x_u x x_v) is of degree 4: the 6-point Dunavant rule is exact);
+    None for linear triangles."""
+    points = vtk_to_numpy(surface.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(surface.GetCells().GetConnectivityArray()).astype(np.int64)
+    offsets = vtk_to_numpy(surface.GetCells().GetOffsetsArray()).astype(np.int64)
+    sizes = np.diff(offsets)
+    if len(sizes) == 0 or not (sizes == 6).all():
+        return None
+    x = points[cells.reshape(-1, 6)[solid_ids >= 0]]  # (triangles, 6, 3), VTK quadratic order
+    rule = []
+    for a, w in ((0.445948490915965, 0.223381589678011), (0.091576213509771, 0.109951743655322)):
+        for lam in ((a, a, 1 - 2 * a), (a, 1 - 2 * a, a), (1 - 2 * a, a, a)):
+            rule.append((lam, w))
+    total = 0.0
+    for (l0, l1, l2), w in rule:
+        # Shape functions and their derivatives along u = l1, v = l2 (l0 = 1 - u - v).
+        n = np.array([l0 * (2 * l0 - 1), l1 * (2 * l1 - 1), l2 * (2 * l2 - 1),
+                      4 * l0 * l1, 4 * l1 * l2, 4 * l2 * l0])
+        du = np.array([1 - 4 * l0, 4 * l1 - 1, 0, 4 * (l0 - l1), 4 * l2, -4 * l2])
+        dv = np.array([1 - 4 * l0, 0, 4 * l2 - 1, -4 * l1, 4 * l1, 4 * (l0 - l2)])
+        p, pu, pv = (np.einsum("k,tkc->tc", f, x) for f in (n, du, dv))
+        total += 0.5 * w * np.einsum("tc,tc->t", p, np.cross(pu, pv)).sum() / 3.0
+    return float(total)
+
+
 parser = argparse.ArgumentParser()
 parser.add_argument("file")
 parser.add_argument("--order", type=int, default=2)
@@ -60,8 +87,8 @@ parser.add_argument("--min-good-angle-fraction", type=float, default=0.97,
 parser.add_argument("--min-mean-radius-ratio", type=float, default=0.9,
                     help="least mean 2r/R of the surface triangles")
 parser.add_argument("--max-volume-error", type=float, default=0.01,
-                    help="largest relative difference between the volume the linear surface "
-                         "encloses and the exact B-Rep volume")
+                    help="largest relative difference between the volume the surface encloses "
+                         "(its 6-node triangles when quadratic) and the exact B-Rep volume")
 parser.add_argument("--corpus", default=T.CORPUS_DIR, help="folder of FILE when it is a name")
 parser.add_argument("--reference-volume", type=float, default=None,
                     help="the volume the tetrahedra must fill, within 2%% (the corpus README's)")
@@ -119,8 +146,12 @@ for t, s_ in zip(triangles, solid_ids):
         a, b, cc = points[t[0]], points[t[1]], points[t[2]]
         enclosed += a.dot(np.cross(b, cc)) / 6.0
 exact = T.field(surf, "Volume")
-print("%s: linear surface volume %.6g, B-Rep volume %.6g (%+.2f%%)"
-      % (name, enclosed, exact or 0, 100 * (enclosed / exact - 1) if exact else 0))
+curved = curved_enclosed_volume(surf, solid_ids)
+print("%s: linear surface volume %.6g, curved %s, B-Rep volume %.6g (%+.2f%%)"
+      % (name, enclosed, "%.6g" % curved if curved is not None else "-", exact or 0,
+         100 * ((curved if curved is not None else enclosed) / exact - 1) if exact else 0))
+# What the surface mesh is: the 6-node triangles, whose mid-nodes lie on the CAD surface.
+enclosed = curved if curved is not None else enclosed
 c.check(exact and abs(enclosed - exact) <= args.max_volume_error * abs(exact),
         "%s: the surface encloses %.6g, the B-Rep volume is %s" % (name, enclosed, exact))
 
