@@ -6,7 +6,8 @@ namespace afm
 {
 
 /// Twice the signed area of (a, b, c): > 0 when counter-clockwise. The sign is exact: a
-/// floating-point filter decides the easy cases and an exact expansion evaluates the rest.
+/// floating-point filter decides the easy cases and afm::orient2d (Predicates.h, exact
+/// expansion arithmetic) the rest; the magnitude is then that of the floating-point value.
 double orient2dDeterminant(const Eigen::Vector2d& a,
                            const Eigen::Vector2d& b,
                            const Eigen::Vector2d& c);
