@@ -92,7 +92,7 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh, vtkUnstructuredGrid
     const auto& cell = mesh.tets[c];
     const Eigen::Vector3d &p0 = mesh.points[cell[0]], &p1 = mesh.points[cell[1]],
                           &p2 = mesh.points[cell[2]], &p3 = mesh.points[cell[3]];
-    const double q = normalizedRadiusRatio(p0, p1, p2, p3);
+    const double q = tetRadiusRatio(p0, p1, p2, p3);
     const DihedralRange d = dihedralAngles(p0, p1, p2, p3);
     s->SetValue(c, q);
     minDihedral->SetValue(c, d.minDegrees);

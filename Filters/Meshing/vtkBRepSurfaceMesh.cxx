@@ -119,7 +119,7 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
     solidIds->InsertNextValue(t.solidId);
     const Eigen::Vector3d &a = mesh.points[t.nodes[0]], &b = mesh.points[t.nodes[1]],
                           &c = mesh.points[t.nodes[2]];
-    radiusRatio->InsertNextValue(afm::normalizedRadiusRatio(a, b, c));
+    radiusRatio->InsertNextValue(afm::triangleRadiusRatio(a, b, c));
     minAngle->InsertNextValue(afm::minimumAngleDegrees(a, b, c));
   }
   output->GetCellData()->AddArray(faceIds);

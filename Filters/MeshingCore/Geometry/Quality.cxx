@@ -17,10 +17,10 @@ double tetVolume(const Eigen::Vector3d& p0,
   return (p1 - p0).dot((p2 - p0).cross(p3 - p0)) / 6.0;
 }
 
-double normalizedRadiusRatio(const Eigen::Vector3d& p0,
-                             const Eigen::Vector3d& p1,
-                             const Eigen::Vector3d& p2,
-                             const Eigen::Vector3d& p3)
+double tetRadiusRatio(const Eigen::Vector3d& p0,
+                      const Eigen::Vector3d& p1,
+                      const Eigen::Vector3d& p2,
+                      const Eigen::Vector3d& p3)
 {
   const Eigen::Vector3d a = p1 - p0, b = p2 - p0, c = p3 - p0;
   const double volume = a.dot(b.cross(c)) / 6.0;

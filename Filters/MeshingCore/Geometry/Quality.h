@@ -16,10 +16,10 @@ double tetVolume(const Eigen::Vector3d& p0,
                  const Eigen::Vector3d& p3);
 
 /// S = 3 r / R; 0 for degenerate or inverted tetrahedra.
-double normalizedRadiusRatio(const Eigen::Vector3d& p0,
-                             const Eigen::Vector3d& p1,
-                             const Eigen::Vector3d& p2,
-                             const Eigen::Vector3d& p3);
+double tetRadiusRatio(const Eigen::Vector3d& p0,
+                      const Eigen::Vector3d& p1,
+                      const Eigen::Vector3d& p2,
+                      const Eigen::Vector3d& p3);
 
 struct DihedralRange
 {

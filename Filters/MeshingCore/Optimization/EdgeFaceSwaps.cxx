@@ -26,10 +26,7 @@ struct Swapper
 
   const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
   const Tet& tet(int t) const { return tets[static_cast<std::size_t>(t)]; }
-  double quality(const Tet& t) const
-  {
-    return normalizedRadiusRatio(p(t[0]), p(t[1]), p(t[2]), p(t[3]));
-  }
+  double quality(const Tet& t) const { return tetRadiusRatio(p(t[0]), p(t[1]), p(t[2]), p(t[3])); }
   double oldS(int t) const { return tetS[static_cast<std::size_t>(t)]; }
   bool positive(const Tet& t) const { return orient3d(p(t[0]), p(t[1]), p(t[2]), p(t[3])) > 0; }
   static bool has(const Tet& t, int v) { return std::find(t.begin(), t.end(), v) != t.end(); }

@@ -38,10 +38,7 @@ struct Collapser
   {
     return adj.ids.data() + adj.offsets[static_cast<std::size_t>(v) + 1];
   }
-  double quality(const Tet& t) const
-  {
-    return normalizedRadiusRatio(p(t[0]), p(t[1]), p(t[2]), p(t[3]));
-  }
+  double quality(const Tet& t) const { return tetRadiusRatio(p(t[0]), p(t[1]), p(t[2]), p(t[3])); }
   bool positive(const Tet& t) const { return orient3d(p(t[0]), p(t[1]), p(t[2]), p(t[3])) > 0; }
 
   // True when every face of a's star through a is shared by two tets of the star: a is on no

@@ -46,8 +46,7 @@ struct Star
   // The tet's nodes in their stored order (so S is bitwise what a mesh-wide evaluation gives).
   double quality(int t, const Eigen::Vector3d& q) const
   {
-    return normalizedRadiusRatio(
-      corner(t, 0, q), corner(t, 1, q), corner(t, 2, q), corner(t, 3, q));
+    return tetRadiusRatio(corner(t, 0, q), corner(t, 1, q), corner(t, 2, q), corner(t, 3, q));
   }
 
   StarValue value(const Eigen::Vector3d& q) const
@@ -299,10 +298,10 @@ int smoothTetMeshSweep(std::vector<Eigen::Vector3d>& points,
   if (options.relaxedFloor < 1)
     for (const auto& t : tets)
       meshMin = std::min(meshMin,
-                         normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
-                                               points[static_cast<std::size_t>(t[1])],
-                                               points[static_cast<std::size_t>(t[2])],
-                                               points[static_cast<std::size_t>(t[3])]));
+                         tetRadiusRatio(points[static_cast<std::size_t>(t[0])],
+                                        points[static_cast<std::size_t>(t[1])],
+                                        points[static_cast<std::size_t>(t[2])],
+                                        points[static_cast<std::size_t>(t[3])]));
   int moves = 0;
   std::vector<Eigen::Vector3d> result;
   std::vector<int> group;

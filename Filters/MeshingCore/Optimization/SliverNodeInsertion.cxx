@@ -174,7 +174,7 @@ double coneQuality(std::vector<Eigen::Vector3d>& points,
     const Eigen::Vector3d& p1 = points[static_cast<std::size_t>(t[1])];
     const Eigen::Vector3d& p2 = points[static_cast<std::size_t>(t[2])];
     const Eigen::Vector3d& p3 = points[static_cast<std::size_t>(t[3])];
-    const double s = normalizedRadiusRatio(p0, p1, p2, p3);
+    const double s = tetRadiusRatio(p0, p1, p2, p3);
     if (!(s > 0) || !(orient3d(p0, p1, p2, p3) > 0))
       return kInfeasible;
     worstS = std::min(worstS, s);

@@ -18,10 +18,10 @@ namespace
 
 double tetS(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& t)
 {
-  return normalizedRadiusRatio(points[static_cast<std::size_t>(t[0])],
-                               points[static_cast<std::size_t>(t[1])],
-                               points[static_cast<std::size_t>(t[2])],
-                               points[static_cast<std::size_t>(t[3])]);
+  return tetRadiusRatio(points[static_cast<std::size_t>(t[0])],
+                        points[static_cast<std::size_t>(t[1])],
+                        points[static_cast<std::size_t>(t[2])],
+                        points[static_cast<std::size_t>(t[3])]);
 }
 
 // Minimum and mean S and, if asked, the fraction of tets with S >= 0.8, in one pass.

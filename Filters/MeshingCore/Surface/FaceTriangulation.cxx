@@ -62,7 +62,7 @@ double FaceTriangulation::quality(int a, int b, int c) const
   const Eigen::Vector3d& xc = xyz[static_cast<std::size_t>(c)];
   if (surface && turnsAwayFromSurface(a, b, c))
     return 0.0;
-  return normalizedRadiusRatio(xa, xb, xc);
+  return triangleRadiusRatio(xa, xb, xc);
 }
 
 bool FaceTriangulation::turnsAwayFromSurface(int a, int b, int c) const

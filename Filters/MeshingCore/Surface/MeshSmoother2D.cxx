@@ -41,9 +41,9 @@ RingScore scoreRing(const FaceTriangulation& mesh,
       continue;
     const double q = mesh.repeatsNode(node, e.a, e.b)
                        ? 0.0
-                       : normalizedRadiusRatio(xyz,
-                                               mesh.xyz[static_cast<std::size_t>(e.a)],
-                                               mesh.xyz[static_cast<std::size_t>(e.b)]);
+                       : triangleRadiusRatio(xyz,
+                                             mesh.xyz[static_cast<std::size_t>(e.a)],
+                                             mesh.xyz[static_cast<std::size_t>(e.b)]);
     score.minimum = std::min(score.minimum, q);
     score.mean += q;
     ++counted;

@@ -7,9 +7,9 @@
 namespace afm
 {
 
-double normalizedRadiusRatio(const Eigen::Vector3d& a,
-                             const Eigen::Vector3d& b,
-                             const Eigen::Vector3d& c)
+double triangleRadiusRatio(const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c)
 {
   const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
   const double twiceArea = (b - a).cross(c - a).norm();

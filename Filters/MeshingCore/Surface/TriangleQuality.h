@@ -6,9 +6,9 @@ namespace afm
 {
 
 /// 2r/R (inradius over circumradius, normalized): 1 for the equilateral triangle, 0 degenerate.
-double normalizedRadiusRatio(const Eigen::Vector3d& a,
-                             const Eigen::Vector3d& b,
-                             const Eigen::Vector3d& c);
+double triangleRadiusRatio(const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c);
 
 /// Smallest interior angle in degrees (0 for a degenerate triangle).
 double minimumAngleDegrees(const Eigen::Vector3d& a,

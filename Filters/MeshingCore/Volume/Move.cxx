@@ -25,10 +25,10 @@ double moveQuality(const std::vector<Eigen::Vector3d>& points, const Move& move)
   double worst = 1.0;
   for (const Tet& t : move.tets)
     worst = std::min(worst,
-                     normalizedRadiusRatio(position(points, move, t[0]),
-                                           position(points, move, t[1]),
-                                           position(points, move, t[2]),
-                                           position(points, move, t[3])));
+                     tetRadiusRatio(position(points, move, t[0]),
+                                    position(points, move, t[1]),
+                                    position(points, move, t[2]),
+                                    position(points, move, t[3])));
   return move.tets.empty() ? 0.0 : worst;
 }
 

@@ -16,8 +16,8 @@ TEST(Quality, RegularTetrahedron)
   // (r0,r1,r2,r3) as listed is negatively oriented; swap two to make it positive.
   EXPECT_LT(afm::tetVolume(r0, r1, r2, r3), 0);
   EXPECT_NEAR(afm::tetVolume(r1, r0, r2, r3), 8.0 / 3.0, 1e-12);
-  EXPECT_NEAR(afm::normalizedRadiusRatio(r1, r0, r2, r3), 1.0, 1e-12);
-  EXPECT_EQ(afm::normalizedRadiusRatio(r0, r1, r2, r3), 0.0); // inverted
+  EXPECT_NEAR(afm::tetRadiusRatio(r1, r0, r2, r3), 1.0, 1e-12);
+  EXPECT_EQ(afm::tetRadiusRatio(r0, r1, r2, r3), 0.0); // inverted
   const auto angles = afm::dihedralAngles(r1, r0, r2, r3);
   EXPECT_NEAR(angles.minDegrees, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
   EXPECT_NEAR(angles.maxDegrees, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
@@ -26,18 +26,18 @@ TEST(Quality, RegularTetrahedron)
 TEST(Quality, RightCornerAndSliver)
 {
   const Vector3d o(0, 0, 0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
-  const double s = afm::normalizedRadiusRatio(o, x, y, z);
+  const double s = afm::tetRadiusRatio(o, x, y, z);
   // r = 1/(3+sqrt3), R = sqrt3/2.
   EXPECT_NEAR(s, 3.0 * (1.0 / (3.0 + std::sqrt(3.0))) / (std::sqrt(3.0) / 2.0), 1e-12);
   const auto angles = afm::dihedralAngles(o, x, y, z);
   EXPECT_NEAR(angles.minDegrees, std::acos(1.0 / std::sqrt(3.0)) * 180 / M_PI, 1e-9);
   EXPECT_NEAR(angles.maxDegrees, 90.0, 1e-9);
   // A sliver: four nearly coplanar points on a square.
-  const double sliver = afm::normalizedRadiusRatio(
+  const double sliver = afm::tetRadiusRatio(
     Vector3d(1, 0, 0), Vector3d(0, 0, 0), Vector3d(0, 1, 1e-3), Vector3d(1, 1, 0));
   EXPECT_GT(sliver, 0.0);
   EXPECT_LT(sliver, 0.01);
-  EXPECT_EQ(afm::normalizedRadiusRatio(o, x, y, Vector3d(1, 1, 0)), 0.0); // flat
+  EXPECT_EQ(afm::tetRadiusRatio(o, x, y, Vector3d(1, 1, 0)), 0.0); // flat
 }
 
 TEST(Quality, QuadraticScaledJacobian)

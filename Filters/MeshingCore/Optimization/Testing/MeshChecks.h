@@ -140,7 +140,7 @@ inline Stats stats(const Points& p, const Tets& tets)
     const auto& b = p[static_cast<std::size_t>(t[1])];
     const auto& c = p[static_cast<std::size_t>(t[2])];
     const auto& d = p[static_cast<std::size_t>(t[3])];
-    double q = normalizedRadiusRatio(a, b, c, d);
+    double q = tetRadiusRatio(a, b, c, d);
     s.minS = std::min(s.minS, q);
     s.meanS += q;
     above += q >= 0.8 ? 1 : 0;

@@ -52,7 +52,7 @@ double bestApexS(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
   {
     Eigen::Vector3d p = (a + b + c) / 3 + side * 0.8165 * edge * n;
     auto score = [&](const Eigen::Vector3d& q)
-    { return std::max(normalizedRadiusRatio(a, b, c, q), normalizedRadiusRatio(b, a, c, q)); };
+    { return std::max(tetRadiusRatio(a, b, c, q), tetRadiusRatio(b, a, c, q)); };
     double s = score(p);
     for (double step = 0.2 * edge; step > 1e-4 * edge; step *= 0.5)
     {
@@ -138,10 +138,10 @@ void run(const std::string& name,
       for (int v : t)
         f += fixed[static_cast<std::size_t>(v)] ? 1 : 0;
       const auto& p = mesh.points;
-      double q = normalizedRadiusRatio(p[static_cast<std::size_t>(t[0])],
-                                       p[static_cast<std::size_t>(t[1])],
-                                       p[static_cast<std::size_t>(t[2])],
-                                       p[static_cast<std::size_t>(t[3])]);
+      double q = tetRadiusRatio(p[static_cast<std::size_t>(t[0])],
+                                p[static_cast<std::size_t>(t[1])],
+                                p[static_cast<std::size_t>(t[2])],
+                                p[static_cast<std::size_t>(t[3])]);
       ++count[f];
       sum[f] += q;
       below[f] += q < 0.8 ? 1 : 0;
@@ -183,7 +183,7 @@ void run(const std::string& name,
       }
       if (cap >= 0.5)
       {
-        freeMinS = std::min(freeMinS, normalizedRadiusRatio(x[0], x[1], x[2], x[3]));
+        freeMinS = std::min(freeMinS, tetRadiusRatio(x[0], x[1], x[2], x[3]));
         freeMinDihedral =
           std::min(freeMinDihedral, dihedralAngles(x[0], x[1], x[2], x[3]).minDegrees);
       }

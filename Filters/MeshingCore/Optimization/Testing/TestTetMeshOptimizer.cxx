@@ -186,7 +186,7 @@ double worstIncident(const Mesh& m, int v, const Eigen::Vector3d& q)
             : m.points[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
       if (orient3d(c[0], c[1], c[2], c[3]) <= 0)
         return 0;
-      w = std::min(w, normalizedRadiusRatio(c[0], c[1], c[2], c[3]));
+      w = std::min(w, tetRadiusRatio(c[0], c[1], c[2], c[3]));
     }
   return w;
 }

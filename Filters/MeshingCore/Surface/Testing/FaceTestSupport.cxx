@@ -106,7 +106,7 @@ MeshStatistics measure(const FaceMesh& mesh, const SizeFunction& size)
     const Eigen::Vector3d& b = mesh.nodes[static_cast<std::size_t>(t[1])].point;
     const Eigen::Vector3d& c = mesh.nodes[static_cast<std::size_t>(t[2])].point;
     const double angle = minimumAngleDegrees(a, b, c);
-    const double rr = normalizedRadiusRatio(a, b, c);
+    const double rr = triangleRadiusRatio(a, b, c);
     s.minAngle = std::min(s.minAngle, angle);
     above30 += angle >= 30 ? 1 : 0;
     s.below15 += angle < 15 ? 1 : 0;

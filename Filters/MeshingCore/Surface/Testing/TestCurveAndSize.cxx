@@ -204,14 +204,14 @@ TEST(ParametricSurface, CurvatureByFiniteDifferences)
 TEST(TriangleQuality, KnownTriangles)
 {
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0.5, std::sqrt(3.0) / 2, 0);
-  EXPECT_NEAR(normalizedRadiusRatio(a, b, c), 1.0, 1e-12);
+  EXPECT_NEAR(triangleRadiusRatio(a, b, c), 1.0, 1e-12);
   EXPECT_NEAR(minimumAngleDegrees(a, b, c), 60.0, 1e-9);
   // Right isosceles: r = (2 - sqrt 2) / 2, R = sqrt 2 / 2.
   const Eigen::Vector3d d(0, 1, 0);
   EXPECT_NEAR(
-    normalizedRadiusRatio(a, b, d), 2 * (2 - std::sqrt(2.0)) / 2 / (std::sqrt(2.0) / 2), 1e-12);
+    triangleRadiusRatio(a, b, d), 2 * (2 - std::sqrt(2.0)) / 2 / (std::sqrt(2.0) / 2), 1e-12);
   EXPECT_NEAR(minimumAngleDegrees(a, b, d), 45.0, 1e-9);
-  EXPECT_EQ(normalizedRadiusRatio(a, b, Eigen::Vector3d(2, 0, 0)), 0.0);
+  EXPECT_EQ(triangleRadiusRatio(a, b, Eigen::Vector3d(2, 0, 0)), 0.0);
   EXPECT_NEAR(minimumAngleDegrees(a, b, Eigen::Vector3d(2, 0, 0)), 0.0, 1e-12);
   EXPECT_EQ(minimumAngleDegrees(a, a, b), 0.0);
 }

@@ -34,7 +34,7 @@ bool writeTetrahedraVtk(const std::string& path, const TetrahedralizeResult& mes
   out << "CELL_DATA " << n << "\nSCALARS NormalizedRadiusRatio double 1\nLOOKUP_TABLE default\n";
   const auto& P = mesh.points;
   for (const auto& t : mesh.tets)
-    out << normalizedRadiusRatio(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) << "\n";
+    out << tetRadiusRatio(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) << "\n";
   out << "SCALARS Operator int 1\nLOOKUP_TABLE default\n";
   for (Operator op : mesh.tetOperator)
     out << static_cast<int>(op) << "\n";

@@ -66,7 +66,7 @@ MeshReport checkMesh(const SurfaceTriangulation& input, const TetrahedralizeResu
     if (orient3d(P[tet[0]], P[tet[1]], P[tet[2]], P[tet[3]]) <= 0 || !(volume > 0))
       ++report.nonPositive;
     report.volume += volume;
-    const double s = normalizedRadiusRatio(P[tet[0]], P[tet[1]], P[tet[2]], P[tet[3]]);
+    const double s = tetRadiusRatio(P[tet[0]], P[tet[1]], P[tet[2]], P[tet[3]]);
     report.minQuality = std::min(report.minQuality, s);
     sumQuality += s;
     above += s >= 0.8;
