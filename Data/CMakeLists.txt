@@ -12,6 +12,11 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(OpenCASCADE REQUIRED)
+# models.json is read and written with the nlohmann/json that ParaView's VTK ships
+# (VTK::nlohmannjson, header-only); inside the project find_package(ParaView) has made the target.
+if(NOT TARGET VTK::nlohmannjson)
+  find_package(ParaView 5.11 REQUIRED)
+endif()
 
 add_executable(afm_generate_models
   GenerateModels/main.cxx
@@ -23,7 +28,6 @@ add_executable(afm_generate_models
   GenerateModels/IgesExport.cxx
   GenerateModels/IgesImport.cxx
   GenerateModels/IgesDirectory.cxx
-  GenerateModels/Json.cxx
   GenerateModels/Manifest.cxx
   GenerateModels/Generate.cxx
   GenerateModels/Check.cxx)
@@ -37,7 +41,8 @@ set_target_properties(afm_generate_models PROPERTIES
 target_include_directories(afm_generate_models SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(afm_generate_models PRIVATE
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO TKBool
-  TKFillet TKOffset TKShHealing TKXSBase TKIGES TKSTEP)
+  TKFillet TKOffset TKShHealing TKXSBase TKIGES TKSTEP
+  VTK::nlohmannjson)
 # Inside the project, use its warning flags (cmake/AFMWarnings.cmake); standalone, the same set.
 if(NOT DEFINED AFM_WARNING_FLAGS)
   set(AFM_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
