@@ -147,6 +147,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
 
 vtkAdvancingFrontTetrahedralize::vtkAdvancingFrontTetrahedralize()
   : GrowthRate(afm::defaultVolumeGrowthRate)
+  , OptimizationPasses(afm::defaultOptimizationPasses)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);

@@ -93,7 +93,7 @@ private:
   double ElementSize = 0.0;
   double GrowthRate; // afm::defaultVolumeGrowthRate
   bool Optimize = true;
-  int OptimizationPasses = 3;
+  int OptimizationPasses; // afm::defaultOptimizationPasses
   int NumberOfThreads = 0;
   double MemoryReserve = -1.0;
 };

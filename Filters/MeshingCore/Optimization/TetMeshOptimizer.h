@@ -12,9 +12,14 @@
 namespace afm
 {
 
+/// The number of optimization passes every layer defaults to (the pipeline's options and the
+/// filter's OptimizationPasses property too).
+constexpr int defaultOptimizationPasses = 3;
+
 struct TetOptimizationOptions
 {
-  int passes = 8;    ///< at most this many passes of one smoothing sweep + swap sweeps
+  /// At most this many passes of one smoothing sweep + swap sweeps.
+  int passes = defaultOptimizationPasses;
   bool swaps = true; ///< enable 2-3, 3-2 swaps and edge removal
   /// Stop after a pass that raised the mean S by less than this (1e-4 runs twice as many passes
   /// on advancing-front meshes for +0.001).

@@ -5,6 +5,7 @@
 #ifndef afm_ParallelSolidMesher_h
 #define afm_ParallelSolidMesher_h
 
+#include "TetMeshOptimizer.h"
 #include "Tetrahedralizer.h"
 
 #include <functional>
@@ -18,7 +19,7 @@ struct SolidMeshingOptions
   double elementSize = 0;
   double growthRate = defaultVolumeGrowthRate;
   bool optimize = true;
-  int optimizationPasses = 3;
+  int optimizationPasses = defaultOptimizationPasses;
   int threads = 0;                      // 0: one per core
   std::function<void(double)> progress; // called on the calling thread only
   std::function<bool()> abortRequested; // called on the calling thread only

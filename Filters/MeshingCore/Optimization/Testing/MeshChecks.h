@@ -3,6 +3,7 @@
 
 #include "Predicates.h"
 #include "Quality.h"
+#include "TetMeshOptimizer.h"
 
 #include <Eigen/Dense>
 
@@ -22,6 +23,17 @@ namespace testing
 
 using Points = std::vector<Eigen::Vector3d>;
 using Tets = std::vector<std::array<int, 4>>;
+
+// The optimizer's options these tests were written against: 8 passes, the optimizer's own default
+// until the one default of every layer (defaultOptimizationPasses, 3) replaced it. Explicit, so
+// that the tests' meshes and thresholds stay what they were.
+constexpr int testOptimizationPasses = 8;
+inline TetOptimizationOptions testOptimizationOptions()
+{
+  TetOptimizationOptions options;
+  options.passes = testOptimizationPasses;
+  return options;
+}
 
 inline bool allPositive(const Points& p, const Tets& tets)
 {

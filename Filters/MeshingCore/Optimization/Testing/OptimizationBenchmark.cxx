@@ -1,9 +1,10 @@
 // Benchmark of the optimization (not a test): advancing-front meshes of the synthetic surfaces,
 // surface nodes fixed, quality before and after and the time of both steps.
-// Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]; one summary line per
-// surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS, AFM_COLLAPSES
-// (0/1), AFM_COLLAPSE_CUTOFF, AFM_WORST_SWEEPS (0: no worst-elements phase), AFM_WORST_CUTOFF and
-// AFM_WORST_SUM_LOSS override options.
+// Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]; passes defaults to
+// 8 (testOptimizationPasses, as the README's tables were measured), not the filter's 3. One
+// summary line per surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS,
+// AFM_COLLAPSES (0/1), AFM_COLLAPSE_CUTOFF, AFM_WORST_SWEEPS (0: no worst-elements phase),
+// AFM_WORST_CUTOFF and AFM_WORST_SUM_LOSS override options.
 #include "MeshChecks.h"
 #include "SyntheticSurfaces.h"
 #include "TetMeshOptimizer.h"
@@ -222,7 +223,7 @@ void run(const std::string& name,
 
 int main(int argc, char** argv)
 {
-  TetOptimizationOptions options;
+  TetOptimizationOptions options = testOptimizationOptions();
   if (argc > 1)
     options.passes = std::atoi(argv[1]);
   if (argc > 2)

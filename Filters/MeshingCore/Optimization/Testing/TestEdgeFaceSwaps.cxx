@@ -115,7 +115,8 @@ TEST(EdgeFaceSwaps, ThreeTwoOnNeedleRing)
   Points q = p;
   Tets t2 = before;
   std::vector<int> o2{ 0, 1, 2 };
-  TetOptimizationReport r = optimizeTetMesh(q, t2, o2, std::vector<bool>(q.size(), true));
+  TetOptimizationReport r =
+    optimizeTetMesh(q, t2, o2, std::vector<bool>(q.size(), true), testOptimizationOptions());
   EXPECT_EQ(r.swaps, 1);
   EXPECT_EQ(r.nodesMoved, 0);
   EXPECT_EQ(t2.size(), 2u);

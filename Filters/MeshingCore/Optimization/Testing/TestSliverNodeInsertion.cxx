@@ -103,7 +103,7 @@ TEST(SliverNodeInsertion, OptimizerRemovesSliverOfFixedNodes)
   std::vector<int> origin{ 0, 1, 2, 3, 4 };
   std::vector<bool> fixed(p.size(), true);
   const double minSBefore = stats(p, tets).minS;
-  TetOptimizationOptions o;
+  TetOptimizationOptions o = testOptimizationOptions();
   o.swaps = false;
   const TetOptimizationReport r = optimizeTetMesh(p, tets, origin, fixed, o);
   EXPECT_GE(r.sliverInsertions, 1);

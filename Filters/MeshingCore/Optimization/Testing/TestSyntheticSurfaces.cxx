@@ -101,7 +101,8 @@ Stats optimizeAndCheck(const SurfaceTriangulation& surface)
 {
   const AfMesh before = mesh(surface);
   AfMesh m = before;
-  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  TetOptimizationReport r =
+    optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, testOptimizationOptions());
   expectValidOptimization(before, m, r);
   return stats(m.points, m.tets);
 }
@@ -159,7 +160,7 @@ TEST(OptimizeSyntheticSurfaces, SameResultForAnyThreadCount)
   for (int threads : { 1, 2, 3 })
   {
     AfMesh m = before;
-    TetOptimizationOptions o;
+    TetOptimizationOptions o = testOptimizationOptions();
     o.threads = threads;
     o.minNodesPerThread = 1; // every colour split between the threads
     reports.push_back(optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o));
@@ -187,7 +188,7 @@ TEST(OptimizeSyntheticSurfaces, CollapsesKeepTheContract)
   {
     const AfMesh before = mesh(surface);
     AfMesh with = before, without = before;
-    TetOptimizationOptions o;
+    TetOptimizationOptions o = testOptimizationOptions();
     const TetOptimizationReport r =
       optimizeTetMesh(with.points, with.tets, with.origin, with.fixed, o);
     o.collapses = false;
@@ -230,7 +231,7 @@ TEST(OptimizeSyntheticSurfaces, WorstElementPhaseRaisesTheMinimum)
   {
     const AfMesh before = mesh(surface);
     AfMesh with = before, without = before, threaded = before;
-    TetOptimizationOptions o;
+    TetOptimizationOptions o = testOptimizationOptions();
     ASSERT_GT(o.worstElementSweeps, 0);
     const TetOptimizationReport r =
       optimizeTetMesh(with.points, with.tets, with.origin, with.fixed, o);

@@ -290,7 +290,8 @@ TEST(TetMeshOptimizer, JitteredGridImproves)
   const Mesh before = jitteredGrid(8, 0.2, 7);
   ASSERT_TRUE(allPositive(before.points, before.tets));
   Mesh m = before;
-  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  TetOptimizationReport r =
+    optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, testOptimizationOptions());
   print("jittered grid before", stats(before.points, before.tets));
   print("jittered grid after", stats(m.points, m.tets));
   std::printf("nodes moved %d, swaps %d\n", r.nodesMoved, r.swaps);
@@ -302,7 +303,7 @@ TEST(TetMeshOptimizer, SmoothingAloneImproves)
 {
   const Mesh before = jitteredGrid(6, 0.2, 11);
   Mesh m = before;
-  TetOptimizationOptions o;
+  TetOptimizationOptions o = testOptimizationOptions();
   o.swaps = false;
   o.collapses = false;
   TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
@@ -323,7 +324,8 @@ TEST(TetMeshOptimizer, FlattenedSliverIsRemoved)
   Stats s0 = stats(before.points, before.tets);
   ASSERT_LT(s0.minS, 1e-3);
   Mesh m = before;
-  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  TetOptimizationReport r =
+    optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, testOptimizationOptions());
   print("flattened before", s0);
   print("flattened after", stats(m.points, m.tets));
   expectInvariants(before, m, r);
@@ -335,7 +337,8 @@ TEST(TetMeshOptimizer, JitteredBccImproves)
   const Mesh before = jitteredBcc(8, 0.25, 21);
   ASSERT_TRUE(allPositive(before.points, before.tets));
   Mesh m = before;
-  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  TetOptimizationReport r =
+    optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, testOptimizationOptions());
   print("jittered BCC before", stats(before.points, before.tets));
   print("jittered BCC after", stats(m.points, m.tets));
   std::printf("nodes moved %d, swaps %d, tets %zu -> %zu\n",
@@ -362,7 +365,8 @@ TEST(TetMeshOptimizer, FlattenedSliverInBccIsRemoved)
   ASSERT_LT(s0.minS, 1e-3);
   ASSERT_LT(s0.minDihedral, 1.0);
   Mesh m = before;
-  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  TetOptimizationReport r =
+    optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, testOptimizationOptions());
   print("flattened BCC before", s0);
   print("flattened BCC after", stats(m.points, m.tets));
   expectInvariants(before, m, r);
@@ -376,7 +380,8 @@ TEST(TetMeshOptimizer, FixedNodesOnlyAllowSwaps)
   Mesh before = jitteredBcc(5, 0.3, 5);
   std::fill(before.fixed.begin(), before.fixed.end(), true);
   Mesh m = before;
-  TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+  TetOptimizationReport r =
+    optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, testOptimizationOptions());
   std::printf("fixed BCC: swaps %d\n", r.swaps);
   EXPECT_GT(r.swaps, 0);
   EXPECT_EQ(r.nodesMoved, 0);
@@ -391,8 +396,10 @@ TEST(TetMeshOptimizer, Deterministic)
 {
   const Mesh before = jitteredGrid(6, 0.2, 9);
   Mesh a = before, b = before;
-  const TetOptimizationReport ra = optimizeTetMesh(a.points, a.tets, a.origin, a.fixed);
-  const TetOptimizationReport rb = optimizeTetMesh(b.points, b.tets, b.origin, b.fixed);
+  const TetOptimizationReport ra =
+    optimizeTetMesh(a.points, a.tets, a.origin, a.fixed, testOptimizationOptions());
+  const TetOptimizationReport rb =
+    optimizeTetMesh(b.points, b.tets, b.origin, b.fixed, testOptimizationOptions());
   ASSERT_EQ(a.points.size(), b.points.size());
   EXPECT_TRUE(bitwiseEqual(a.points, b.points));
   EXPECT_EQ(a.tets, b.tets);
@@ -440,7 +447,7 @@ TEST(TetMeshOptimizer, SameResultForAnyThreadCount)
   for (int threads : { 1, 2, 3 })
   {
     Mesh m = before;
-    TetOptimizationOptions o;
+    TetOptimizationOptions o = testOptimizationOptions();
     o.threads = threads;
     o.minNodesPerThread = 1;
     TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
@@ -587,7 +594,7 @@ TEST(TetMeshOptimizer, LogPhaseRaisesTheMean)
   for (int withLog : { 0, 1 })
   {
     Mesh m = before;
-    TetOptimizationOptions o;
+    TetOptimizationOptions o = testOptimizationOptions();
     o.swaps = false;
     o.collapses = false;
     o.smoothObjective = withLog != 0;
@@ -611,7 +618,7 @@ TEST(TetMeshOptimizer, PassesStopWhenTheMeanStopsRising)
 {
   const Mesh before = jitteredGrid(6, 0.2, 15);
   Mesh m = before;
-  TetOptimizationOptions o;
+  TetOptimizationOptions o = testOptimizationOptions();
   o.passes = 50;
   TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, o);
   expectInvariants(before, m, r);
@@ -669,7 +676,8 @@ TEST(NodeCollapse, CentroidOfRegularTetIsRemoved)
     const Mesh before = splitRegularTet({ 0, 0, 0 }, innerFirst);
     ASSERT_TRUE(allPositive(before.points, before.tets));
     Mesh m = before;
-    TetOptimizationReport r = optimizeTetMesh(m.points, m.tets, m.origin, m.fixed);
+    TetOptimizationReport r =
+      optimizeTetMesh(m.points, m.tets, m.origin, m.fixed, testOptimizationOptions());
     EXPECT_EQ(r.collapses, 1);
     ASSERT_EQ(m.tets.size(), 1u);
     ASSERT_EQ(m.points.size(), 4u);
@@ -681,7 +689,7 @@ TEST(NodeCollapse, CentroidOfRegularTetIsRemoved)
     expectInvariants(before, m, r);
     // Off by default: the node stays.
     Mesh off = before;
-    TetOptimizationOptions o;
+    TetOptimizationOptions o = testOptimizationOptions();
     o.collapses = false;
     TetOptimizationReport r2 = optimizeTetMesh(off.points, off.tets, off.origin, off.fixed, o);
     EXPECT_EQ(r2.collapses, 0);
@@ -838,7 +846,8 @@ TEST(NodeCollapse, InsertedNodesAreRemovedInAMesh)
 
   // The whole optimizer on it: every invariant, the inserted nodes gone.
   Mesh o = before;
-  TetOptimizationReport r = optimizeTetMesh(o.points, o.tets, o.origin, o.fixed);
+  TetOptimizationReport r =
+    optimizeTetMesh(o.points, o.tets, o.origin, o.fixed, testOptimizationOptions());
   expectInvariants(before, o, r);
   EXPECT_GE(r.collapses, splits);
   EXPECT_GT(r.minSAfter, 0.5);
