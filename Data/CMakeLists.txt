@@ -4,7 +4,8 @@
 #   cmake -S Data -B /tmp/build-data && cmake --build /tmp/build-data && ctest --test-dir /tmp/build-data
 cmake_minimum_required(VERSION 3.16)
 if(NOT DEFINED PROJECT_NAME)
-  project(AfmData CXX)
+  # C too: ParaView's find-modules (FindHDF5, FindMPI) need it, see below.
+  project(AfmData C CXX)
   enable_testing()
 endif()
 
