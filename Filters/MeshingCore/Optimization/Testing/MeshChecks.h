@@ -3,6 +3,7 @@
 
 #include "Predicates.h"
 #include "Quality.h"
+#include "TetMeshOptimizer.h"
 
 #include <Eigen/Dense>
 
@@ -22,6 +23,17 @@ namespace testing
 
 using Points = std::vector<Eigen::Vector3d>;
 using Tets = std::vector<std::array<int, 4>>;
+
+// The optimizer's options these tests were written against: 8 passes, the optimizer's own default
+// until the one default of every layer (defaultOptimizationPasses, 3) replaced it. Explicit, so
+// that the tests' meshes and thresholds stay what they were.
+constexpr int testOptimizationPasses = 8;
+inline TetOptimizationOptions testOptimizationOptions()
+{
+  TetOptimizationOptions options;
+  options.passes = testOptimizationPasses;
+  return options;
+}
 
 inline bool allPositive(const Points& p, const Tets& tets)
 {
@@ -140,7 +152,7 @@ inline Stats stats(const Points& p, const Tets& tets)
     const auto& b = p[static_cast<std::size_t>(t[1])];
     const auto& c = p[static_cast<std::size_t>(t[2])];
     const auto& d = p[static_cast<std::size_t>(t[3])];
-    double q = normalizedRadiusRatio(a, b, c, d);
+    double q = tetRadiusRatio(a, b, c, d);
     s.minS = std::min(s.minS, q);
     s.meanS += q;
     above += q >= 0.8 ? 1 : 0;

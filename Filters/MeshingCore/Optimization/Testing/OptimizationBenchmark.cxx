@@ -1,9 +1,10 @@
 // Benchmark of the optimization (not a test): advancing-front meshes of the synthetic surfaces,
 // surface nodes fixed, quality before and after and the time of both steps.
-// Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]; one summary line per
-// surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS, AFM_COLLAPSES
-// (0/1), AFM_COLLAPSE_CUTOFF, AFM_WORST_SWEEPS (0: no worst-elements phase), AFM_WORST_CUTOFF and
-// AFM_WORST_SUM_LOSS override options.
+// Usage: afm_optimization_benchmark [passes] [threads] [surface name filter]; passes defaults to
+// 8 (testOptimizationPasses, as the README's tables were measured), not the filter's 3. One
+// summary line per surface goes to stderr. AFM_SWAP_CUTOFF, AFM_MIN_GAIN, AFM_SMOOTHING_ITERATIONS,
+// AFM_COLLAPSES (0/1), AFM_COLLAPSE_CUTOFF, AFM_WORST_SWEEPS (0: no worst-elements phase),
+// AFM_WORST_CUTOFF and AFM_WORST_SUM_LOSS override options.
 #include "MeshChecks.h"
 #include "SyntheticSurfaces.h"
 #include "TetMeshOptimizer.h"
@@ -52,7 +53,7 @@ double bestApexS(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
   {
     Eigen::Vector3d p = (a + b + c) / 3 + side * 0.8165 * edge * n;
     auto score = [&](const Eigen::Vector3d& q)
-    { return std::max(normalizedRadiusRatio(a, b, c, q), normalizedRadiusRatio(b, a, c, q)); };
+    { return std::max(tetRadiusRatio(a, b, c, q), tetRadiusRatio(b, a, c, q)); };
     double s = score(p);
     for (double step = 0.2 * edge; step > 1e-4 * edge; step *= 0.5)
     {
@@ -138,10 +139,10 @@ void run(const std::string& name,
       for (int v : t)
         f += fixed[static_cast<std::size_t>(v)] ? 1 : 0;
       const auto& p = mesh.points;
-      double q = normalizedRadiusRatio(p[static_cast<std::size_t>(t[0])],
-                                       p[static_cast<std::size_t>(t[1])],
-                                       p[static_cast<std::size_t>(t[2])],
-                                       p[static_cast<std::size_t>(t[3])]);
+      double q = tetRadiusRatio(p[static_cast<std::size_t>(t[0])],
+                                p[static_cast<std::size_t>(t[1])],
+                                p[static_cast<std::size_t>(t[2])],
+                                p[static_cast<std::size_t>(t[3])]);
       ++count[f];
       sum[f] += q;
       below[f] += q < 0.8 ? 1 : 0;
@@ -183,7 +184,7 @@ void run(const std::string& name,
       }
       if (cap >= 0.5)
       {
-        freeMinS = std::min(freeMinS, normalizedRadiusRatio(x[0], x[1], x[2], x[3]));
+        freeMinS = std::min(freeMinS, tetRadiusRatio(x[0], x[1], x[2], x[3]));
         freeMinDihedral =
           std::min(freeMinDihedral, dihedralAngles(x[0], x[1], x[2], x[3]).minDegrees);
       }
@@ -222,7 +223,7 @@ void run(const std::string& name,
 
 int main(int argc, char** argv)
 {
-  TetOptimizationOptions options;
+  TetOptimizationOptions options = testOptimizationOptions();
   if (argc > 1)
     options.passes = std::atoi(argv[1]);
   if (argc > 2)
