@@ -5,7 +5,7 @@ include(GoogleTest)
 add_executable(TestAdvancingFrontTetrahedralize TestAdvancingFrontTetrahedralize.cxx)
 target_link_libraries(TestAdvancingFrontTetrahedralize PRIVATE AFM::FiltersMeshing
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel GTest::gtest_main)
-target_compile_options(TestAdvancingFrontTetrahedralize PRIVATE ${AFM_WARNING_FLAGS})
+target_compile_options(TestAdvancingFrontTetrahedralize PRIVATE ${AFM_VTK_WARNING_FLAGS})
 gtest_discover_tests(TestAdvancingFrontTetrahedralize TEST_PREFIX "tetrahedralize.cxx."
   DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "tetrahedralize" TIMEOUT 300)
 

@@ -288,8 +288,8 @@ TEST_P(RandomSurfaceFamily, EveryCaseMeshesValidly)
 INSTANTIATE_TEST_SUITE_P(RandomSurfaces,
                          RandomSurfaceFamily,
                          ::testing::ValuesIn(familyNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info)
-                         { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& family)
+                         { return family.param; });
 
 // The checker used above must be able to fail: every kind of defect in a small mesh is caught.
 TEST(MeshChecker, RejectsBrokenMeshes)
