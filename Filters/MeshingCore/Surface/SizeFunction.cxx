@@ -28,22 +28,34 @@ void GradedSizeField::addSource(const Eigen::Vector3d& x, double h, double lowes
   if (h >= parameters_.elementSize || size(x) <= h)
     return; // dominated: the field already asks for h or less here
   sources_.push_back({ x, h });
-  // Re-index when the unindexed tail grows past a quarter of the tree: amortized O(log n).
-  if (sources_.size() - indexed_ > std::max<std::size_t>(64, indexed_ / 4))
-    rebuild();
+  if (sources_.size() - indexed_ >= 64)
+    indexTail();
 }
 
-void GradedSizeField::rebuild()
+void GradedSizeField::indexTail()
 {
+  blocks_.push_back({ static_cast<int>(indexed_), static_cast<int>(sources_.size()), {} });
+  while (blocks_.size() >= 2)
+  {
+    const Block& last = blocks_.back();
+    const Block& before = blocks_[blocks_.size() - 2];
+    if (before.end - before.begin > 2 * (last.end - last.begin))
+      break;
+    const int end = last.end;
+    blocks_.pop_back();
+    blocks_.back().end = end;
+  }
+  // Only the last block is new or merged: build its tree.
+  Block& block = blocks_.back();
   order_.resize(sources_.size());
-  for (std::size_t i = 0; i < order_.size(); ++i)
-    order_[i] = static_cast<int>(i);
-  nodes_.clear();
-  build(0, static_cast<int>(order_.size()));
+  for (int i = block.begin; i < block.end; ++i)
+    order_[static_cast<std::size_t>(i)] = i;
+  block.nodes.clear();
+  build(block.nodes, block.begin, block.end);
   indexed_ = sources_.size();
 }
 
-int GradedSizeField::build(int begin, int end)
+int GradedSizeField::build(std::vector<Node>& nodes, int begin, int end)
 {
   Node node;
   node.box.setEmpty();
@@ -57,8 +69,8 @@ int GradedSizeField::build(int begin, int end)
   node.left = node.right = -1;
   node.begin = begin;
   node.end = end;
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.push_back(node);
+  const int index = static_cast<int>(nodes.size());
+  nodes.push_back(node);
   if (end - begin > 8)
   {
     // Median split on the longest side; nth_element keeps it O(n log n) overall.
@@ -73,10 +85,10 @@ int GradedSizeField::build(int begin, int end)
                        return sources_[static_cast<std::size_t>(a)].x[axis] <
                               sources_[static_cast<std::size_t>(b)].x[axis];
                      });
-    const int left = build(begin, middle);
-    const int right = build(middle, end);
-    nodes_[index].left = left;
-    nodes_[index].right = right;
+    const int left = build(nodes, begin, middle);
+    const int right = build(nodes, middle, end);
+    nodes[static_cast<std::size_t>(index)].left = left;
+    nodes[static_cast<std::size_t>(index)].right = right;
   }
   return index;
 }
@@ -179,38 +191,43 @@ void GradedSizeField::addCurveCurvature(const std::function<Eigen::Vector3d(doub
   }
 }
 
+void GradedSizeField::searchBlock(const Block& block, const Eigen::Vector3d& x, double& best) const
+{
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = block.nodes[static_cast<std::size_t>(stack[--top])];
+    // No source below this node gives less than its smallest h plus the slope times the
+    // distance to its box.
+    if (node.minH + slope_ * node.box.exteriorDistance(x) >= best)
+      continue;
+    if (node.left < 0)
+    {
+      for (int i = node.begin; i < node.end; ++i)
+      {
+        const Source& s = sources_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
+        best = std::min(best, s.h + slope_ * (x - s.x).norm());
+      }
+      continue;
+    }
+    const Node& l = block.nodes[static_cast<std::size_t>(node.left)];
+    const Node& r = block.nodes[static_cast<std::size_t>(node.right)];
+    // The nearer child last, so that it is searched first.
+    const bool leftFirst = l.box.exteriorDistance(x) <= r.box.exteriorDistance(x);
+    stack[top++] = leftFirst ? node.right : node.left;
+    stack[top++] = leftFirst ? node.left : node.right;
+  }
+}
+
 double GradedSizeField::size(const Eigen::Vector3d& x) const
 {
   double best = parameters_.elementSize;
-  auto visit = [&](const Source& s) { best = std::min(best, s.h + slope_ * (x - s.x).norm()); };
-  if (!nodes_.empty())
-  {
-    int stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0)
-    {
-      const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
-      // No source below this node gives less than its smallest h plus the slope times the
-      // distance to its box.
-      if (node.minH + slope_ * node.box.exteriorDistance(x) >= best)
-        continue;
-      if (node.left < 0)
-      {
-        for (int i = node.begin; i < node.end; ++i)
-          visit(sources_[static_cast<std::size_t>(order_[i])]);
-        continue;
-      }
-      const Node& l = nodes_[static_cast<std::size_t>(node.left)];
-      const Node& r = nodes_[static_cast<std::size_t>(node.right)];
-      // The nearer child last, so that it is searched first.
-      const bool leftFirst = l.box.exteriorDistance(x) <= r.box.exteriorDistance(x);
-      stack[top++] = leftFirst ? node.right : node.left;
-      stack[top++] = leftFirst ? node.left : node.right;
-    }
-  }
+  for (const Block& block : blocks_)
+    searchBlock(block, x, best);
   for (std::size_t i = indexed_; i < sources_.size(); ++i)
-    visit(sources_[i]);
+    best = std::min(best, sources_[i].h + slope_ * (x - sources_[i].x).norm());
   // Every source is clamped already; this bounds the field where it has none.
   return std::max(
     best, parameters_.curvatureFloor > 0 ? parameters_.curvatureFloor : parameters_.minElementSize);

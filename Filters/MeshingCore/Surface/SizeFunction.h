@@ -54,7 +54,7 @@ struct SizeParameters
 /// (a curvature source's own lower bound may be below minElementSize, see curvatureFloor),
 /// where the sources (x_i, h_i) come from curvature samples (h_i = 2 pi rho_i / N) or local sizes.
 /// The slope (growthRate - 1) makes the sizes of neighbouring elements differ by at most about
-/// growthRate. Queries search a bounding-box tree of the sources, best first, skipping every
+/// growthRate. Queries search bounding-box trees of the sources, best first, skipping every
 /// subtree whose smallest h plus slope times its distance cannot beat the best found: sources
 /// that cluster (tens of thousands along narrow faces) cost a few boxes, not a scan of them all.
 class GradedSizeField : public SizeFunction
@@ -99,16 +99,25 @@ private:
     int left, right; // children, -1 for a leaf
     int begin, end;  // a leaf's range of order_
   };
-  // Puts every source into the tree (they are indexed in batches as they come).
-  void rebuild();
-  int build(int begin, int end);
+  // A tree over the sources [begin, end), which arrived one after the other.
+  struct Block
+  {
+    int begin, end;
+    std::vector<Node> nodes; // nodes[0] is the root
+  };
+  // Indexes the unindexed tail as a block, then merges the last blocks while the one before is
+  // no larger than twice the last (a binary counter: O(log n) blocks, each source rebuilt
+  // O(log n) times), so that no query scans more than a short tail.
+  void indexTail();
+  int build(std::vector<Node>& nodes, int begin, int end);
+  void searchBlock(const Block& block, const Eigen::Vector3d& x, double& best) const;
 
   SizeParameters parameters_;
   double slope_;
   std::vector<Source> sources_;
-  std::vector<int> order_; // source indices, grouped by leaf
-  std::vector<Node> nodes_;
-  std::size_t indexed_ = 0; // sources_[0, indexed_) are in the tree, the rest are scanned
+  std::vector<int> order_; // source indices, grouped by leaf within each block's range
+  std::vector<Block> blocks_;
+  std::size_t indexed_ = 0; // sources_[0, indexed_) are in blocks, the rest are scanned
 };
 
 } // namespace afm

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <utility>
+#include <vector>
+
 namespace afm
 {
 namespace
@@ -106,6 +110,35 @@ TEST(SizeFunction, AnAutomaticMinimumYieldsToFourElementsPerTurn)
   EXPECT_DOUBLE_EQ(size.size(wire), 0.1); // never below the floor
   size.addSizeSource(corner, 0.05);
   EXPECT_DOUBLE_EQ(size.size(corner), 1.0); // other requests keep the minimum
+}
+
+TEST(SizeFunction, ManySourcesGiveTheBruteForceMinimum)
+{
+  // Sources arrive between queries, as the surface mesher adds them: every query must see all
+  // of them (indexed in blocks or still in the tail).
+  SizeParameters parameters;
+  parameters.elementSize = 10;
+  parameters.minElementSize = 0.01;
+  parameters.growthRate = 1.3;
+  GradedSizeField size(parameters);
+  std::vector<std::pair<Eigen::Vector3d, double>> added;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 5000; ++i)
+  {
+    const Eigen::Vector3d x(100 * unit(random), 100 * unit(random), 10 * unit(random));
+    const double h = 0.01 + 5 * unit(random) * unit(random);
+    size.addSizeSource(x, h);
+    added.push_back({ x, h });
+    if (i % 37 == 0)
+    {
+      const Eigen::Vector3d q(100 * unit(random), 100 * unit(random), 10 * unit(random));
+      double expected = parameters.elementSize;
+      for (const auto& [p, hp] : added)
+        expected = std::min(expected, hp + 0.3 * (q - p).norm());
+      EXPECT_DOUBLE_EQ(size.size(q), std::max(expected, 0.01)) << i;
+    }
+  }
 }
 
 TEST(CurveDiscretizer, EveryLoopGetsAtLeastThreeNodes)
