@@ -273,7 +273,26 @@ int insertNodesAtSlivers(std::vector<Eigen::Vector3d>& points,
       const auto quality = [&](const Eigen::Vector3d& y)
       { return coneQuality(points, cavity, apex, y, options.minRadiusRatio); };
       x = compassSearch(quality, x, 0.1 * size, 600);
-      const double q = quality(x);
+      double q = quality(x);
+      // The feasible apexes can be a small region away from the most interior point (beside a
+      // needle surface triangle at a convex edge, only close to the needle's short edge), where
+      // the search from there stalls on a kink of the max-min: start again from each cavity tet's
+      // centroid.
+      for (std::size_t i = 0; i < cavity.tets.size() && !(q > cavity.minDihedral + options.minGain);
+           ++i)
+      {
+        const Tet& t = tets[static_cast<std::size_t>(cavity.tets[i])];
+        Eigen::Vector3d y = Eigen::Vector3d::Zero();
+        for (int v : t)
+          y += 0.25 * points[static_cast<std::size_t>(v)];
+        y = compassSearch(quality, y, 0.1 * size, 600);
+        const double qy = quality(y);
+        if (qy > q)
+        {
+          q = qy;
+          x = y;
+        }
+      }
       if (q > cavity.minDihedral + options.minGain && q > bestQ)
       {
         bestQ = q;
