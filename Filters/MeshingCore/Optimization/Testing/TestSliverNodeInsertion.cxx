@@ -115,3 +115,35 @@ TEST(SliverNodeInsertion, OptimizerRemovesSliverOfFixedNodes)
     EXPECT_EQ(r.nodeOrigin[static_cast<std::size_t>(i)], i);
   EXPECT_TRUE(allPositive(p, tets));
 }
+
+// The ring of one edge of the worst tet of occt__bug31292.stp (9.79 deg): the needle surface
+// triangle 2-3-4 (8.7 deg at 4) in the plane z = 30 beside the convex edge x = 125, z = 30, and
+// the tet 5-4-2-3 over it to node 5 on the face x = 125. An apex with S >= the floor exists only
+// close to the needle's short edge 2-3; the search from the ring's most interior point stalls
+// below the floor and took no node before it restarted from the tets' centroids.
+TEST(SliverNodeInsertion, FindsTheApexBesideANeedleAtAConvexEdge)
+{
+  Points p{ { 126.04129909141449, 84.177880795258844, 30 },
+            { 126.90898084162892, 85.609325622275279, 30 },
+            { 125.26127640575852, 86.028009967404216, 30 },
+            { 125, 86.116560693205756, 30 },
+            { 125, 84.314975392001074, 30 },
+            { 125, 85.38315134108025, 27.978329106854066 },
+            { 126.31256060890277, 86.598653674843632, 28.384412550276565 },
+            { 125.3464496770797, 86.432844039178178, 29.31396134465378 } };
+  Tets tets{ { 0, 4, 2, 5 }, { 5, 4, 2, 3 }, { 1, 0, 2, 5 },
+             { 2, 6, 1, 5 }, { 2, 3, 7, 5 }, { 5, 7, 2, 6 } };
+  ASSERT_TRUE(allPositive(p, tets));
+  ASSERT_LT(minDihedral(p, tets), 10);
+  const auto boundary = boundaryFaces(tets);
+  const double volume = totalVolume(p, tets);
+  std::vector<int> origin(tets.size(), 0);
+  SliverInsertionOptions o;
+  o.minRadiusRatio = 0.2651; // that solid's minimum S
+  EXPECT_EQ(insertNodesAtSlivers(p, tets, origin, o), 1);
+  EXPECT_TRUE(allPositive(p, tets));
+  EXPECT_EQ(boundaryFaces(tets), boundary);
+  EXPECT_NEAR(totalVolume(p, tets), volume, 1e-9 * volume);
+  EXPECT_GT(minDihedral(p, tets), 14);
+  EXPECT_GE(stats(p, tets).minS, o.minRadiusRatio);
+}
