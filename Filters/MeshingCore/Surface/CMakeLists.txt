@@ -10,6 +10,7 @@ add_library(afm_surface
   FrontalMesher2D.cxx
   MeshSmoother2D.cxx
   MidsideNode.cxx
+  NodeRemoval2D.cxx
   ProjectedSurface.cxx
   ParametricSurface.cxx
   Predicates2D.cxx

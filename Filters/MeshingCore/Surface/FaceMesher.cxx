@@ -5,6 +5,7 @@
 #include "EdgeSwap2D.h"
 #include "FaceTriangulation.h"
 #include "MeshSmoother2D.h"
+#include "NodeRemoval2D.h"
 #include "Predicates2D.h"
 #include "ProjectedSurface.h"
 #include "SurfaceMetric.h"
@@ -476,6 +477,7 @@ FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
     if (swaps == 0 && moves == 0)
       break;
   }
+  removeInteriorNodesForQuality(mesh, options.nodeRemovalCutoff);
   swapEdgesForQuality(mesh);
 
   mesh.countKeyEdges();

@@ -75,6 +75,10 @@ struct FaceMesherOptions
 {
   FrontalMesherOptions frontal;
   int optimizationRounds = 4; ///< rounds of (edge swaps, smoothing)
+  /// After them, interior nodes of triangles with 3D quality below this are removed where that
+  /// raises the worst triangle around them (NodeRemoval2D.h): a fan that neither swaps nor
+  /// smoothing undo, e.g. in a narrow face tapering to a point. 0: off.
+  double nodeRemovalCutoff = 0.3;
   /// Largest size ratio between neighbours when grading away from boundary segments shorter
   /// than the size field asks for (<= 1: do not grade, use the size field alone).
   double boundaryGrowthRate = 1.2;

@@ -6,5 +6,6 @@ afm_add_gtest(afm_surface_tests
     TestFaceMesher.cxx
     TestFaceMesherFamilies.cxx
     TestFaceMesherRandom.cxx
+    TestNodeRemoval2D.cxx
     TestPredicates2D.cxx
   LIBS afm_surface)
