@@ -274,18 +274,19 @@ int insertNodesAtSlivers(std::vector<Eigen::Vector3d>& points,
       { return coneQuality(points, cavity, apex, y, options.minRadiusRatio); };
       x = compassSearch(quality, x, 0.1 * size, 600);
       double q = quality(x);
-      // The feasible apexes can be a small region away from the most interior point (beside a
-      // needle surface triangle at a convex edge, only close to the needle's short edge), where
-      // the search from there stalls on a kink of the max-min: start again from each cavity tet's
-      // centroid.
-      for (std::size_t i = 0; i < cavity.tets.size() && !(q > cavity.minDihedral + options.minGain);
-           ++i)
+      // The cone's S floor can be met only in a small region away from the most interior point
+      // (beside a needle surface triangle at a convex edge, only close to the needle's short
+      // edge), where the search from there stalls below the floor on a kink of the max-min:
+      // then start again from each cavity tet's centroid, with a shorter search each; only in
+      // the edge rings (kinds 1-6, a few tets), which bounds the cost where nothing helps.
+      const bool ring = kind >= 1 && kind <= 6;
+      for (std::size_t i = 0; ring && i < cavity.tets.size() && q < 0; ++i)
       {
         const Tet& t = tets[static_cast<std::size_t>(cavity.tets[i])];
         Eigen::Vector3d y = Eigen::Vector3d::Zero();
         for (int v : t)
           y += 0.25 * points[static_cast<std::size_t>(v)];
-        y = compassSearch(quality, y, 0.1 * size, 600);
+        y = compassSearch(quality, y, 0.1 * size, 150);
         const double qy = quality(y);
         if (qy > q)
         {
