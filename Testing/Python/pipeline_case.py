@@ -26,17 +26,24 @@ from paraview.vtk.vtkIOXML import vtkXMLPolyDataWriter
 import afm_testing as T
 
 
+def element_nodes(grid, nodes):
+    """The coordinates of every cell's nodes, (cells, nodes, 3), when all cells have `nodes`
+    nodes; else None."""
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).astype(np.int64)
+    sizes = np.diff(vtk_to_numpy(grid.GetCells().GetOffsetsArray()))
+    if len(sizes) == 0 or not (sizes == nodes).all():
+        return None
+    return points[cells.reshape(-1, nodes)]
+
+
 def curved_volume(mesh):
     """The volume the 10-node tetrahedra fill: the integral of det J over each element (det J of a
     quadratic tetrahedron is cubic: the 5-point Stroud rule is exact); the corner tetrahedra's for
     linear meshes. meshcheck.py sums corner tetrahedra, which misses the curved boundary's bulge."""
-    points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
-    cells = vtk_to_numpy(mesh.GetCells().GetConnectivityArray()).astype(np.int64)
-    offsets = vtk_to_numpy(mesh.GetCells().GetOffsetsArray()).astype(np.int64)
-    sizes = np.diff(offsets)
-    if len(sizes) == 0 or not (sizes == 10).all():
+    x = element_nodes(mesh, 10)  # (tets, 10, 3)
+    if x is None:
         return None
-    x = points[cells.reshape(-1, 10)]  # (tets, 10, 3)
     # VTK order: corners 0-3, mid-nodes on (0,1), (1,2), (2,0), (0,3), (1,3), (2,3).
     edges = [(0, 1), (1, 2), (2, 0), (0, 3), (1, 3), (2, 3)]
     rule = [((0.25, 0.25, 0.25), -4.0 / 5.0)] + [
@@ -52,17 +59,15 @@ def curved_volume(mesh):
         total += w * np.linalg.det(J).sum() / 6.0
     return float(total)
 
+
 def curved_enclosed_volume(surface, solid_ids):
     """The volume the 6-node triangles of the solids enclose: (1/3) of the integral of x . n over
     each curved triangle (x . (x_u x x_v) is of degree 4: the 6-point Dunavant rule is exact);
     None for linear triangles."""
-    points = vtk_to_numpy(surface.GetPoints().GetData()).astype(float)
-    cells = vtk_to_numpy(surface.GetCells().GetConnectivityArray()).astype(np.int64)
-    offsets = vtk_to_numpy(surface.GetCells().GetOffsetsArray()).astype(np.int64)
-    sizes = np.diff(offsets)
-    if len(sizes) == 0 or not (sizes == 6).all():
+    x = element_nodes(surface, 6)
+    if x is None:
         return None
-    x = points[cells.reshape(-1, 6)[solid_ids >= 0]]  # (triangles, 6, 3), VTK quadratic order
+    x = x[solid_ids >= 0]  # (triangles, 6, 3), VTK quadratic order
     rule = []
     for a, w in ((0.445948490915965, 0.223381589678011), (0.091576213509771, 0.109951743655322)):
         for lam in ((a, a, 1 - 2 * a), (a, 1 - 2 * a, a), (1 - 2 * a, a, a)):
