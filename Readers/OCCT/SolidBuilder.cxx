@@ -514,10 +514,8 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
   return compound;
 }
 
-// The last word on every output solid: one whose boundary encloses a negative volume is turned
-// outwards (BRepLib::OrientClosedSolid orients each shell by classification; a whole reversal
-// if that is not enough), and every solid is checked with BRepCheck_Analyzer. A solid that
-// stays inside out or invalid is named in a warning by its index in the output (its SolidId).
+// Orientation by makeOutward (classification, then a whole reversal), validity by
+// BRepCheck_Analyzer; see the header.
 TopoDS_Shape orientAndCheckSolids(const TopoDS_Shape& shape, std::vector<std::string>& warnings)
 {
   std::vector<TopoDS_Shape> leaves;

@@ -130,8 +130,10 @@ public:
                   {
                     evaluate(int(t), valid_[t], score_[t]);
                     if (!valid_[t] && isValidElement(gather(int(t))))
-                      valid_[t] = 1,
+                    {
+                      valid_[t] = 1;
                       score_[t] = std::max(scaledJacobian(gather(int(t)), 4), 1e-300);
+                    }
                   }
                 });
   }
