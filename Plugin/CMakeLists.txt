@@ -2,8 +2,9 @@
 # subdirectory, and the root's binary directory is already the build root.
 paraview_add_plugin(AdvancingFrontMesher
   VERSION "${PROJECT_VERSION}"
-  MODULES AFM::IOBRep AFM::FiltersMeshing
+  MODULES AFM::IOBRep AFM::FiltersMeshing AFM::IOSolverFormats
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Readers/vtk.module" "${PROJECT_SOURCE_DIR}/Filters/Meshing/vtk.module"
+    "${PROJECT_SOURCE_DIR}/IO/SolverFormats/vtk.module"
   SERVER_MANAGER_XML AdvancingFrontMesher.xml)
 
 # The command-line entry point: bin/afm-mesh runs python/afm_mesh.py with pvpython and this
