@@ -245,4 +245,52 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="writers">
+    <WriterProxy name="CalculiXInpWriter" class="vtkCalculiXInpWriter"
+      label="CalculiX/Abaqus Input Writer">
+      <Documentation short_help="Write 4- or 10-node tetrahedra as a CalculiX/Abaqus .inp file.">
+        Writes the tetrahedra of Advancing Front Tetrahedralize (port 0) as CalculiX/Abaqus model
+        data, for a deck to *INCLUDE (no *STEP is written): *NODE (NSET=NALL), *ELEMENT TYPE=C3D4
+        or C3D10 with ELSET=SOLID_k per SolidId k, ELSET EALL, and for every B-Rep face k
+        (BoundaryFaceId) a node set FACE_k and an element-face surface S_FACE_k (CalculiX's face
+        numbers S1-S4). Node n is point n-1, element e is cell e-1. A mesh with anything but
+        tetrahedra (an unfinished front's triangles) is refused and nothing is written.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tetrahedral mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        panel_visibility="never">
+        <Documentation>The .inp file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="inp" file_description="CalculiX/Abaqus input (tetrahedra)"/>
+      </Hints>
+    </WriterProxy>
+    <WriterProxy name="GmshMeshWriter" class="vtkGmshMeshWriter" label="Gmsh Mesh Writer">
+      <Documentation short_help="Write 4- or 10-node tetrahedra as a Gmsh MSH 4.1 file.">
+        Writes the tetrahedra of Advancing Front Tetrahedralize (port 0) as a Gmsh MSH 4.1 ASCII
+        file: one volume entity and physical group SOLID_k (tag k+1) per SolidId k, one surface
+        entity and physical group FACE_k (tag k+1) per B-Rep face k (BoundaryFaceId) holding its
+        boundary triangles, in Gmsh's node order. A mesh with anything but tetrahedra (an
+        unfinished front's triangles) is refused and nothing is written.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tetrahedral mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        panel_visibility="never">
+        <Documentation>The .msh file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="msh" file_description="Gmsh MSH 4.1 (tetrahedra)"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

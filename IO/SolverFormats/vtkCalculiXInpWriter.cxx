@@ -88,11 +88,9 @@ bool writeInp(std::ostream& out, const afm::SolverMesh& mesh)
       out << "\n";
     }
   }
-  out << "*ELSET, ELSET=EALL\n";
-  for (size_t s = 0; s < mesh.solids.size(); ++s)
-  {
-    out << "SOLID_" << mesh.solids[s] << (s + 1 < mesh.solids.size() ? ",\n" : "\n");
-  }
+  // Element ids are 1..number of tets: EALL as a range (set names in *ELSET data lines are
+  // valid CalculiX, but simple deck parsers expect numbers there).
+  out << "*ELSET, ELSET=EALL, GENERATE\n1, " << mesh.numberOfTets << ", 1\n";
   size_t begin = 0;
   while (begin < mesh.boundaryFaces.size())
   {

@@ -15,7 +15,7 @@
  *   CalculiX's 20-character field holds (14 or more significant digits).
  * - `*ELEMENT, TYPE=C3D4|C3D10, ELSET=SOLID_<k>` for each SolidId k: element e = cell e-1.
  *   C3D10's node order is VTK's (corners, then edges 12, 23, 31, 14, 24, 34).
- * - `*ELSET, ELSET=EALL`: every element.
+ * - `*ELSET, ELSET=EALL, GENERATE`: every element.
  * - for each B-Rep face k: `*NSET, NSET=FACE_<k>` (every node of its triangles, mid-nodes
  *   included) and `*SURFACE, NAME=S_FACE_<k>, TYPE=ELEMENT` with lines `<element>, S<n>`;
  *   CalculiX's tet faces are S1 = {1,2,3}, S2 = {1,2,4}, S3 = {2,3,4}, S4 = {1,3,4} (its
