@@ -169,8 +169,13 @@
         operator made the element; names in the field array OperatorNames), SolidId and
         ScaledJacobian (of the curved element for 10-node cells: those are checked exactly and
         repaired by moving interior nodes, straightening a boundary edge only as the last
-        resort); field data summarises the quality. Output port 1 is the
-        histogram of NormalizedRadiusRatio in ten bins of 0.1. If a solid cannot be finished the
+        resort) and BoundaryFaceId (per local face of the tet, the FaceId of the boundary triangle
+        it is, -1 inside); field data summarises the quality. Output port 1 is the
+        histogram of NormalizedRadiusRatio in ten bins of 0.1. Output port 2 (Boundary) is the
+        boundary of the mesh as faces of its tets (6-node triangles for 10-node output) on the
+        same points, with the cell arrays FaceId (the B-Rep face), SolidId, ElementId (the tet's
+        index in port 0) and ElementFace (its local face, 0-3 in VTK's order): a face two solids
+        share appears once for each. If a solid cannot be finished the
         remaining front is output as triangles (Operator -1) and an error says where.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -240,6 +245,7 @@
       </DoubleVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Quality Histogram" index="1"/>
+      <OutputPort name="Boundary" index="2"/>
       <Hints>
         <ShowInMenu category="Meshing"/>
       </Hints>

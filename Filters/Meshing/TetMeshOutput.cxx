@@ -32,9 +32,63 @@ vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, vtkIdType n)
   return a;
 }
 
+vtkSmartPointer<vtkIntArray> intArray(const char* name, vtkIdType n, int components = 1)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(n);
+  return a;
 }
 
-MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh, vtkUnstructuredGrid* output)
+// The boundary triangles on the points of the volume mesh, and per tet the face id of each of
+// its local faces (-1 inside) on `tetCells`.
+void writeBoundary(const TetMeshAssembly& mesh,
+                   vtkIdType nCells,
+                   vtkCellData* tetCells,
+                   vtkUnstructuredGrid* boundary)
+{
+  const bool quadratic = mesh.quadratic();
+  auto faceOfTet = intArray("BoundaryFaceId", nCells, 4);
+  faceOfTet->Fill(-1);
+  const vtkIdType n = static_cast<vtkIdType>(mesh.boundaryFaces.size());
+  boundary->Allocate(n);
+  auto faceId = intArray("FaceId", n);
+  auto solidId = intArray("SolidId", n);
+  auto elementId = vtkSmartPointer<vtkIdTypeArray>::New();
+  elementId->SetName("ElementId");
+  elementId->SetNumberOfTuples(n);
+  auto elementFace = intArray("ElementFace", n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const BoundaryFace& b = mesh.boundaryFaces[i];
+    const auto& cell = mesh.tets[b.tet];
+    vtkIdType ids[6];
+    for (int k = 0; k < 3; ++k)
+    {
+      ids[k] = cell[TetFaces[b.face][k]];
+      ids[3 + k] = cell[TetFaceMidNodes[b.face][k]];
+    }
+    boundary->InsertNextCell(quadratic ? VTK_QUADRATIC_TRIANGLE : VTK_TRIANGLE,
+                             quadratic ? 6 : 3, ids);
+    faceId->SetValue(i, b.faceId);
+    solidId->SetValue(i, mesh.tetSolid[b.tet]);
+    elementId->SetValue(i, b.tet);
+    elementFace->SetValue(i, b.face);
+    faceOfTet->SetTypedComponent(b.tet, b.face, b.faceId);
+  }
+  vtkCellData* cd = boundary->GetCellData();
+  cd->AddArray(faceId);
+  cd->AddArray(solidId);
+  cd->AddArray(elementId);
+  cd->AddArray(elementFace);
+  tetCells->AddArray(faceOfTet);
+}
+}
+
+MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
+                                vtkUnstructuredGrid* output,
+                                vtkUnstructuredGrid* boundary)
 {
   const bool quadratic = mesh.quadratic();
   vtkNew<vtkPoints> points;
@@ -45,6 +99,7 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh, vtkUnstructuredGrid
     points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
   }
   output->SetPoints(points);
+  boundary->SetPoints(points);
   vtkNew<vtkIdTypeArray> inputIds;
   inputIds->SetName("InputPointId");
   inputIds->SetNumberOfTuples(static_cast<vtkIdType>(mesh.inputPointIds.size()));
@@ -53,6 +108,7 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh, vtkUnstructuredGrid
     inputIds->SetValue(static_cast<vtkIdType>(i), mesh.inputPointIds[i]);
   }
   output->GetPointData()->AddArray(inputIds);
+  boundary->GetPointData()->AddArray(inputIds);
 
   const vtkIdType nTets = static_cast<vtkIdType>(mesh.tets.size());
   const vtkIdType nFront = static_cast<vtkIdType>(mesh.frontTriangles.size());
@@ -76,15 +132,9 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh, vtkUnstructuredGrid
   auto maxDihedral = doubleArray("MaxDihedralAngle", nCells);
   auto volume = doubleArray("Volume", nCells);
   auto jacobian = doubleArray("ScaledJacobian", nCells);
-  vtkNew<vtkIntArray> op;
-  op->SetName("Operator");
-  op->SetNumberOfTuples(nCells);
-  vtkNew<vtkIntArray> solid;
-  solid->SetName("SolidId");
-  solid->SetNumberOfTuples(nCells);
-  vtkNew<vtkIntArray> optimized;
-  optimized->SetName("Optimized");
-  optimized->SetNumberOfTuples(nCells);
+  auto op = intArray("Operator", nCells);
+  auto solid = intArray("SolidId", nCells);
+  auto optimized = intArray("Optimized", nCells);
 
   MeshQualitySummary summary;
   for (vtkIdType c = 0; c < nTets; ++c)
@@ -137,6 +187,7 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh, vtkUnstructuredGrid
   cd->AddArray(optimized);
   cd->AddArray(solid);
   cd->AddArray(jacobian);
+  writeBoundary(mesh, nCells, cd, boundary);
 
   vtkFieldData* fd = output->GetFieldData();
   vtkNew<vtkStringArray> names;

@@ -11,10 +11,15 @@ class vtkUnstructuredGrid;
 namespace afm
 {
 // Cell arrays NormalizedRadiusRatio, MinDihedralAngle, MaxDihedralAngle, Volume, Operator,
-// Optimized, SolidId, ScaledJacobian (of the curved element for 10-node cells); point array
-// InputPointId; field data OperatorNames. A failed solid's remaining front follows the tets as
-// triangles (Operator -1). Returns the quality summary of the tetrahedra.
-MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh, vtkUnstructuredGrid* output);
+// Optimized, SolidId, ScaledJacobian (of the curved element for 10-node cells), BoundaryFaceId
+// (4 components: the FaceId each local face of the tet stands on in VTK's face order, -1 inside);
+// point array InputPointId; field data OperatorNames. A failed solid's remaining front follows
+// the tets as triangles (Operator -1). `boundary` gets the boundary triangles (3- or 6-node) on
+// the same points with cell arrays FaceId, SolidId, ElementId (the tet's cell in `output`) and
+// ElementFace (its local face). Returns the quality summary of the tetrahedra.
+MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
+                                vtkUnstructuredGrid* output,
+                                vtkUnstructuredGrid* boundary);
 }
 
 #endif

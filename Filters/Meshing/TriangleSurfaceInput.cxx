@@ -74,6 +74,7 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
   TriangleSurfaceInput result;
   const vtkIdType nCells = input->GetNumberOfCells();
   vtkDataArray* solidIds = input->GetCellData()->GetArray("SolidId");
+  vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
 
   // Points with identical coordinates are one node (STL files repeat them per triangle).
   std::unordered_map<PointKey, vtkIdType, PointKeyHash> firstAt;
@@ -93,6 +94,7 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
   }
 
   std::map<int, std::vector<std::array<vtkIdType, 3>>> trianglesBySolid;
+  std::map<int, std::vector<int>> faceIdsBySolid; // beside trianglesBySolid
   int linear = 0, quadratic = 0;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < nCells; ++c)
@@ -138,6 +140,7 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
       ++linear;
     }
     trianglesBySolid[solid].push_back(corners);
+    faceIdsBySolid[solid].push_back(faceIds ? static_cast<int>(faceIds->GetComponent(c, 0)) : 0);
   }
   if (linear > 0 && quadratic > 0)
   {
@@ -194,6 +197,7 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
       }
       solid.surface.triangles.push_back(tri);
     }
+    solid.faceIds = std::move(faceIdsBySolid[solidId]);
     result.volume.solids.push_back(std::move(solid));
   }
   result.ok = true;

@@ -27,7 +27,7 @@ struct TriangleSurfaceInput
 };
 
 // Reads the triangles of `input`, merging points with identical coordinates, and groups them by
-// the cell array "SolidId" when present (triangles with a negative SolidId, faces of no solid,
+// the cell array "SolidId" when present (each keeps its cell array "FaceId", else face 0) (triangles with a negative SolidId, faces of no solid,
 // are skipped and counted). Other cell types than (quadratic) triangles, vertices
 // and lines give an error. Two solids share a node only through a face they both bound from
 // opposite sides (a glued interface): solids that touch along an edge or at a point only, or

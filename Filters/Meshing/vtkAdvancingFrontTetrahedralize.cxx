@@ -31,10 +31,11 @@ struct LocalMesh
   std::string error;
 };
 
-// Meshes the solids of this rank's `input` into `output`.
+// Meshes the solids of this rank's `input` into `output` and its boundary triangles.
 LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
                           vtkDataSet* input,
-                          vtkUnstructuredGrid* output)
+                          vtkUnstructuredGrid* output,
+                          vtkUnstructuredGrid* boundary)
 {
   LocalMesh local;
   const afm::TriangleSurfaceInput surface = afm::extractTriangleSurface(input);
@@ -103,7 +104,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   {
     vtkWarningWithObjectMacro(self, << warning);
   }
-  local.summary = afm::writeTetMesh(*run.mesh, output);
+  local.summary = afm::writeTetMesh(*run.mesh, output, boundary);
   local.summary.frontSeconds = run.frontSeconds;
   local.summary.optimizationSeconds = run.optimizationSeconds;
   local.summary.seconds =
@@ -150,7 +151,7 @@ vtkAdvancingFrontTetrahedralize::vtkAdvancingFrontTetrahedralize()
   , OptimizationPasses(afm::defaultOptimizationPasses)
 {
   this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 int vtkAdvancingFrontTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
@@ -178,7 +179,8 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* histogram = vtkTable::GetData(outputVector, 1);
-  if (!input || !output || !histogram)
+  vtkUnstructuredGrid* boundary = vtkUnstructuredGrid::GetData(outputVector, 2);
+  if (!input || !output || !histogram || !boundary)
   {
     vtkErrorMacro(<< "missing input or output");
     return 0;
@@ -189,11 +191,12 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
   LocalMesh mesh;
   try
   {
-    mesh = meshLocalSolids(this, local, output);
+    mesh = meshLocalSolids(this, local, output, boundary);
   }
   catch (const std::bad_alloc&)
   {
     output->Initialize();
+    boundary->Initialize();
     mesh = LocalMesh();
     mesh.error = "Advancing front ran out of memory (an allocation failed); use a larger "
                  "ElementSize or a machine with more memory";

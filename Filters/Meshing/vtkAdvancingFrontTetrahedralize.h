@@ -17,7 +17,15 @@
  * the remaining front is output as triangles (Operator -1) beside the tetrahedra made so far, and
  * an error says where.
  *
+ * Cell array BoundaryFaceId (4 components) gives, for each local face of a tet in VTK's order
+ * (0,1,3), (1,2,3), (2,0,3), (0,2,1), the input's FaceId of the boundary triangle it is, or -1.
+ *
  * Output port 1: vtkTable histogram of NormalizedRadiusRatio in ten bins of 0.1 (on rank 0).
+ *
+ * Output port 2 (Boundary): the boundary triangles of the mesh as faces of its tets, 6-node for
+ * 10-node output, on the points of port 0: cell arrays FaceId (the input's, 0 without one),
+ * SolidId, ElementId (the tet's cell index in port 0) and ElementFace (its local face, 0-3 in
+ * VTK's order). A face two solids share appears once for each.
  *
  * Solids are meshed in parallel on NumberOfThreads threads. Under MPI, when only rank 0 holds
  * the surface (as the B-Rep Surface Mesh produces it), its solids are spread over the ranks;

@@ -203,6 +203,16 @@ mesh_file = os.path.join(tmp, "mesh.vtu")
 T.save(mesh_file, simple.OutputPort(tets, 0))
 mesh = simple.servermanager.Fetch(tets)
 c.check(mesh.GetNumberOfCells() > 0, "%s: no tetrahedra" % name)
+# The Boundary port: every triangle of every solid once, with its CAD face (a shared face once
+# for each of its solids).
+boundary_port = simple.servermanager.Fetch(tets, idx=2)
+face_ids = vtk_to_numpy(surf.GetCellData().GetArray("FaceId"))
+wanted = Counter((int(s_), int(f)) for s_, f in zip(solid_ids, face_ids) if s_ >= 0)
+got = Counter(zip(vtk_to_numpy(boundary_port.GetCellData().GetArray("SolidId")).tolist(),
+                  vtk_to_numpy(boundary_port.GetCellData().GetArray("FaceId")).tolist()))
+c.check(got == wanted, "%s: Boundary port has %d triangles (%d (solid, face) pairs differ), the "
+        "solids' surfaces %d" % (name, boundary_port.GetNumberOfCells(),
+                                 len(set(got.items()) ^ set(wanted.items())), sum(wanted.values())))
 report = T.meshcheck(mesh_file, surface_file)
 if report is not None and "quality" not in report:
     c.check(False, "%s: meshcheck could not measure the mesh: %s" % (name, report.get("error")))

@@ -1,5 +1,6 @@
-// vtkAdvancingFrontTetrahedralize as a VTK algorithm: its ports, the arrays it promises, solids
-// that share a face, and solids that only touch along an edge (their nodes are not shared).
+// vtkAdvancingFrontTetrahedralize as a VTK algorithm: its ports, the arrays it promises, the
+// boundary port, solids that share a face, and solids that only touch along an edge (their nodes
+// are not shared).
 #include "vtkAdvancingFrontTetrahedralize.h"
 
 #include "vtkCellArray.h"
@@ -19,21 +20,26 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <vector>
 
 namespace
 {
-// Unit cubes at `offsets`, n x n squares per side, cell array SolidId = index; every cube has
-// its own points (the filter merges equal coordinates).
+// Unit cubes at `offsets`, n x n squares per side, cell arrays SolidId = index and FaceId =
+// 6 * index + 2 * axis + side; every cube has its own points (the filter merges equal
+// coordinates).
 vtkSmartPointer<vtkPolyData> cubes(const std::vector<std::array<double, 3>>& offsets, int n = 3)
 {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIntArray> solidIds;
   solidIds->SetName("SolidId");
+  vtkNew<vtkIntArray> faceIds;
+  faceIds->SetName("FaceId");
   for (size_t solid = 0; solid < offsets.size(); ++solid)
   {
     for (int axis = 0; axis < 3; ++axis)
@@ -68,6 +74,7 @@ vtkSmartPointer<vtkPolyData> cubes(const std::vector<std::array<double, 3>>& off
               }
               polys->InsertNextCell(3, t.data());
               solidIds->InsertNextValue(static_cast<int>(solid));
+              faceIds->InsertNextValue(static_cast<int>(6 * solid) + 2 * axis + side);
             }
           }
         }
@@ -78,6 +85,7 @@ vtkSmartPointer<vtkPolyData> cubes(const std::vector<std::array<double, 3>>& off
   poly->SetPoints(points);
   poly->SetPolys(polys);
   poly->GetCellData()->AddArray(solidIds);
+  poly->GetCellData()->AddArray(faceIds);
   return poly;
 }
 
@@ -96,6 +104,117 @@ std::map<std::array<double, 3>, int> pointsPerPosition(vtkUnstructuredGrid* mesh
     }
   }
   return count;
+}
+// The FaceId cubes() gives the side of cube `solid` that `p` lies on, -1 if none.
+int cubeFaceAt(const double p[3], const std::array<double, 3>& offset, int solid)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      if (std::abs(p[axis] - offset[axis] - side) < 1e-12)
+      {
+        return 6 * solid + 2 * axis + side;
+      }
+    }
+  }
+  return -1;
+}
+
+// Checks port 2 against port 0 and the cubes at `offsets`: every boundary triangle is the local
+// face ElementFace of tet ElementId (same nodes, mid-nodes too), lies on side FaceId of cube
+// SolidId, points out of its tet, and is the tet's BoundaryFaceId there. Returns the count.
+vtkIdType checkBoundary(vtkAdvancingFrontTetrahedralize* filter,
+                        const std::vector<std::array<double, 3>>& offsets,
+                        bool faceIdsGiven)
+{
+  vtkUnstructuredGrid* mesh = filter->GetOutput();
+  auto* boundary = vtkUnstructuredGrid::SafeDownCast(filter->GetOutputDataObject(2));
+  EXPECT_NE(boundary, nullptr);
+  if (!boundary)
+  {
+    return 0;
+  }
+  EXPECT_EQ(boundary->GetPoints(), mesh->GetPoints());
+  vtkDataArray* faceId = boundary->GetCellData()->GetArray("FaceId");
+  vtkDataArray* solidId = boundary->GetCellData()->GetArray("SolidId");
+  vtkDataArray* elementId = boundary->GetCellData()->GetArray("ElementId");
+  vtkDataArray* elementFace = boundary->GetCellData()->GetArray("ElementFace");
+  vtkDataArray* faceOfTet = mesh->GetCellData()->GetArray("BoundaryFaceId");
+  EXPECT_TRUE(faceId && solidId && elementId && elementFace && faceOfTet);
+  if (!(faceId && solidId && elementId && elementFace && faceOfTet))
+  {
+    return 0;
+  }
+  EXPECT_EQ(faceOfTet->GetNumberOfComponents(), 4);
+  const int faces[4][3] = { { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 }, { 0, 2, 1 } };
+  const bool quadratic = mesh->GetCellType(0) == VTK_QUADRATIC_TETRA;
+  std::set<std::pair<vtkIdType, int>> seen;
+  for (vtkIdType b = 0; b < boundary->GetNumberOfCells(); ++b)
+  {
+    const vtkIdType tet = static_cast<vtkIdType>(elementId->GetTuple1(b));
+    const int f = static_cast<int>(elementFace->GetTuple1(b));
+    const int solid = static_cast<int>(solidId->GetTuple1(b));
+    EXPECT_TRUE(seen.insert({ tet, f }).second) << "tet face listed twice";
+    EXPECT_EQ(boundary->GetCellType(b), quadratic ? VTK_QUADRATIC_TRIANGLE : VTK_TRIANGLE);
+    EXPECT_EQ(mesh->GetCellData()->GetArray("SolidId")->GetTuple1(tet), solid);
+    vtkIdType nt = 0, nb = 0;
+    const vtkIdType *t = nullptr, *tri = nullptr;
+    mesh->GetCellPoints(tet, nt, t);
+    boundary->GetCellPoints(b, nb, tri);
+    double centroid[3] = { 0, 0, 0 }, c[3] = { 0, 0, 0 }, p[3][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      double q[3];
+      mesh->GetPoint(t[k], q);
+      for (int i = 0; i < 3; ++i)
+      {
+        centroid[i] += q[i] / 4;
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(tri[k], t[faces[f][k]]);
+      boundary->GetPoint(tri[k], p[k]);
+      for (int i = 0; i < 3; ++i)
+      {
+        c[i] += p[k][i] / 3;
+      }
+    }
+    for (int k = 0; quadratic && k < 3; ++k)
+    {
+      // Flat sides: mid-node k halves the triangle's edge (k, k + 1), and is one of the tet's.
+      double m[3];
+      boundary->GetPoint(tri[3 + k], m);
+      for (int i = 0; i < 3; ++i)
+      {
+        EXPECT_NEAR(m[i], 0.5 * (p[k][i] + p[(k + 1) % 3][i]), 1e-12);
+      }
+      EXPECT_NE(std::find(t + 4, t + 10, tri[3 + k]), t + 10);
+    }
+    const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
+    const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1],
+                          u[2] * v[0] - u[0] * v[2],
+                          u[0] * v[1] - u[1] * v[0] };
+    EXPECT_GT(n[0] * (c[0] - centroid[0]) + n[1] * (c[1] - centroid[1]) +
+                n[2] * (c[2] - centroid[2]),
+              0)
+      << "boundary triangle " << b << " points into its tet";
+    const int expected = faceIdsGiven ? cubeFaceAt(c, offsets[solid], solid) : 0;
+    EXPECT_EQ(faceId->GetTuple1(b), expected) << "boundary triangle " << b;
+    EXPECT_EQ(faceOfTet->GetComponent(tet, f), expected);
+  }
+  vtkIdType marked = 0;
+  for (vtkIdType tet = 0; tet < mesh->GetNumberOfCells(); ++tet)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      marked += faceOfTet->GetComponent(tet, f) >= 0;
+    }
+  }
+  EXPECT_EQ(marked, boundary->GetNumberOfCells());
+  return boundary->GetNumberOfCells();
 }
 } // namespace
 
@@ -121,7 +240,8 @@ TEST(AdvancingFrontTetrahedralize, PortsArraysAndFieldData)
                             "Operator",
                             "Optimized",
                             "SolidId",
-                            "ScaledJacobian" })
+                            "ScaledJacobian",
+                            "BoundaryFaceId" })
   {
     EXPECT_NE(mesh->GetCellData()->GetArray(name), nullptr) << name;
   }
@@ -176,4 +296,29 @@ TEST(AdvancingFrontTetrahedralize, SolidsTouchingAlongAnEdgeKeepTheirOwnNodes)
     }
   }
   EXPECT_EQ(doubled, 4); // the edge's 4 nodes (3 segments)
+}
+
+TEST(AdvancingFrontTetrahedralize, BoundaryPortListsEveryInputTriangleOncePerSolid)
+{
+  const std::vector<std::array<double, 3>> offsets = { { 0, 0, 0 }, { 1, 0, 0 } };
+  for (int order : { vtkAdvancingFrontTetrahedralize::ORDER_LINEAR,
+                     vtkAdvancingFrontTetrahedralize::ORDER_QUADRATIC })
+  {
+    vtkNew<vtkAdvancingFrontTetrahedralize> filter;
+    filter->SetInputData(cubes(offsets));
+    filter->SetOrder(order);
+    filter->Update();
+    // 2 cubes x 6 sides x 18 triangles: the glued side is listed once for each cube.
+    EXPECT_EQ(checkBoundary(filter, offsets, true), 216) << "order " << order;
+  }
+}
+
+TEST(AdvancingFrontTetrahedralize, BoundaryOfASurfaceWithoutFaceIdIsFaceZero)
+{
+  vtkSmartPointer<vtkPolyData> cube = cubes({ { 0, 0, 0 } });
+  cube->GetCellData()->RemoveArray("FaceId");
+  vtkNew<vtkAdvancingFrontTetrahedralize> filter;
+  filter->SetInputData(cube);
+  filter->Update();
+  EXPECT_EQ(checkBoundary(filter, { { 0, 0, 0 } }, false), 108);
 }

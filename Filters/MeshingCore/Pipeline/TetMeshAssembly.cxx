@@ -1,6 +1,7 @@
 #include "TetMeshAssembly.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace afm
 {
@@ -113,10 +114,52 @@ void TetMeshAssembly::addSolid(const SolidInput& solid,
     this->tetOptimized.push_back(moved ? 1 : 0);
     this->tetSolid.push_back(solid.solidId);
   }
+  this->addBoundaryFaces(solid, result, this->tets.size() - result.tets.size());
   for (const auto& f : result.remainingFront)
   {
     this->frontTriangles.push_back({ out[f[0]], out[f[1]], out[f[2]] });
     this->frontSolid.push_back(solid.solidId);
+  }
+}
+
+// The surface triangles of `solid` are faces of its tets (the surface nodes come first in the
+// solid's numbering, before and after optimization); `firstTet` is its first tet here.
+void TetMeshAssembly::addBoundaryFaces(const SolidInput& solid,
+                                       const TetrahedralizeResult& result,
+                                       size_t firstTet)
+{
+  const auto key = [](int a, int b, int c)
+  {
+    std::array<int, 3> k = { a, b, c };
+    std::sort(k.begin(), k.end());
+    return (static_cast<std::uint64_t>(k[0]) << 42) | (static_cast<std::uint64_t>(k[1]) << 21) |
+           static_cast<std::uint64_t>(k[2]);
+  };
+  std::unordered_map<std::uint64_t, int> triangleAt;
+  triangleAt.reserve(solid.surface.triangles.size());
+  for (size_t i = 0; i < solid.surface.triangles.size(); ++i)
+  {
+    const auto& t = solid.surface.triangles[i];
+    triangleAt.emplace(key(t[0], t[1], t[2]), static_cast<int>(i));
+  }
+  const int surfaceNodes = static_cast<int>(solid.inputIds.size());
+  for (size_t t = 0; t < result.tets.size(); ++t)
+  {
+    const auto& tet = result.tets[t];
+    for (int f = 0; f < 4; ++f)
+    {
+      const int a = tet[TetFaces[f][0]], b = tet[TetFaces[f][1]], c = tet[TetFaces[f][2]];
+      if (a >= surfaceNodes || b >= surfaceNodes || c >= surfaceNodes)
+      {
+        continue;
+      }
+      const auto it = triangleAt.find(key(a, b, c));
+      if (it != triangleAt.end())
+      {
+        const int faceId = solid.faceIds.empty() ? 0 : solid.faceIds[it->second];
+        this->boundaryFaces.push_back({ static_cast<int>(firstTet + t), f, faceId });
+      }
+    }
   }
 }
 

@@ -26,6 +26,7 @@ struct SolidInput
   // The copy of input point inputIds[i] this solid uses: 0, unless solids meet at the point
   // without sharing a face through it (see SolidNodeSharing.h).
   std::vector<int> pointCopies;
+  std::vector<int> faceIds; // the CAD face of each surface triangle (empty: face 0)
 };
 
 // The curved mid-node of a quadratic boundary edge: (min, max) input corner id -> input node.
@@ -43,13 +44,27 @@ constexpr int SwapOperator = operatorCount;
 // VTK's (and the core's) 10-node tetrahedron: mid-nodes 4..9 on these corner pairs.
 constexpr int TetEdges[6][2] = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 0, 3 }, { 1, 3 }, { 2, 3 } };
 
+// VTK's local faces of a tetrahedron, corners ordered so that the normal (right-hand rule)
+// points out of a positively oriented tet, and the mid-nodes of each face's edges in the
+// 6-node triangle's order: (0,1), (1,2), (2,0) of the face's corners.
+constexpr int TetFaces[4][3] = { { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 }, { 0, 2, 1 } };
+constexpr int TetFaceMidNodes[4][3] = { { 4, 8, 7 }, { 5, 9, 8 }, { 6, 7, 9 }, { 6, 5, 4 } };
+
+// A boundary triangle of the mesh as the face of the one tet of its solid standing on it.
+struct BoundaryFace
+{
+  int tet = 0;    // index into TetMeshAssembly::tets
+  int face = 0;   // local face of that tet (TetFaces)
+  int faceId = 0; // the CAD face (SolidInput::faceIds)
+};
 class TetMeshAssembly
 {
 public:
   // `midNodes` must outlive the assembly; `quadratic` selects 10-node tets.
   TetMeshAssembly(const EdgeMidNodes& midNodes, bool quadratic);
 
-  // Adds the tetrahedra of one solid (and, when it failed, its remaining front as triangles).
+  // Adds the tetrahedra of one solid (and, when it failed, its remaining front as triangles)
+  // and the faces they stand on of its surface.
   void addSolid(const SolidInput& solid, const TetrahedralizeResult& result);
 
   // The same after optimization: origin[t] is the advancing-front tet that tet t comes from (-1
@@ -73,11 +88,17 @@ public:
   std::vector<std::int64_t> inputPointIds; // per point, -1 for nodes the meshing made
   std::vector<std::array<int, 10>> tets;   // corners, then mid-nodes when quadratic
   std::vector<int> tetOperator, tetSolid, tetOptimized;
+  // Every input triangle of every solid that a tet stands on, by solid then tet: a face two
+  // solids share appears once for each.
+  std::vector<BoundaryFace> boundaryFaces;
   std::vector<std::array<int, 3>> frontTriangles; // what is left of failed solids' fronts
   std::vector<int> frontSolid;
   CurvedRepairReport repair; // after repairCurvedElements()
 
 private:
+  void addBoundaryFaces(const SolidInput& solid,
+                        const TetrahedralizeResult& result,
+                        size_t firstTet);
   int outputPoint(std::int64_t inputId, int copy, const Eigen::Vector3d& position);
   int newPoint(std::int64_t inputId, const Eigen::Vector3d& position);
   int midNode(int a, int b);
