@@ -11,6 +11,7 @@
 #include <TopTools_ListOfShape.hxx>
 #include <gp_Ax2.hxx>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace afm::data
@@ -57,5 +58,22 @@ TopoDS_Shape MakeTwoBoxes()
   builder.SetRunParallel(false);
   builder.Build();
   return CheckedBoolean(builder, "two_boxes general fuse");
+}
+TopoDS_Shape MakeCantileverBeam()
+{
+  return BRepPrimAPI_MakeBox(200.0, 10.0, 10.0).Shape();
+}
+
+TopoDS_Shape MakeQuarterTube()
+{
+  // Sectors of 90 degrees from the x axis: the cut leaves the inner and outer cylinders, the two
+  // ends and the symmetry planes x = 0 and y = 0 as six faces.
+  const gp_Ax2 axis(gp_Pnt(0.0, 0.0, 0.0), gp::DZ(), gp::DX());
+  const double quarter = 0.5 * M_PI;
+  const TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(axis, 20.0, 10.0, quarter).Shape();
+  const gp_Ax2 toolAxis(gp_Pnt(0.0, 0.0, -1.0), gp::DZ(), gp::DX());
+  const TopoDS_Shape inner = BRepPrimAPI_MakeCylinder(toolAxis, 10.0, 12.0).Shape();
+  BRepAlgoAPI_Cut cut(outer, inner);
+  return CheckedBoolean(cut, "quarter_tube cut");
 }
 } // namespace afm::data
