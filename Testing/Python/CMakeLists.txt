@@ -119,3 +119,24 @@ afm_add_python_test(quality.gui LABEL gui TIMEOUT 300
 find_program(AFM_PVSERVER pvserver)
 afm_add_python_test(pipeline.clientserver LABEL clientserver TIMEOUT 300
   COMMAND ${AFM_PVPYTHON} ${here}/test_client_server.py ${AFM_PVPYTHON} ${AFM_PVSERVER})
+
+# CalculiX (ccx) on decks afm-mesh writes for two Data models against closed-form solutions:
+# 10-node tets within 1%, the 4-node error reported beside (measured 2026-12-17: cantilever
+# -0.39% / -8.5%, Lame worst node 0.10% / 4.1% at element size 2.5). Skipped without ccx.
+foreach(order 2 1)
+  if(order EQUAL 2)
+    set(suffix "")
+    set(cantilever_error 0.01)
+    set(lame_error 0.01)
+  else()
+    set(suffix ".linear")
+    set(cantilever_error 0.15)
+    set(lame_error 0.08)
+  endif()
+  afm_add_python_test(solver.cantilever${suffix} LABEL solver
+    COMMAND ${AFM_PYTHON} ${here}/solver_case.py cantilever --order ${order} --element-size 2.5
+      --max-error ${cantilever_error})
+  afm_add_python_test(solver.lame${suffix} LABEL solver
+    COMMAND ${AFM_PYTHON} ${here}/solver_case.py lame --order ${order} --element-size 2.5
+      --max-error ${lame_error})
+endforeach()
