@@ -15,7 +15,8 @@ libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
 libfreetype-dev libgdal-dev libgl2ps-dev libglew-dev libjpeg-dev liblz4-dev liblzma-dev
 libxml2-dev libnetcdf-dev libgl-dev libpng-dev libtheora-dev libogg-dev libtiff-dev
 libx11-dev zlib1g-dev libdouble-conversion-dev
-xvfb xauth $*"
+xvfb xauth
+gmsh calculix-ccx python3-meshio $*"
 
 missing=""
 for p in $PACKAGES; do

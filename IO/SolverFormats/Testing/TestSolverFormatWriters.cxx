@@ -250,8 +250,8 @@ TEST(CalculiXInp, LinearTwoSolids)
   ASSERT_EQ(solid1.size(), 1u);
   EXPECT_EQ(numbers(solid0[0]), (std::vector<long>{ 1, 1, 2, 3, 4 }));
   EXPECT_EQ(numbers(solid1[0]), (std::vector<long>{ 2, 2, 3, 4, 5 }));
-  EXPECT_EQ(inpBlock(text, "*ELSET, ELSET=EALL"),
-            (std::vector<std::string>{ "SOLID_0,", "SOLID_1" }));
+  EXPECT_EQ(inpBlock(text, "*ELSET, ELSET=EALL, GENERATE"),
+            (std::vector<std::string>{ "1, 2, 1" }));
   // VTK face f -> S2, S3, S4, S1. The shared face is A's face 1 (S3) and B's face 3 (S1).
   EXPECT_EQ(inpBlock(text, "*SURFACE, NAME=S_FACE_12, TYPE=ELEMENT"),
             (std::vector<std::string>{ "1, S3", "2, S1" }));
