@@ -250,6 +250,17 @@ if os.path.exists(bdf):
             c.check(counts == {11: n}, "gmsh reads %s from cube.bdf, expected %d 10-node tets"
                     % (counts, n or -1))
 
+# ---- afm-mesh refuses what it cannot write, and leaves nothing behind ---------------------------
+target = os.path.join(tmp, "no-such-dir", "cube.inp")
+p = subprocess.run([exe, os.path.join(T.DATA_DIR, "cube.igs"), "--order", "1", "--element-size", "5",
+                    "-o", target], capture_output=True, text=True, timeout=600)
+c.check(p.returncode != 0 and "cannot write %s" % target in p.stderr,
+        "afm-mesh -o %s: exit %d, %s" % (target, p.returncode, p.stderr[-500:]))
+p = subprocess.run([exe, os.path.join(T.DATA_DIR, "cube.igs"), "-o", os.path.join(tmp, "x.med")],
+                   capture_output=True, text=True, timeout=600)
+c.check(p.returncode == 2 and ".inp, .msh, .bdf" in p.stderr,
+        "afm-mesh -o x.med: exit %d, %s" % (p.returncode, p.stderr[-500:]))
+
 # ---- ParaView's writer factory ---------------------------------------------------------------
 from paraview import simple  # noqa: E402
 
