@@ -101,13 +101,14 @@ c.check(not os.path.exists(bad_out), "a mesh was written for a bad file")
 
 # An output format afm-mesh does not write: a clear error listing the ones it does, at once
 # (before any meshing), nothing written.
-inp = os.path.join(tmp, "mesh.inp")
-p = subprocess.run([exe, model, "-o", inp], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+med = os.path.join(tmp, "mesh.med")
+p = subprocess.run([exe, model, "-o", med], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                    text=True, timeout=300)
-c.check(p.returncode == 2 and "'.inp' is not an output format" in p.stderr and ".vtu" in p.stderr
-        and ".exo" in p.stderr and "Traceback" not in p.stderr,
+c.check(p.returncode == 2 and "'.med' is not an output format" in p.stderr and ".vtu" in p.stderr
+        and ".exo" in p.stderr and ".inp" in p.stderr and ".msh" in p.stderr
+        and "Traceback" not in p.stderr,
         "unknown extension: exit %d, stderr %r" % (p.returncode, p.stderr[-400:]))
-c.check(not os.path.exists(inp) and "volume mesh" not in p.stdout, "meshed or wrote for .inp")
+c.check(not os.path.exists(med) and "volume mesh" not in p.stdout, "meshed or wrote for .med")
 for bad_args, what in ((["--element-size", "-1"], "--element-size must be at least 0"),
                        (["--growth-rate", "0.9"], "--growth-rate must be greater than 1"),
                        (["--order", "3"], "invalid choice")):
