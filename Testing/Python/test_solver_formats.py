@@ -223,8 +223,9 @@ for order in (2, 1):
             "Plugin(AnalyseMeshQuality).%s = %s;\n" % kv for kv in
             (("JacobianDeterminant", 1), ("IGEMeasure", 0), ("ICNMeasure", 0),
              ("CreateView", 0), ("DimensionOfElements", 3))) + "Plugin(AnalyseMeshQuality).Run;\n")
-    p = subprocess.run([gmsh, script, "-0", "-o", os.path.join(tmp, "unrolled.geo")],
-                       capture_output=True, text=True, timeout=300)
+    p = subprocess.run([gmsh, script, "-0"], capture_output=True, text=True, timeout=300)
+    c.check(p.returncode == 0 and "Error" not in p.stdout + p.stderr,
+            "gmsh's quality check of two_boxes%d.msh failed:\n%s" % (order, p.stdout[-1500:]))
     m = re.search(r"minJ\s*=\s*(\S+),", p.stdout)
     print("gmsh Jacobians, two_boxes%d.msh: %s" % (order, m.group(0) if m else p.stdout[-800:]))
     c.check(m is not None and float(m.group(1)) > 0,

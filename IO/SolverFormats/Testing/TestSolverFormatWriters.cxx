@@ -555,9 +555,24 @@ TEST(GmshMsh, GmshReadsItBack)
         reread.elementsByType.count(type) ? reread.elementsByType.at(type).size() : 0;
       EXPECT_EQ(na, nb) << "element type " << type;
     }
-    std::remove(in.c_str());
-    std::remove(out.c_str());
-    std::remove((out + ".log").c_str());
+    // Gmsh's own check of the elements in its node order: every Jacobian positive.
+    const std::string geo = tempPath(quadratic ? "quality2.geo" : "quality1.geo");
+    std::ofstream(geo) << "Merge \"" << in << "\";\n"
+                       << "Plugin(AnalyseMeshQuality).JacobianDeterminant = 1;\n"
+                       << "Plugin(AnalyseMeshQuality).CreateView = 0;\n"
+                       << "Plugin(AnalyseMeshQuality).DimensionOfElements = 3;\n"
+                       << "Plugin(AnalyseMeshQuality).Run;\n";
+    // -0 also writes <geo>_unrolled.
+    const std::string quality = std::string(gmsh) + " " + geo + " -0 > " + geo + ".log 2>&1";
+    ASSERT_EQ(std::system(quality.c_str()), 0) << readFile(geo + ".log");
+    const std::string qlog = readFile(geo + ".log");
+    const size_t at = qlog.find("minJ      =");
+    ASSERT_NE(at, std::string::npos) << qlog;
+    EXPECT_GT(std::stod(qlog.substr(at + 11)), 0.0) << qlog.substr(at, 80);
+    for (const std::string& f : { in, out, out + ".log", geo, geo + ".log", geo + "_unrolled" })
+    {
+      std::remove(f.c_str());
+    }
   }
 }
 
