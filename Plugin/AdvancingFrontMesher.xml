@@ -148,6 +148,22 @@
           would be below MinElementSize the wall is left as it is and a warning names the solid,
           its thickness and the sizes that would mesh it well. 0 turns it off.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FaceSizes" command="AddFaceSize"
+        clean_command="RemoveAllFaceSizes" repeat_command="1"
+        number_of_elements_per_command="2" number_of_elements="0" use_index="0">
+        <Documentation>Sizes of single faces: rows of (FaceId, size), the largest edge length
+          on that face (the reader's FaceId; color the surface mesh by FaceId to find it). A
+          face's own edges take the smallest size of their faces, its neighbours grade from it
+          by GrowthRate, and curvature and proximity may still ask for less. A size above
+          ElementSize changes nothing; a FaceId the model lacks is ignored with a
+          warning.</Documentation>
+        <Hints>
+          <ShowComponentLabels>
+            <ComponentLabel component="0" label="FaceId"/>
+            <ComponentLabel component="1" label="Size"/>
+          </ShowComponentLabels>
+        </Hints>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Meshing"/>
       </Hints>

@@ -13,5 +13,5 @@ TopoDS_Shape MakeBoxWithHole(); // 20 x 20 x 10 block with a radius 4 through ho
 TopoDS_Shape MakeTwoBoxes();    // compound of two 10 mm cubes sharing one face topologically
 // Solver test parts (closed-form solutions exist for both):
 TopoDS_Shape MakeCantileverBeam(); // 200 x 10 x 10 bar along x, corner at the origin
-TopoDS_Shape MakeQuarterTube(); // quarter (x, y >= 0) of a tube, radii 10 and 20, 10 long in z
+TopoDS_Shape MakeQuarterTube();    // quarter (x, y >= 0) of a tube, radii 10 and 20, 10 long in z
 } // namespace afm::data

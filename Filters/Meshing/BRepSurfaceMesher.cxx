@@ -91,6 +91,7 @@ private:
   void remesh();
   bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
+  void addFaceSizes(const SizeParameters& p);
   bool meshFace(int faceIndex, FaceTriangles& out, std::string& error);
   void assembleSolids(const std::vector<FaceTriangles>& faces);
   void checkClosed(int solidId, size_t firstTriangle);
@@ -100,6 +101,7 @@ private:
   const BRepSurfaceMeshOptions& Options;
   TopTools_IndexedMapOfShape Faces, Edges, Vertices, Solids, FacesInSolids;
   std::unique_ptr<GradedSizeField> Size;
+  std::vector<double> FaceCaps, EdgeCaps; // Options.faceSizes by face and edge index - 1
   double MinSize = 0;
   std::vector<EdgeMesh> EdgeMeshes;
   BRepSurfaceMeshResult Result;
@@ -159,6 +161,7 @@ void SurfaceMesher::buildSizeField()
       }
     }
   }
+  addFaceSizes(p);
   for (int e = 1; e <= Edges.Extent(); ++e)
   {
     const TopoDS_Edge& edge = TopoDS::Edge(Edges(e));
@@ -178,6 +181,49 @@ void SurfaceMesher::buildSizeField()
     {
       Size->addSizeSource(at(curve.FirstParameter()), length);
       Size->addSizeSource(at(curve.LastParameter()), length);
+    }
+  }
+}
+
+// The faces' own sizes (Options.faceSizes): each face and edge remembers its cap, and sources
+// along the edges of the face (every quarter of its size) grade its neighbours from it.
+void SurfaceMesher::addFaceSizes(const SizeParameters& p)
+{
+  FaceCaps.assign(Faces.Extent(), std::numeric_limits<double>::infinity());
+  EdgeCaps.assign(Edges.Extent(), std::numeric_limits<double>::infinity());
+  for (const auto& [faceId, requested] : Options.faceSizes)
+  {
+    if (faceId < 0 || faceId >= Faces.Extent() || !(requested > 0))
+    {
+      Result.warnings.push_back("FaceSizes: face " + std::to_string(faceId) +
+                                (faceId < 0 || faceId >= Faces.Extent()
+                                   ? " does not exist (the model has " +
+                                       std::to_string(Faces.Extent()) + " faces, 0 to " +
+                                       std::to_string(Faces.Extent() - 1) + ")"
+                                   : " needs a positive size") +
+                                "; ignored");
+      continue;
+    }
+    const double h = std::max(requested, p.minElementSize);
+    FaceCaps[faceId] = std::min(FaceCaps[faceId], h);
+    for (TopExp_Explorer ex(Faces(faceId + 1), TopAbs_EDGE); ex.More(); ex.Next())
+    {
+      const int e = Edges.FindIndex(ex.Current()) - 1;
+      EdgeCaps[e] = std::min(EdgeCaps[e], h);
+      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+      if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+      {
+        continue;
+      }
+      BRepAdaptor_Curve curve(edge);
+      const double length = GCPnts_AbscissaPoint::Length(curve);
+      const int samples = std::max(1, static_cast<int>(std::ceil(4.0 * length / h)));
+      for (int k = 0; k <= samples; ++k)
+      {
+        const double t =
+          curve.FirstParameter() + (curve.LastParameter() - curve.FirstParameter()) * k / samples;
+        Size->addSizeSource(toEigen(curve.Value(t)), h);
+      }
     }
   }
 }
@@ -370,8 +416,9 @@ void SurfaceMesher::meshEdges()
     BRepAdaptor_Curve curve(edge);
     CurveDiscretizationOptions discretization;
     discretization.minSegments = minSegments[e - 1];
+    const CappedSizeFunction edgeSize(*Size, EdgeCaps[e - 1]);
     const CurveDiscretization d = discretizeCurve(
-      [&curve](double t) { return toEigen(curve.Value(t)); }, t0, t1, *Size, discretization);
+      [&curve](double t) { return toEigen(curve.Value(t)); }, t0, t1, edgeSize, discretization);
     mesh.parameters = d.parameters;
     const size_t n = d.parameters.size();
     mesh.nodes.resize(n);
@@ -449,7 +496,8 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
     return false;
   }
 
-  const FaceMesh mesh = afm::meshFace(surface, *Size, loops);
+  const FaceMesh mesh =
+    afm::meshFace(surface, CappedSizeFunction(*Size, FaceCaps[faceIndex - 1]), loops);
   if (mesh.status != FaceMeshStatus::Ok)
   {
     error = mesh.message;

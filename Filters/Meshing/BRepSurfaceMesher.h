@@ -13,6 +13,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct BRepSurfaceMeshOptions
   // Proximity sizing: a solid's wall gets at least this many elements across its thickness
   // (down to minElementSize); 0 = off.
   double elementsAcrossThickness = 2;
+  // Sizes of single faces (FaceId -> largest edge length there): a face's triangles and the
+  // edges of its boundary are no longer, its neighbours grade from it by growthRate. The
+  // smallest wins where faces meet and where curvature or proximity ask for less.
+  std::map<int, double> faceSizes;
   std::function<void(double)> progress;
   std::function<bool()> abortRequested;
 };

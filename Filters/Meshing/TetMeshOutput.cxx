@@ -69,8 +69,8 @@ void writeBoundary(const TetMeshAssembly& mesh,
       ids[k] = cell[TetFaces[b.face][k]];
       ids[3 + k] = cell[TetFaceMidNodes[b.face][k]];
     }
-    boundary->InsertNextCell(quadratic ? VTK_QUADRATIC_TRIANGLE : VTK_TRIANGLE,
-                             quadratic ? 6 : 3, ids);
+    boundary->InsertNextCell(
+      quadratic ? VTK_QUADRATIC_TRIANGLE : VTK_TRIANGLE, quadratic ? 6 : 3, ids);
     faceId->SetValue(i, b.faceId);
     solidId->SetValue(i, mesh.tetSolid[b.tet]);
     elementId->SetValue(i, b.tet);

@@ -27,12 +27,13 @@ struct TriangleSurfaceInput
 };
 
 // Reads the triangles of `input`, merging points with identical coordinates, and groups them by
-// the cell array "SolidId" when present (each keeps its cell array "FaceId", else face 0) (triangles with a negative SolidId, faces of no solid,
-// are skipped and counted). Other cell types than (quadratic) triangles, vertices
-// and lines give an error. Two solids share a node only through a face they both bound from
-// opposite sides (a glued interface): solids that touch along an edge or at a point only, or
-// that overlap, get separate copies of the node, so that each solid's tetrahedra have an
-// edge-manifold boundary and no face is used by tets on its same side twice.
+// the cell array "SolidId" when present (each keeps its cell array "FaceId", else face 0)
+// (triangles with a negative SolidId, faces of no solid, are skipped and counted). Other cell types
+// than (quadratic) triangles, vertices and lines give an error. Two solids share a node only
+// through a face they both bound from opposite sides (a glued interface): solids that touch along
+// an edge or at a point only, or that overlap, get separate copies of the node, so that each
+// solid's tetrahedra have an edge-manifold boundary and no face is used by tets on its same side
+// twice.
 TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input);
 }
 

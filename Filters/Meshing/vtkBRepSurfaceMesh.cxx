@@ -20,6 +20,8 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+#include <cmath>
 #include <new>
 
 vtkStandardNewMacro(vtkBRepSurfaceMesh);
@@ -72,6 +74,12 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
   options.curvatureElements = this->CurvatureElements;
   options.growthRate = this->GrowthRate;
   options.elementsAcrossThickness = this->ElementsAcrossThickness;
+  for (const auto& [faceId, size] : this->FaceSizes)
+  {
+    // The smallest where a face is listed twice.
+    auto it = options.faceSizes.emplace(faceId, size).first;
+    it->second = std::min(it->second, size);
+  }
   options.progress = [this](double f) { this->UpdateProgress(f); };
   options.abortRequested = [this]() { return this->CheckAbort(); };
   afm::BRepSurfaceMeshResult mesh;
@@ -161,6 +169,21 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
   return 1;
 }
 
+void vtkBRepSurfaceMesh::AddFaceSize(double faceId, double size)
+{
+  this->FaceSizes.emplace_back(static_cast<int>(std::lround(faceId)), size);
+  this->Modified();
+}
+
+void vtkBRepSurfaceMesh::RemoveAllFaceSizes()
+{
+  if (!this->FaceSizes.empty())
+  {
+    this->FaceSizes.clear();
+    this->Modified();
+  }
+}
+
 void vtkBRepSurfaceMesh::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -170,4 +193,10 @@ void vtkBRepSurfaceMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurvatureElements: " << this->CurvatureElements << "\n";
   os << indent << "GrowthRate: " << this->GrowthRate << "\n";
   os << indent << "ElementsAcrossThickness: " << this->ElementsAcrossThickness << "\n";
+  os << indent << "FaceSizes:";
+  for (const auto& [faceId, size] : this->FaceSizes)
+  {
+    os << " (" << faceId << ", " << size << ")";
+  }
+  os << "\n";
 }

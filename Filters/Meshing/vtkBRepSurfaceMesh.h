@@ -21,6 +21,9 @@
 
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <utility>
+#include <vector>
+
 class AFMFILTERSMESHING_EXPORT vtkBRepSurfaceMesh : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -55,6 +58,14 @@ public:
   vtkSetClampMacro(ElementsAcrossThickness, int, 0, 20);
   vtkGetMacro(ElementsAcrossThickness, int);
 
+  /// FaceSizes: the largest edge length on single faces (FaceId, size), below ElementSize
+  /// (a larger one changes nothing). The face's own edges take the smallest size of their
+  /// faces; its neighbours grade from it by GrowthRate; curvature and proximity may still ask
+  /// for less. A face the model does not have is ignored with a warning.
+  void AddFaceSize(double faceId, double size);
+  void RemoveAllFaceSizes();
+  int GetNumberOfFaceSizes() const { return static_cast<int>(this->FaceSizes.size()); }
+
 protected:
   vtkBRepSurfaceMesh();
   ~vtkBRepSurfaceMesh() override = default;
@@ -72,6 +83,7 @@ private:
   double CurvatureElements = 12.0;
   double GrowthRate; // afm::defaultSurfaceGrowthRate
   int ElementsAcrossThickness = 2;
+  std::vector<std::pair<int, double>> FaceSizes;
 };
 
 #endif

@@ -30,6 +30,8 @@ def parse_args(argv):
     p.add_argument("--element-size", type=float, default=0.0,
                    help="target element size in the output length unit (--unit; by default the "
                    "file's); 0 = 1/20 of the bounding-box diagonal")
+    p.add_argument("--face-size", action="append", default=[], metavar="ID=SIZE",
+                   help="the largest edge length on face ID (the reader's FaceId); repeatable")
     p.add_argument("--min-element-size", type=float, default=0.0,
                    help="smallest size curvature refinement may ask for; 0 = element size / 100")
     p.add_argument("--curvature-elements", type=float, default=12.0,
@@ -196,6 +198,17 @@ def main(argv):
             print("afm-mesh: %s must be greater than 1 (got %g)" % (option, value),
                   file=sys.stderr)
             return 2
+    face_sizes = []
+    for text in args.face_size:
+        face, _, size = text.partition("=")
+        try:
+            face_sizes += [int(face), float(size)]
+        except ValueError:
+            face_sizes = None
+        if face_sizes is None or not int(face) >= 0 or not float(size) > 0:
+            print("afm-mesh: --face-size %s: expected ID=SIZE with a FaceId >= 0 and a size > 0"
+                  % text, file=sys.stderr)
+            return 2
     if not os.path.isfile(args.model):
         print("afm-mesh: %s: the file does not exist or is not a file" % args.model, file=sys.stderr)
         return 2
@@ -229,6 +242,7 @@ def main(argv):
         surface.GrowthRate = args.growth_rate
     if args.elements_across_thickness is not None:
         surface.ElementsAcrossThickness = args.elements_across_thickness
+    surface.FaceSizes = face_sizes
     surface_messages = MessageCollector(surface)
     t_surface = run_stage(surface, "surface mesh", surface_messages)
     if surface_messages.errors:

@@ -197,9 +197,8 @@ vtkIdType checkBoundary(vtkAdvancingFrontTetrahedralize* filter,
     const double n[3] = { u[1] * v[2] - u[2] * v[1],
                           u[2] * v[0] - u[0] * v[2],
                           u[0] * v[1] - u[1] * v[0] };
-    EXPECT_GT(n[0] * (c[0] - centroid[0]) + n[1] * (c[1] - centroid[1]) +
-                n[2] * (c[2] - centroid[2]),
-              0)
+    EXPECT_GT(
+      n[0] * (c[0] - centroid[0]) + n[1] * (c[1] - centroid[1]) + n[2] * (c[2] - centroid[2]), 0)
       << "boundary triangle " << b << " points into its tet";
     const int expected = faceIdsGiven ? cubeFaceAt(c, offsets[solid], solid) : 0;
     EXPECT_EQ(faceId->GetTuple1(b), expected) << "boundary triangle " << b;

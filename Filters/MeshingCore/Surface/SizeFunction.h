@@ -33,6 +33,26 @@ private:
   double h_;
 };
 
+/// Another size function, no larger than `cap` anywhere (a face's or an edge's own size).
+class CappedSizeFunction : public SizeFunction
+{
+public:
+  CappedSizeFunction(const SizeFunction& base, double cap)
+    : base_(base)
+    , cap_(cap)
+  {
+  }
+  double size(const Eigen::Vector3d& x) const override
+  {
+    const double h = base_.size(x);
+    return h < cap_ ? h : cap_;
+  }
+
+private:
+  const SizeFunction& base_;
+  double cap_;
+};
+
 /// The surface growth rate every layer defaults to (the B-Rep Surface Mesh's GrowthRate too).
 constexpr double defaultSurfaceGrowthRate = 1.3;
 
