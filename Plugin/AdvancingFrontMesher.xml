@@ -104,6 +104,28 @@
         <Documentation>The output of the IGES B-Rep Reader (any dataset whose field data holds
           the "BRep" string array).</Documentation>
       </InputProperty>
+      <InputProperty name="SizeField" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>Optional: any dataset whose point array SizeArray gives the wanted element
+          size at its points (a source with a Calculator, the result of a previous solve),
+          interpolated inside its cells. The surface size is the smallest of it and the other sizes, graded
+          from the field's points by GrowthRate; outside its cells it asks for nothing.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="SizeArray" command="SetSizeArray" number_of_elements="1"
+        default_values="Size">
+        <Documentation>The point array of the SizeField input that holds the wanted sizes (one
+          component, in the model's length unit; values that are not positive ask for
+          nothing).</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Order" command="SetOrder" number_of_elements="1"
         default_values="2">
         <EnumerationDomain name="enum">
@@ -205,6 +227,28 @@
         </DataTypeDomain>
         <Documentation>A closed triangle surface (linear or quadratic triangles).</Documentation>
       </InputProperty>
+      <InputProperty name="SizeField" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>Optional: any dataset whose point array SizeArray gives the wanted element
+          size at its points (a source with a Calculator, the result of a previous solve),
+          interpolated inside its cells. The interior size is the smallest of it and the other sizes, graded
+          from the field's points by GrowthRate; outside its cells it asks for nothing.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="SizeArray" command="SetSizeArray" number_of_elements="1"
+        default_values="Size">
+        <Documentation>The point array of the SizeField input that holds the wanted sizes (one
+          component, in the model's length unit; values that are not positive ask for
+          nothing).</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Order" command="SetOrder" number_of_elements="1"
         default_values="0">
         <EnumerationDomain name="enum">

@@ -101,6 +101,8 @@ private:
   const BRepSurfaceMeshOptions& Options;
   TopTools_IndexedMapOfShape Faces, Edges, Vertices, Solids, FacesInSolids;
   std::unique_ptr<GradedSizeField> Size;
+  std::unique_ptr<MinimumSizeFunction> WithSizeField; // Size and Options.sizeField
+  const SizeFunction* Sizing = nullptr;               // what the meshing asks: one of the two
   std::vector<double> FaceCaps, EdgeCaps; // Options.faceSizes by face and edge index - 1
   double MinSize = 0;
   std::vector<EdgeMesh> EdgeMeshes;
@@ -162,6 +164,25 @@ void SurfaceMesher::buildSizeField()
     }
   }
   addFaceSizes(p);
+  Sizing = Size.get();
+  if (Options.sizeField)
+  {
+    WithSizeField =
+      std::make_unique<MinimumSizeFunction>(*Size, *Options.sizeField, p.minElementSize);
+    Sizing = WithSizeField.get();
+    // Grading from the field's points; one whose cone reaches the shape's box only above
+    // elementSize changes nothing.
+    const double slope = std::max(p.growthRate - 1.0, 0.01);
+    for (const auto& [x, h] : Options.sizeFieldSamples)
+    {
+      Bnd_Box at;
+      at.Add(gp_Pnt(x[0], x[1], x[2]));
+      if (h < p.elementSize && (box.IsVoid() || box.Distance(at) * slope < p.elementSize - h))
+      {
+        Size->addSizeSource(x, h);
+      }
+    }
+  }
   for (int e = 1; e <= Edges.Extent(); ++e)
   {
     const TopoDS_Edge& edge = TopoDS::Edge(Edges(e));
@@ -416,7 +437,7 @@ void SurfaceMesher::meshEdges()
     BRepAdaptor_Curve curve(edge);
     CurveDiscretizationOptions discretization;
     discretization.minSegments = minSegments[e - 1];
-    const CappedSizeFunction edgeSize(*Size, EdgeCaps[e - 1]);
+    const CappedSizeFunction edgeSize(*Sizing, EdgeCaps[e - 1]);
     const CurveDiscretization d = discretizeCurve(
       [&curve](double t) { return toEigen(curve.Value(t)); }, t0, t1, edgeSize, discretization);
     mesh.parameters = d.parameters;
@@ -497,7 +518,7 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
   }
 
   const FaceMesh mesh =
-    afm::meshFace(surface, CappedSizeFunction(*Size, FaceCaps[faceIndex - 1]), loops);
+    afm::meshFace(surface, CappedSizeFunction(*Sizing, FaceCaps[faceIndex - 1]), loops);
   if (mesh.status != FaceMeshStatus::Ok)
   {
     error = mesh.message;
@@ -659,7 +680,7 @@ bool SurfaceMesher::addWallSizes()
     const std::vector<std::array<int, 3>> triangles = solidTriangles(s, nullptr);
     const NodeList& points = Result.points;
     const std::vector<double> thickness = wallThicknessAtNodes(
-      points, triangles, [&](int n) { return layers * Size->size(points[n]); });
+      points, triangles, [&](int n) { return layers * Sizing->size(points[n]); });
     double thinnest = NoWall;
     Eigen::Vector3d where = Eigen::Vector3d::Zero();
     for (size_t n = 0; n < thickness.size(); ++n)
@@ -677,7 +698,7 @@ bool SurfaceMesher::addWallSizes()
           where = points[n];
         }
       }
-      else if (wanted < Size->size(points[n]) / 1.2)
+      else if (wanted < Sizing->size(points[n]) / 1.2)
       {
         Size->addSizeSource(points[n], wanted);
         added = true;
@@ -835,8 +856,8 @@ bool SurfaceMesher::refineCrossings(bool lastChance)
         for (const int n : tri)
         {
           const Eigen::Vector3d& p = Result.points[n];
-          const double wanted = 0.5 * std::min(longest, Size->size(p));
-          if (!lastChance && wanted >= MinSize && wanted < Size->size(p))
+          const double wanted = 0.5 * std::min(longest, Sizing->size(p));
+          if (!lastChance && wanted >= MinSize && wanted < Sizing->size(p))
           {
             Size->addSizeSource(p, wanted);
             refinedHere = true;

@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace afm
@@ -33,6 +34,10 @@ struct BRepSurfaceMeshOptions
   // edges of its boundary are no longer, its neighbours grade from it by growthRate. The
   // smallest wins where faces meet and where curvature or proximity ask for less.
   std::map<int, double> faceSizes;
+  // A size field given as data (the filter's SizeField input), or null: the size is the
+  // smallest of it and the other sizes, and it grades from sizeFieldSamples (its points).
+  const SizeFunction* sizeField = nullptr;
+  std::vector<std::pair<Eigen::Vector3d, double>> sizeFieldSamples;
   std::function<void(double)> progress;
   std::function<bool()> abortRequested;
 };

@@ -1,5 +1,6 @@
 #include "vtkAdvancingFrontTetrahedralize.h"
 
+#include "DataSetSizeField.h"
 #include "SolidDistribution.h"
 #include "SystemMemory.h"
 #include "TetMeshOutput.h"
@@ -16,6 +17,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <string>
@@ -34,6 +36,7 @@ struct LocalMesh
 // Meshes the solids of this rank's `input` into `output` and its boundary triangles.
 LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
                           vtkDataSet* input,
+                          const afm::SizeFunction* sizeField,
                           vtkUnstructuredGrid* output,
                           vtkUnstructuredGrid* boundary)
 {
@@ -68,6 +71,10 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   options.optimize = self->GetOptimize();
   options.optimizationPasses = self->GetOptimizationPasses();
   options.threads = self->GetNumberOfThreads();
+  if (sizeField)
+  {
+    options.sizeField = [sizeField](const Eigen::Vector3d& x) { return sizeField->size(x); };
+  }
   options.progress = [self](double f) { self->UpdateProgress(0.98 * f); };
   options.abortRequested = [self]() { return self->CheckAbort(); };
   // The advancing front's trace (totals and recovery steps) with Debug on or AFM_VOLUME_TRACE.
@@ -150,12 +157,31 @@ vtkAdvancingFrontTetrahedralize::vtkAdvancingFrontTetrahedralize()
   : GrowthRate(afm::defaultVolumeGrowthRate)
   , OptimizationPasses(afm::defaultOptimizationPasses)
 {
-  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
+  this->SetSizeArray("Size");
 }
 
-int vtkAdvancingFrontTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
+vtkAdvancingFrontTetrahedralize::~vtkAdvancingFrontTetrahedralize()
 {
+  this->SetSizeArray(nullptr);
+}
+
+int vtkAdvancingFrontTetrahedralize::RequestUpdateExtent(vtkInformation* request,
+                                                         vtkInformationVector** inputVector,
+                                                         vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  afm::requestWholeSizeField(inputVector[1]);
+  return 1;
+}
+
+int vtkAdvancingFrontTetrahedralize::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    return afm::fillSizeFieldPortInformation(info);
+  }
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
@@ -189,9 +215,22 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const vtkSmartPointer<vtkDataSet> local = afm::distributeSolids(controller, input);
   LocalMesh mesh;
+  std::unique_ptr<afm::DataSetSizeField> sizeField;
+  if (vtkDataSet* sizeData = vtkDataSet::GetData(inputVector[1], 0))
+  {
+    sizeField =
+      std::make_unique<afm::DataSetSizeField>(sizeData, this->SizeArray ? this->SizeArray : "");
+  }
   try
   {
-    mesh = meshLocalSolids(this, local, output, boundary);
+    if (sizeField && !sizeField->error().empty())
+    {
+      mesh.error = "SizeField input: " + sizeField->error();
+    }
+    else
+    {
+      mesh = meshLocalSolids(this, local, sizeField.get(), output, boundary);
+    }
   }
   catch (const std::bad_alloc&)
   {
@@ -226,4 +265,5 @@ void vtkAdvancingFrontTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OptimizationPasses: " << this->OptimizationPasses << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MemoryReserve: " << this->MemoryReserve << "\n";
+  os << indent << "SizeArray: " << (this->SizeArray ? this->SizeArray : "(none)") << "\n";
 }

@@ -85,11 +85,19 @@ public:
   vtkSetClampMacro(MemoryReserve, double, -1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MemoryReserve, double);
 
+  /// Optional input port 1, SizeField: any dataset whose point array SizeArray (default "Size")
+  /// gives the wanted element size at its points, interpolated inside its cells; the interior
+  /// size is the smallest of it and the sizes graded from the surface, graded by GrowthRate.
+  void SetSizeFieldConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  vtkSetStringMacro(SizeArray);
+  vtkGetStringMacro(SizeArray);
+
 protected:
   vtkAdvancingFrontTetrahedralize();
-  ~vtkAdvancingFrontTetrahedralize() override = default;
+  ~vtkAdvancingFrontTetrahedralize() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -104,6 +112,7 @@ private:
   int OptimizationPasses; // afm::defaultOptimizationPasses
   int NumberOfThreads = 0;
   double MemoryReserve = -1.0;
+  char* SizeArray = nullptr;
 };
 
 #endif

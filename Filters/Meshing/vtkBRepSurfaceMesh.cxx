@@ -1,6 +1,7 @@
 #include "vtkBRepSurfaceMesh.h"
 
 #include "BRepSurfaceMesher.h"
+#include "DataSetSizeField.h"
 #include "OCCT/BRepModel.h"
 #include "SizeFunction.h"
 #include "TriangleQuality.h"
@@ -8,6 +9,7 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -22,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <new>
 
 vtkStandardNewMacro(vtkBRepSurfaceMesh);
@@ -29,11 +32,31 @@ vtkStandardNewMacro(vtkBRepSurfaceMesh);
 vtkBRepSurfaceMesh::vtkBRepSurfaceMesh()
   : GrowthRate(afm::defaultSurfaceGrowthRate)
 {
+  this->SetNumberOfInputPorts(2);
+  this->SetSizeArray("Size");
 }
 
-int vtkBRepSurfaceMesh::FillInputPortInformation(int, vtkInformation* info)
+vtkBRepSurfaceMesh::~vtkBRepSurfaceMesh()
 {
+  this->SetSizeArray(nullptr);
+}
+
+int vtkBRepSurfaceMesh::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    return afm::fillSizeFieldPortInformation(info);
+  }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  return 1;
+}
+
+int vtkBRepSurfaceMesh::RequestUpdateExtent(vtkInformation* request,
+                                            vtkInformationVector** inputVector,
+                                            vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  afm::requestWholeSizeField(inputVector[1]);
   return 1;
 }
 
@@ -82,6 +105,19 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
   }
   options.progress = [this](double f) { this->UpdateProgress(f); };
   options.abortRequested = [this]() { return this->CheckAbort(); };
+  std::unique_ptr<afm::DataSetSizeField> sizeField;
+  if (vtkDataSet* sizeData = vtkDataSet::GetData(inputVector[1], 0))
+  {
+    sizeField =
+      std::make_unique<afm::DataSetSizeField>(sizeData, this->SizeArray ? this->SizeArray : "");
+    if (!sizeField->error().empty())
+    {
+      vtkErrorMacro(<< "SizeField input: " << sizeField->error());
+      return 0;
+    }
+    options.sizeField = sizeField.get();
+    options.sizeFieldSamples = sizeField->samples();
+  }
   afm::BRepSurfaceMeshResult mesh;
   try
   {
@@ -199,4 +235,5 @@ void vtkBRepSurfaceMesh::PrintSelf(ostream& os, vtkIndent indent)
     os << " (" << faceId << ", " << size << ")";
   }
   os << "\n";
+  os << indent << "SizeArray: " << (this->SizeArray ? this->SizeArray : "(none)") << "\n";
 }

@@ -66,11 +66,19 @@ public:
   void RemoveAllFaceSizes();
   int GetNumberOfFaceSizes() const { return static_cast<int>(this->FaceSizes.size()); }
 
+  /// Optional input port 1, SizeField: any dataset whose point array SizeArray (default "Size")
+  /// gives the wanted element size at its points, interpolated inside its cells; the size is
+  /// the smallest of it and the other sizes, graded from the field's points by GrowthRate.
+  void SetSizeFieldConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  vtkSetStringMacro(SizeArray);
+  vtkGetStringMacro(SizeArray);
+
 protected:
   vtkBRepSurfaceMesh();
-  ~vtkBRepSurfaceMesh() override = default;
+  ~vtkBRepSurfaceMesh() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
@@ -84,6 +92,7 @@ private:
   double GrowthRate; // afm::defaultSurfaceGrowthRate
   int ElementsAcrossThickness = 2;
   std::vector<std::pair<int, double>> FaceSizes;
+  char* SizeArray = nullptr;
 };
 
 #endif

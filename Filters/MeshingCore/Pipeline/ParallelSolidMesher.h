@@ -20,9 +20,10 @@ struct SolidMeshingOptions
   double growthRate = defaultVolumeGrowthRate;
   bool optimize = true;
   int optimizationPasses = defaultOptimizationPasses;
-  int threads = 0;                      // 0: one per core
-  std::function<void(double)> progress; // called on the calling thread only
-  std::function<bool()> abortRequested; // called on the calling thread only
+  int threads = 0;                                         // 0: one per core
+  std::function<double(const Eigen::Vector3d&)> sizeField; // see TetrahedralizeOptions
+  std::function<void(double)> progress;                    // called on the calling thread only
+  std::function<bool()> abortRequested;                    // called on the calling thread only
   // The memory watchdog: below memoryReserveBytes of availableMemoryBytes() (-1: unknown) the
   // run stops with a message rather than risk the OOM killer. No function: no watchdog.
   std::function<double()> availableMemoryBytes;

@@ -53,6 +53,29 @@ private:
   double cap_;
 };
 
+/// The smaller of two size functions, the second no smaller than `floor` (a size field given
+/// as data, which must not ask for less than the smallest size allowed).
+class MinimumSizeFunction : public SizeFunction
+{
+public:
+  MinimumSizeFunction(const SizeFunction& first, const SizeFunction& second, double floor)
+    : first_(first)
+    , second_(second)
+    , floor_(floor)
+  {
+  }
+  double size(const Eigen::Vector3d& x) const override
+  {
+    const double a = first_.size(x), b = second_.size(x);
+    return b < a ? (b > floor_ ? b : floor_ < a ? floor_ : a) : a;
+  }
+
+private:
+  const SizeFunction& first_;
+  const SizeFunction& second_;
+  double floor_;
+};
+
 /// The surface growth rate every layer defaults to (the B-Rep Surface Mesh's GrowthRate too).
 constexpr double defaultSurfaceGrowthRate = 1.3;
 

@@ -141,8 +141,11 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
     attemptOptions.growthRate = attempts[a].growthRate;
     attemptOptions.elementSize = attempts[a].elementSize;
     result = TetrahedralizeResult();
-    const VolumeSizeField sizes(
-      surface.points, valid.triangles, attemptOptions.elementSize, attemptOptions.growthRate);
+    const VolumeSizeField sizes(surface.points,
+                                valid.triangles,
+                                attemptOptions.elementSize,
+                                attemptOptions.growthRate,
+                                options.sizeField);
     MeshState state(surface.points);
     for (const auto& t : valid.triangles)
       state.front.addFace(t);

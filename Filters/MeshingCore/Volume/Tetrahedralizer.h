@@ -45,6 +45,9 @@ struct TetrahedralizeOptions
   std::function<void(double)> progress; // fraction 0..1, may be empty
   std::function<bool()> abortRequested; // polled; true => stop with status Aborted
   bool fallbackSizings = true;          // retry a stuck front with other sizings (see below)
+  // A wanted size at any point (<= 0 or NaN: none), thread-safe; the interior size is the
+  // smallest of it and the graded surface sizes, graded from it by growthRate too. May be empty.
+  std::function<double(const Eigen::Vector3d&)> sizeField;
   // Diagnostics: message(level, text) for every level <= verbosity (1: the driver's totals per
   // run, 2: also each recovery step); called on the meshing thread, may be empty.
   int verbosity = 0;

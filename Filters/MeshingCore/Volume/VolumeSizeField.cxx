@@ -12,7 +12,8 @@ namespace afm
 VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
                                  const std::vector<std::array<int, 3>>& triangles,
                                  double elementSize,
-                                 double growthRate)
+                                 double growthRate,
+                                 const std::function<double(const Eigen::Vector3d&)>& wanted)
 {
   Slope = std::max(0.0, growthRate - 1.0);
   // Surface size per node: mean length of its edges.
@@ -52,6 +53,17 @@ VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
   for (int k = 0; k < 3; ++k)
     Dims[k] = static_cast<int>(std::ceil(extent[k] / Spacing)) + 3;
   Values.assign(static_cast<std::size_t>(Dims[0]) * Dims[1] * Dims[2], Cap);
+  if (wanted)
+  {
+    Wanted.resize(Values.size());
+    for (int k = 0; k < Dims[2]; ++k)
+      for (int j = 0; j < Dims[1]; ++j)
+        for (int i = 0; i < Dims[0]; ++i)
+        {
+          const double h = wanted(Origin + Spacing * Eigen::Vector3d(i, j, k));
+          Wanted[cellIndex(i, j, k)] = h > 0 ? std::min(h, Cap) : Cap; // NaN: not wanted
+        }
+  }
 
   // The surface itself may grade faster than the growth rate (a patch refined 1:50 next to
   // coarse triangles, a fine cavity close to a coarse outer shell). The slope from the growth rate
@@ -59,9 +71,15 @@ VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
   // front would fill the room those triangles' own elements need. So the slope is raised until
   // the field at every surface node is at least half that node's own size.
   std::vector<double> nodeSize(points.size(), 0.0);
+  // What a surface node can expect: its own size, or less where the outside function asks so.
+  std::vector<double> expected(points.size(), 0.0);
   for (std::size_t n = 0; n < points.size(); ++n)
     if (count[n] > 0)
+    {
       nodeSize[n] = std::min(Cap, sum[n] / count[n]);
+      const double h = wanted ? wanted(points[n]) : nodeSize[n];
+      expected[n] = h > 0 ? std::min(nodeSize[n], h) : nodeSize[n];
+    }
   constexpr double keptFraction = 0.5;
   constexpr double largestSlope = 8.0;
   for (int attempt = 0;; ++attempt)
@@ -69,7 +87,7 @@ VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
     propagate(points, nodeSize);
     bool consistent = true;
     for (std::size_t n = 0; n < points.size() && consistent; ++n)
-      consistent = nodeSize[n] == 0 || sizeAt(points[n]) >= keptFraction * nodeSize[n];
+      consistent = nodeSize[n] == 0 || sizeAt(points[n]) >= keptFraction * expected[n];
     if (consistent || Slope >= largestSlope || attempt >= 12)
       break;
     Slope = std::min(largestSlope, std::max(2 * Slope, 0.05));
@@ -82,9 +100,17 @@ VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
 void VolumeSizeField::propagate(const std::vector<Eigen::Vector3d>& points,
                                 const std::vector<double>& nodeSize)
 {
-  std::fill(Values.begin(), Values.end(), Cap);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  if (Wanted.empty())
+    std::fill(Values.begin(), Values.end(), Cap);
+  else
+  {
+    Values = Wanted;
+    for (std::size_t index = 0; index < Values.size(); ++index)
+      if (Values[index] < Cap)
+        queue.push({ Values[index], static_cast<int>(index) });
+  }
   for (std::size_t n = 0; n < points.size(); ++n)
   {
     if (nodeSize[n] == 0)

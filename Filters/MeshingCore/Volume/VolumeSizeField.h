@@ -1,12 +1,14 @@
 // Target element size: the surface's local edge lengths, graded into the interior so that the
 // size grows at most by `growthRate` per element, capped by `elementSize` (or, when that is 0,
-// by the largest surface size). Held on a background grid filled by a Dijkstra-style
+// by the largest surface size), and by a size function given from outside where it asks for less
+// (graded from it the same way). Held on a background grid filled by a Dijkstra-style
 // propagation of h(x) = min_i (h_i + (growthRate - 1) |x - x_i|).
 #pragma once
 
 #include <Eigen/Dense>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace afm
@@ -18,7 +20,8 @@ public:
   VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
                   const std::vector<std::array<int, 3>>& triangles,
                   double elementSize,
-                  double growthRate);
+                  double growthRate,
+                  const std::function<double(const Eigen::Vector3d&)>& wanted = {});
 
   double sizeAt(const Eigen::Vector3d& x) const;
   double minimumSize() const { return Minimum; }
@@ -31,6 +34,7 @@ private:
   double Spacing = 1;
   std::array<int, 3> Dims{ 1, 1, 1 };
   std::vector<double> Values; // at grid nodes
+  std::vector<double> Wanted; // the outside size function at grid nodes (empty: none)
   double Cap = 0;
   double Minimum = 0;
   double Slope = 0.2;

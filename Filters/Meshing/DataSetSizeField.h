@@ -1,0 +1,52 @@
+// A size field given as data: any VTK dataset with a point array of wanted element sizes,
+// interpolated inside its cells (a probe). Where no cell holds a point, or the value there is
+// not a positive number, it asks for nothing (infinity). Thread-safe queries.
+#ifndef afm_DataSetSizeField_h
+#define afm_DataSetSizeField_h
+
+#include "SizeFunction.h"
+
+#include "vtkSmartPointer.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+class vtkAbstractCellLocator;
+class vtkDataArray;
+class vtkDataSet;
+class vtkInformation;
+class vtkInformationVector;
+
+namespace afm
+{
+class DataSetSizeField : public SizeFunction
+{
+public:
+  // Empty error(): ready. Otherwise error() says what is wrong with `data` or `arrayName`.
+  DataSetSizeField(vtkDataSet* data, const std::string& arrayName);
+  ~DataSetSizeField() override;
+
+  const std::string& error() const { return this->Error; }
+  double size(const Eigen::Vector3d& x) const override;
+  // The dataset's points with a positive size, for grading from them.
+  const std::vector<std::pair<Eigen::Vector3d, double>>& samples() const { return this->Samples; }
+
+private:
+  vtkSmartPointer<vtkDataSet> Data;
+  vtkSmartPointer<vtkAbstractCellLocator> Locator;
+  vtkDataArray* Sizes = nullptr;
+  int MaxCellSize = 0;
+  std::string Error;
+  std::vector<std::pair<Eigen::Vector3d, double>> Samples;
+};
+
+// The filters' optional SizeField input port: any vtkDataSet.
+int fillSizeFieldPortInformation(vtkInformation* info);
+// Every rank meshes with the whole size field: asks its input for piece 0 of 1.
+void requestWholeSizeField(vtkInformationVector* sizeFieldPort);
+}
+
+#endif
