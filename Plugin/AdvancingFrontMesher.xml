@@ -104,6 +104,28 @@
         <Documentation>The output of the IGES B-Rep Reader (any dataset whose field data holds
           the "BRep" string array).</Documentation>
       </InputProperty>
+      <InputProperty name="SizeField" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>Optional: any dataset whose point array SizeArray gives the wanted element
+          size at its points (a source with a Calculator, the result of a previous solve),
+          interpolated inside its cells. The surface size is the smallest of it and the other sizes, graded
+          from the field's points by GrowthRate; outside its cells it asks for nothing.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="SizeArray" command="SetSizeArray" number_of_elements="1"
+        default_values="Size">
+        <Documentation>The point array of the SizeField input that holds the wanted sizes (one
+          component, in the model's length unit; values that are not positive ask for
+          nothing).</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Order" command="SetOrder" number_of_elements="1"
         default_values="2">
         <EnumerationDomain name="enum">
@@ -148,6 +170,22 @@
           would be below MinElementSize the wall is left as it is and a warning names the solid,
           its thickness and the sizes that would mesh it well. 0 turns it off.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FaceSizes" command="AddFaceSize"
+        clean_command="RemoveAllFaceSizes" repeat_command="1"
+        number_of_elements_per_command="2" number_of_elements="0" use_index="0">
+        <Documentation>Sizes of single faces: rows of (FaceId, size), the largest edge length
+          on that face (the reader's FaceId; color the surface mesh by FaceId to find it). A
+          face's own edges take the smallest size of their faces, its neighbours grade from it
+          by GrowthRate, and curvature and proximity may still ask for less. A size above
+          ElementSize changes nothing; a FaceId the model lacks is ignored with a
+          warning.</Documentation>
+        <Hints>
+          <ShowComponentLabels>
+            <ComponentLabel component="0" label="FaceId"/>
+            <ComponentLabel component="1" label="Size"/>
+          </ShowComponentLabels>
+        </Hints>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Meshing"/>
       </Hints>
@@ -189,6 +227,28 @@
         </DataTypeDomain>
         <Documentation>A closed triangle surface (linear or quadratic triangles).</Documentation>
       </InputProperty>
+      <InputProperty name="SizeField" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>Optional: any dataset whose point array SizeArray gives the wanted element
+          size at its points (a source with a Calculator, the result of a previous solve),
+          interpolated inside its cells. The interior size is the smallest of it and the other sizes, graded
+          from the field's points by GrowthRate; outside its cells it asks for nothing.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="SizeArray" command="SetSizeArray" number_of_elements="1"
+        default_values="Size">
+        <Documentation>The point array of the SizeField input that holds the wanted sizes (one
+          component, in the model's length unit; values that are not positive ask for
+          nothing).</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Order" command="SetOrder" number_of_elements="1"
         default_values="0">
         <EnumerationDomain name="enum">

@@ -13,7 +13,9 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace afm
@@ -28,6 +30,14 @@ struct BRepSurfaceMeshOptions
   // Proximity sizing: a solid's wall gets at least this many elements across its thickness
   // (down to minElementSize); 0 = off.
   double elementsAcrossThickness = 2;
+  // Sizes of single faces (FaceId -> largest edge length there): a face's triangles and the
+  // edges of its boundary are no longer, its neighbours grade from it by growthRate. The
+  // smallest wins where faces meet and where curvature or proximity ask for less.
+  std::map<int, double> faceSizes;
+  // A size field given as data (the filter's SizeField input), or null: the size is the
+  // smallest of it and the other sizes, and it grades from sizeFieldSamples (its points).
+  const SizeFunction* sizeField = nullptr;
+  std::vector<std::pair<Eigen::Vector3d, double>> sizeFieldSamples;
   std::function<void(double)> progress;
   std::function<bool()> abortRequested;
 };

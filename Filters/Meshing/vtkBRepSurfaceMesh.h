@@ -21,6 +21,9 @@
 
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <utility>
+#include <vector>
+
 class AFMFILTERSMESHING_EXPORT vtkBRepSurfaceMesh : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -55,11 +58,27 @@ public:
   vtkSetClampMacro(ElementsAcrossThickness, int, 0, 20);
   vtkGetMacro(ElementsAcrossThickness, int);
 
+  /// FaceSizes: the largest edge length on single faces (FaceId, size), below ElementSize
+  /// (a larger one changes nothing). The face's own edges take the smallest size of their
+  /// faces; its neighbours grade from it by GrowthRate; curvature and proximity may still ask
+  /// for less. A face the model does not have is ignored with a warning.
+  void AddFaceSize(double faceId, double size);
+  void RemoveAllFaceSizes();
+  int GetNumberOfFaceSizes() const { return static_cast<int>(this->FaceSizes.size()); }
+
+  /// Optional input port 1, SizeField: any dataset whose point array SizeArray (default "Size")
+  /// gives the wanted element size at its points, interpolated inside its cells; the size is
+  /// the smallest of it and the other sizes, graded from the field's points by GrowthRate.
+  void SetSizeFieldConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  vtkSetStringMacro(SizeArray);
+  vtkGetStringMacro(SizeArray);
+
 protected:
   vtkBRepSurfaceMesh();
-  ~vtkBRepSurfaceMesh() override = default;
+  ~vtkBRepSurfaceMesh() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
@@ -72,6 +91,8 @@ private:
   double CurvatureElements = 12.0;
   double GrowthRate; // afm::defaultSurfaceGrowthRate
   int ElementsAcrossThickness = 2;
+  std::vector<std::pair<int, double>> FaceSizes;
+  char* SizeArray = nullptr;
 };
 
 #endif
