@@ -16,7 +16,7 @@ libfreetype-dev libgdal-dev libgl2ps-dev libglew-dev libjpeg-dev liblz4-dev libl
 libxml2-dev libnetcdf-dev libgl-dev libpng-dev libtheora-dev libogg-dev libtiff-dev
 libx11-dev zlib1g-dev libdouble-conversion-dev
 xvfb xauth
-gmsh calculix-ccx python3-meshio $*"
+gmsh calculix-ccx $*"
 
 missing=""
 for p in $PACKAGES; do

@@ -6,8 +6,8 @@ Run by pvpython (the build writes a `bin/afm-mesh` wrapper that does so):
 
 Reads the model (IGES, STEP or BRep), meshes its faces (B-Rep Surface Mesh), fills every solid
 with tetrahedra (Advancing Front Tetrahedralize), writes the mesh in any format ParaView writes
-by extension (.vtu, .vtk, .e/.exo, ...; .inp for CalculiX/Abaqus and .msh for Gmsh with groups
-per solid and per B-Rep face; .bdf for Nastran) and prints the B-Rep summary and a quality report.
+by extension (.vtu, .vtk, .e/.exo, ...; .inp for CalculiX/Abaqus and .msh for Gmsh, with groups
+per solid and per B-Rep face) and prints the B-Rep summary and a quality report.
 With --summary-only it only reads the model and prints the B-Rep summary. On failure it exits
 non-zero with the message and writes nothing.
 """
@@ -20,9 +20,9 @@ EXODUS_EXTENSIONS = (".e", ".exo", ".ex2", ".g", ".gen")
 VTK_EXTENSIONS = (".vtu", ".vtk")
 # The plugin's writers (IO/SolverFormats): CalculiX/Abaqus input and Gmsh MSH 4.1.
 SOLVER_WRITERS = {".inp": "CalculiXInpWriter", ".msh": "GmshMeshWriter"}
-# Written through meshio (Debian python3-meshio).
-MESHIO_EXTENSIONS = (".bdf",)
-OUTPUT_EXTENSIONS = VTK_EXTENSIONS + EXODUS_EXTENSIONS + tuple(SOLVER_WRITERS) + MESHIO_EXTENSIONS
+# Not MED or Nastran: meshio 5.0 (Debian's python3-meshio 7.0.0) writes MED tets in VTK's node
+# order, inverted for MED, and fails on negative coordinates in Nastran GRID cards (see README).
+OUTPUT_EXTENSIONS = VTK_EXTENSIONS + EXODUS_EXTENSIONS + tuple(SOLVER_WRITERS)
 
 
 def parse_args(argv):
@@ -190,56 +190,6 @@ def write_solver_format(simple, tets, path, writer_name):
     return "\n".join(messages.errors)
 
 
-def nastran_cells(mesh):
-    """The tets of a fetched mesh as (meshio cell type, connectivity, SolidId per tet), after
-    the checks the plugin's writers make."""
-    import numpy as np
-    from paraview.vtk.util.numpy_support import vtk_to_numpy
-    types = vtk_to_numpy(mesh.GetCellTypesArray()) if mesh.GetNumberOfCells() else np.array([])
-    if len(types) == 0:
-        raise RuntimeError("the mesh is empty: no tetrahedra to write")
-    if np.any((types == 5) | (types == 22)):
-        raise RuntimeError("the mesh is incomplete (triangles of an unfinished front); a partial "
-                           "mesh is not written")
-    if not (np.all(types == 10) or np.all(types == 24)):
-        raise RuntimeError("only 4-node or 10-node tetrahedra, of one order, can be written")
-    n = 4 if types[0] == 10 else 10
-    cells = mesh.GetCells()
-    connectivity = vtk_to_numpy(cells.GetConnectivityArray()).reshape(-1, n)
-    solid = mesh.GetCellData().GetArray("SolidId")
-    solid_ids = vtk_to_numpy(solid).astype(int) if solid is not None else np.zeros(len(types), int)
-    return ("tetra" if n == 4 else "tetra10"), connectivity, solid_ids
-
-
-def write_nastran(mesh, path):
-    """Nastran bulk data through meshio: GRID and CTETRA (4 or 10 nodes; Nastran's node order is
-    VTK's), property id PID = SolidId + 1. No properties, materials or face groups (Nastran has
-    no named sets in bulk data)."""
-    try:
-        import meshio
-    except ImportError:
-        raise RuntimeError("writing Nastran needs meshio (Debian package python3-meshio)")
-    import numpy as np
-    from paraview.vtk.util.numpy_support import vtk_to_numpy
-    cell_type, connectivity, solid_ids = nastran_cells(mesh)
-    points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
-    used = np.unique(connectivity)
-    renumber = np.full(len(points), -1, dtype=np.int64)
-    renumber[used] = np.arange(len(used))
-    # Element e is VTK cell e - 1, as in the .inp file.
-    meshio.Mesh(points[used], [(cell_type, renumber[connectivity])],
-                cell_data={"nastran:ref": [solid_ids + 1]}).write(path, file_format="nastran")
-    # meshio 5.0 (Debian's python3-meshio 7.0.0) names 10-node tets "CTETRA_", a card of its own
-    # invention; Nastran's 10-node tet is CTETRA with ten grid points. The field stays 8 wide.
-    with open(path) as f:
-        text = f.read()
-    text = text.replace("\nCTETRA_ ", "\nCTETRA  ")
-    if "CTETRA_" in text:
-        raise RuntimeError("meshio wrote an unknown card CTETRA_")
-    with open(path, "w") as f:
-        f.write(text)
-
-
 def main(argv):
     args = parse_args(argv)
     if args.output and os.path.splitext(args.output)[1].lower() not in OUTPUT_EXTENSIONS:
@@ -339,8 +289,6 @@ def main(argv):
                 error = write_solver_format(simple, tets, partial, SOLVER_WRITERS[ext.lower()])
                 if error:
                     raise RuntimeError(error)
-            elif ext.lower() in MESHIO_EXTENSIONS:
-                write_nastran(mesh, partial)
             elif ext.lower() in EXODUS_EXTENSIONS:
                 # ParaView 5.11's writer factory does not offer its ExodusIIWriter for these
                 # extensions ("No matching writer found"); the writer proxy itself works.

@@ -145,9 +145,9 @@ foreach(order 2 1)
       --max-error ${lame_error})
 endforeach()
 
-# The solver-format writers end to end (IO/SolverFormats, afm-mesh -o .inp/.msh/.bdf): ccx runs a
+# The solver-format writers end to end (IO/SolverFormats, afm-mesh -o .inp/.msh): ccx runs a
 # deck including the .inp (reaction = pressure x area, no Jacobian complaints), gmsh reads the
-# .msh and .bdf back (same groups and counts, valid Jacobians), SaveData picks the writers.
+# .msh back (same groups and counts, valid Jacobians), SaveData picks the writers.
 # Skipped (77) without ccx or gmsh, after the other checks.
 afm_add_python_test(io.solverformats.end_to_end LABEL solverformats TIMEOUT 900
   COMMAND ${AFM_PVPYTHON} ${here}/test_solver_formats.py)

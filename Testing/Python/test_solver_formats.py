@@ -1,4 +1,4 @@
-"""The solver formats end to end: afm-mesh writes .inp, .msh and .bdf from Data models, and the
+"""The solver formats end to end: afm-mesh writes .inp and .msh from Data models, and the
 programs that read them accept them as they are.
 
 - CalculiX (ccx): a deck that *INCLUDEs afm-mesh's cube.inp (10- and 4-node), clamps the face
@@ -10,7 +10,6 @@ programs that read them accept them as they are.
 - Gmsh: afm-mesh's two_boxes.msh (10- and 4-node) read and saved again by gmsh has the same
   physical groups and element counts, and gmsh's Jacobian check finds every element valid
   (which it does not when the 10-node order is VTK's).
-- Nastran: gmsh reads the .bdf back with the same tets; every card is one Nastran knows.
 - pvpython: SaveData("x.inp" / "x.msh") picks the plugin's writers.
 
 Parts needing ccx or gmsh are skipped (exit 77) when the program is missing, after the rest ran.
@@ -231,26 +230,6 @@ for order in (2, 1):
     c.check(m is not None and float(m.group(1)) > 0,
             "gmsh finds invalid elements in two_boxes%d.msh" % order)
 
-# ---- Nastran (meshio) ------------------------------------------------------------------------
-bdf = afm_mesh("cube", "cube.bdf")
-if os.path.exists(bdf):
-    with open(bdf) as f:
-        text = f.read()
-    cards = {line[:8].split()[0].rstrip("*") for line in text.splitlines()
-             if line and line[0].isalpha()}
-    c.check(cards <= {"BEGIN", "GRID", "CTETRA", "ENDDATA"}, "cube.bdf: cards %s" % cards)
-    if gmsh:
-        again = os.path.join(tmp, "bdf_again.msh")
-        p = subprocess.run([gmsh, bdf, "-save", "-format", "msh41", "-o", again],
-                           capture_output=True, text=True, timeout=300)
-        c.check(p.returncode == 0 and os.path.exists(again), "gmsh could not read cube.bdf")
-        if os.path.exists(again):
-            _, counts = msh_sections(again)
-            n = len(calculix.Deck(os.path.join(tmp, "cube2.inp")).elements) \
-                if os.path.exists(os.path.join(tmp, "cube2.inp")) else None
-            c.check(counts == {11: n}, "gmsh reads %s from cube.bdf, expected %d 10-node tets"
-                    % (counts, n or -1))
-
 # ---- afm-mesh refuses what it cannot write, and leaves nothing behind ---------------------------
 target = os.path.join(tmp, "no-such-dir", "cube.inp")
 p = subprocess.run([exe, os.path.join(T.DATA_DIR, "cube.igs"), "--order", "1", "--element-size", "5",
@@ -259,7 +238,7 @@ c.check(p.returncode != 0 and "cannot write %s" % target in p.stderr,
         "afm-mesh -o %s: exit %d, %s" % (target, p.returncode, p.stderr[-500:]))
 p = subprocess.run([exe, os.path.join(T.DATA_DIR, "cube.igs"), "-o", os.path.join(tmp, "x.med")],
                    capture_output=True, text=True, timeout=600)
-c.check(p.returncode == 2 and ".inp, .msh, .bdf" in p.stderr,
+c.check(p.returncode == 2 and ".inp, .msh" in p.stderr,
         "afm-mesh -o x.med: exit %d, %s" % (p.returncode, p.stderr[-500:]))
 
 # ---- ParaView's writer factory ---------------------------------------------------------------
