@@ -144,3 +144,6 @@ foreach(order 2 1)
     COMMAND ${AFM_PYTHON} ${here}/solver_case.py lame --order ${order} --element-size 2.5
       --max-error ${lame_error})
 endforeach()
+# The solving examples end to end (ccx and xvfb-run; skipped without them).
+afm_add_python_test(example.solver LABEL solver TIMEOUT 900
+  COMMAND ${AFM_PVPYTHON} ${here}/test_solver_examples.py ${AFM_PVPYTHON})
