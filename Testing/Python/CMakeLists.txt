@@ -117,6 +117,10 @@ endif()
 # a Bar Chart View), checked pixel by pixel.
 afm_add_python_test(quality.gui LABEL gui TIMEOUT 300
   COMMAND ${AFM_PVPYTHON} ${here}/test_gui_quality.py)
+# Issue 15: a face size typed into the B-Rep Surface Mesh panel's FaceSizes table (QtTesting
+# events) and applied meshes that face at its size.
+afm_add_python_test(surface.face_sizes.gui LABEL gui TIMEOUT 300
+  COMMAND ${AFM_PVPYTHON} ${here}/test_gui_face_sizes.py)
 
 # Issue 6: a pvserver on localhost runs the pipeline (plugin loaded on the server); what the
 # client fetches equals a builtin run. Skipped when pvserver is not installed.

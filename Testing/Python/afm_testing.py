@@ -63,21 +63,28 @@ def write_xml(writer, path, data):
         raise RuntimeError("could not write " + path)
 
 
-def run_gui_script(script, extra_env, timeout):
+def run_gui_script(script, extra_env, timeout, test_scripts=(), macros=()):
     """Runs `script` in the paraview GUI under Xvfb with the plugin on PV_PLUGIN_PATH and returns
     (exit code, log), or (None, log) if it did not finish within `timeout` seconds. A private
     settings directory and --dr (no registry): the user's settings do not change the images, and
     the "Welcome to ParaView" dialog, which a nested event loop (creating a layout) otherwise
     opens modally under Xvfb and which waits forever, stays closed. xvfb-run, Xvfb and paraview
-    run as one process group, ended together on a hang."""
+    run as one process group, ended together on a hang. `test_scripts` (QtTesting XML event files)
+    are played after `script`, in order; `macros` (Python files) are installed as Macros-menu
+    entries named by their file names, for the event files to run."""
     import signal
     import subprocess
     import tempfile
     env = dict(os.environ, **extra_env)
     env["PV_PLUGIN_PATH"] = os.path.dirname(plugin_path())
     env["XDG_CONFIG_HOME"] = tempfile.mkdtemp(prefix="afm_gui_settings_")
+    for macro in macros:
+        folder = os.path.join(env["XDG_CONFIG_HOME"], "ParaView", "Macros")
+        os.makedirs(folder, exist_ok=True)
+        import shutil
+        shutil.copy(macro, folder)
     cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "paraview", "--dr",
-           "--script=" + script, "--exit"]
+           "--script=" + script] + ["--test-script=" + t for t in test_scripts] + ["--exit"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, start_new_session=True)
     try:
