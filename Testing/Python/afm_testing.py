@@ -103,6 +103,24 @@ MESHCHECK = os.environ.get("AFM_MESHCHECK",
 meshcheck_missing = False
 
 
+def neighbour_size_ratios(grid):
+    """(99th percentile, largest) over the triangles of `grid` sharing an edge of the ratio of
+    their sizes (mean corner-to-corner edge): how far the grading limit holds."""
+    import numpy as np
+    points = [grid.GetPoint(i) for i in range(grid.GetNumberOfPoints())]
+    triangles = [[grid.GetCell(c).GetPointId(k) for k in range(3)]
+                 for c in range(grid.GetNumberOfCells())]
+    size = [np.mean([np.linalg.norm(np.subtract(points[t[k]], points[t[(k + 1) % 3]]))
+                     for k in range(3)]) for t in triangles]
+    sharing = {}
+    for i, t in enumerate(triangles):
+        for k in range(3):
+            sharing.setdefault(tuple(sorted((t[k], t[(k + 1) % 3]))), []).append(i)
+    ratios = [max(size[a], size[b]) / min(size[a], size[b])
+              for pair in sharing.values() if len(pair) == 2 for a, b in [pair]]
+    return float(np.percentile(ratios, 99)), float(max(ratios))
+
+
 def meshcheck(mesh, surface=None, array="NormalizedRadiusRatio"):
     """The independent checker's JSON report on `mesh`, or None when meshcheck.py is absent."""
     import subprocess

@@ -1,7 +1,8 @@
 """FaceSizes on the B-Rep Surface Mesh: one face of a Data model meshed at its own size.
 
 The median edge on that face is within 20% of the size asked for, the rest of the model keeps its
-median (within 10%), and the tetrahedra of the sized surface are valid and conforming (meshcheck)
+median (within 10%), neighbouring triangles differ in size by the grading limit (GrowthRate 1.3:
+99% of neighbour pairs within 1.35, none beyond 1.6), and the tetrahedra of the sized surface are valid and conforming (meshcheck)
 with min dihedral >= 10 deg. A FaceId the model lacks is a warning, not an error."""
 import os
 import tempfile
@@ -46,6 +47,11 @@ c.check(abs(face_after / size - 1) <= 0.2, "median edge on the face %.4g, asked 
         % (face_after, size))
 c.check(abs(rest_after / rest_before - 1) <= 0.1, "median edge elsewhere moved from %.4g to %.4g"
         % (rest_before, rest_after))
+
+p99, largest = T.neighbour_size_ratios(simple.servermanager.Fetch(sized))
+print("neighbouring triangles' size ratio: 99%% within %.3f, largest %.3f" % (p99, largest))
+c.check(p99 <= 1.35 and largest <= 1.6, "grading: 99%% of neighbours within %.3f, largest %.3f"
+        % (p99, largest))
 
 tets = AdvancingFrontTetrahedralize(Input=sized)  # noqa: F821
 tets.UpdatePipeline()

@@ -4,7 +4,8 @@ ball inside a Data model.
 The field is a Resample To Image of a box around the part with a Calculator: the default mesh's
 median tet edge in the ball, halved, inside a ball of radius 10, and the element size outside.
 The median tet edge in the ball must come within 25% of the halved size, the mesh must be valid
-and conforming (meshcheck) with min dihedral >= 10 deg, and a missing array is a clear error."""
+and conforming (meshcheck) with min dihedral >= 10 deg, the surface graded (99% of neighbouring
+triangles within 1.35 in size, none beyond 1.6), and a missing array is a clear error."""
 import os
 import tempfile
 
@@ -55,6 +56,11 @@ print("median tet edge in the ball: %.4g (%d tets) -> %.4g (%d tets), asked %.4g
 c.check(not messages.errors, "errors: %s" % messages.errors)
 c.check(abs(after / wanted - 1) <= 0.25, "median edge in the ball %.4g, asked %.4g"
         % (after, wanted))
+
+p99, largest = T.neighbour_size_ratios(simple.servermanager.Fetch(sized_surface))
+print("neighbouring triangles' size ratio: 99%% within %.3f, largest %.3f" % (p99, largest))
+c.check(p99 <= 1.35 and largest <= 1.6, "grading: 99%% of neighbours within %.3f, largest %.3f"
+        % (p99, largest))
 
 mesh_file = os.path.join(tempfile.mkdtemp(), "sized.vtu")
 T.save(mesh_file, simple.OutputPort(sized_tets, 0))
