@@ -20,6 +20,19 @@ void addValue(vtkFieldData* fd, const char* name, double value)
   fd->AddArray(a);
 }
 
+// One tuple per entry: the count of elements of each kind.
+void addCounts(vtkFieldData* fd, const char* name, const double* counts, int n)
+{
+  vtkNew<vtkIdTypeArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  for (int i = 0; i < n; ++i)
+  {
+    a->SetValue(i, static_cast<vtkIdType>(counts[i]));
+  }
+  fd->AddArray(a);
+}
+
 vtkSmartPointer<vtkDoubleArray> column(const char* name)
 {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
@@ -27,6 +40,17 @@ vtkSmartPointer<vtkDoubleArray> column(const char* name)
   a->SetNumberOfTuples(MeshQualitySummary::Bins);
   return a;
 }
+}
+
+void MeshQualitySummary::addStatistics(const AdvancingFrontStatistics& statistics)
+{
+  for (int level = 0; level < checkLevelCount; ++level)
+  {
+    this->elementsAtCheckLevel[level] += static_cast<double>(statistics.elementsAtLevel[level]);
+  }
+  this->frontSteps += static_cast<double>(statistics.steps);
+  this->recoveries += statistics.recoveries;
+  this->fallbackRuns += statistics.fallbackRuns;
 }
 
 void MeshQualitySummary::addElement(double s, double minDihedralDegrees)
@@ -74,6 +98,17 @@ void MeshQualitySummary::writeFieldData(vtkFieldData* fd, bool quadratic) const
   addValue(fd, "SecondsVolumeMeshing", this->seconds);
   addValue(fd, "SecondsAdvancingFront", this->frontSeconds);
   addValue(fd, "SecondsOptimization", this->optimizationSeconds);
+  addCounts(fd,
+            "ElementsPerOperator",
+            this->elementsPerOperator.data(),
+            static_cast<int>(this->elementsPerOperator.size()));
+  addCounts(fd,
+            "ElementsPerCheckLevel",
+            this->elementsAtCheckLevel.data(),
+            static_cast<int>(this->elementsAtCheckLevel.size()));
+  addValue(fd, "AdvancingFrontSteps", this->frontSteps);
+  addValue(fd, "Recoveries", this->recoveries);
+  addValue(fd, "FallbackRuns", this->fallbackRuns);
   if (quadratic)
   {
     addValue(fd, "InvalidCurvedElementsBeforeRepair", this->invalidCurvedBefore);

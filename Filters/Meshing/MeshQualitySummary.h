@@ -3,6 +3,8 @@
 #ifndef afm_MeshQualitySummary_h
 #define afm_MeshQualitySummary_h
 
+#include "Tetrahedralizer.h"
+
 #include <array>
 #include <vector>
 
@@ -26,6 +28,13 @@ struct MeshQualitySummary
   double seconds = 0; // wall time of the volume step (the slowest piece's when combined)
   // Thread time of the advancing front and of the optimization, summed over solids and pieces.
   double frontSeconds = 0, optimizationSeconds = 0;
+  // What made the elements: per Operator value (the advancing front's operators, then the
+  // optimizer's "Swap"), and the advancing front's statistics summed over solids.
+  std::array<double, operatorCount + 1> elementsPerOperator{};
+  std::array<double, checkLevelCount> elementsAtCheckLevel{};
+  double frontSteps = 0, recoveries = 0, fallbackRuns = 0;
+
+  void addStatistics(const AdvancingFrontStatistics& statistics);
 
   void addElement(double s, double minDihedralDegrees);
 
@@ -49,10 +58,17 @@ struct MeshQualitySummary
                        &s.straightenedElements,
                        &s.invalidCurvedAfter,
                        &s.frontSeconds,
-                       &s.optimizationSeconds })
+                       &s.optimizationSeconds,
+                       &s.frontSteps,
+                       &s.recoveries,
+                       &s.fallbackRuns })
       f(*sum, Reduction::Sum);
     for (auto& bin : s.bins)
       f(bin, Reduction::Sum);
+    for (auto& count : s.elementsPerOperator)
+      f(count, Reduction::Sum);
+    for (auto& count : s.elementsAtCheckLevel)
+      f(count, Reduction::Sum);
     f(s.minS, Reduction::Min);
     f(s.smallestDihedral, Reduction::Min);
     f(s.seconds, Reduction::Max);
@@ -64,7 +80,9 @@ struct MeshQualitySummary
 
   // Field arrays NumberOfElements, Min/MeanNormalizedRadiusRatio,
   // FractionNormalizedRadiusRatioAtLeast0.8, SmallestDihedralAngle, SecondsVolumeMeshing,
-  // SecondsAdvancingFront, SecondsOptimization and, for 10-node meshes, the curved-element
+  // SecondsAdvancingFront, SecondsOptimization, ElementsPerOperator (one tuple per Operator
+  // value, as OperatorNames), ElementsPerCheckLevel (one tuple per level, 0 strictest),
+  // AdvancingFrontSteps, Recoveries, FallbackRuns and, for 10-node meshes, the curved-element
   // repair counts.
   void writeFieldData(vtkFieldData* fd, bool quadratic) const;
 

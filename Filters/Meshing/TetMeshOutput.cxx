@@ -165,6 +165,7 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
     optimized->SetValue(c, mesh.tetOptimized[c]);
     solid->SetValue(c, mesh.tetSolid[c]);
     summary.addElement(q, d.minDegrees);
+    summary.elementsPerOperator[static_cast<size_t>(mesh.tetOperator[c])] += 1;
   }
   for (vtkIdType f = 0; f < nFront; ++f)
   {

@@ -114,6 +114,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   local.summary = afm::writeTetMesh(*run.mesh, output, boundary);
   local.summary.frontSeconds = run.frontSeconds;
   local.summary.optimizationSeconds = run.optimizationSeconds;
+  local.summary.addStatistics(run.statistics);
   local.summary.seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const afm::CurvedRepairReport& repair = run.mesh->repair;

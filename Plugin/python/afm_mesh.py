@@ -155,6 +155,27 @@ def print_summary(model, fd_owner):
         print("sewn at      %.3g %s" % (sew, unit))
 
 
+def print_statistics(mesh):
+    """What made the elements: operators (of the final mesh), the advancing front's check levels,
+    recoveries and fallback runs."""
+    fd = mesh.GetFieldData()
+    names, per_operator = fd.GetAbstractArray("OperatorNames"), fd.GetArray("ElementsPerOperator")
+    levels = fd.GetArray("ElementsPerCheckLevel")
+    if names is None or per_operator is None or levels is None:
+        return
+    total = max(1, sum(per_operator.GetValue(i) for i in range(per_operator.GetNumberOfTuples())))
+    print("operators    " + ", ".join(
+        "%s %.1f%%" % (names.GetValue(i), 100.0 * per_operator.GetValue(i) / total)
+        for i in range(per_operator.GetNumberOfTuples()) if per_operator.GetValue(i)))
+    built = max(1, sum(levels.GetValue(i) for i in range(levels.GetNumberOfTuples())))
+    print("check levels " + ", ".join(
+        "%d: %.1f%%" % (i, 100.0 * levels.GetValue(i) / built)
+        for i in range(levels.GetNumberOfTuples())) + " of the elements the front built")
+    print("recoveries   %d, fallback runs %d, %d front steps"
+          % (field(mesh, "Recoveries"), field(mesh, "FallbackRuns"),
+             field(mesh, "AdvancingFrontSteps")))
+
+
 def print_quality(mesh, histogram, surface, seconds):
     from paraview.vtk.util.numpy_support import vtk_to_numpy
     n = int(field(mesh, "NumberOfElements"))
@@ -171,6 +192,7 @@ def print_quality(mesh, histogram, surface, seconds):
     if sj is not None and n:
         values = vtk_to_numpy(sj)
         print("scaled Jacobian  min %.3f  (%d elements <= 0)" % (values.min(), int((values <= 0).sum())))
+    print_statistics(mesh)
     counts = [histogram.GetColumnByName("Count").GetValue(i) for i in range(10)]
     print("histogram of S:")
     for i, count in enumerate(counts):

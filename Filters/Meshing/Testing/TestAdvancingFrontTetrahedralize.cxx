@@ -321,3 +321,49 @@ TEST(AdvancingFrontTetrahedralize, BoundaryOfASurfaceWithoutFaceIdIsFaceZero)
   filter->Update();
   EXPECT_EQ(checkBoundary(filter, { { 0, 0, 0 } }, false), 108);
 }
+
+TEST(AdvancingFrontTetrahedralize, StatisticsCountWhatMadeTheElements)
+{
+  for (bool optimize : { false, true })
+  {
+    vtkNew<vtkAdvancingFrontTetrahedralize> filter;
+    filter->SetInputData(cubes({ { 0, 0, 0 }, { 1, 0, 0 } }));
+    filter->SetOptimize(optimize);
+    filter->Update();
+    vtkUnstructuredGrid* mesh = filter->GetOutput();
+    vtkFieldData* fd = mesh->GetFieldData();
+    vtkDataArray* perOperator = fd->GetArray("ElementsPerOperator");
+    vtkDataArray* perLevel = fd->GetArray("ElementsPerCheckLevel");
+    ASSERT_NE(perOperator, nullptr);
+    ASSERT_NE(perLevel, nullptr);
+    for (const char* name : { "AdvancingFrontSteps", "Recoveries", "FallbackRuns" })
+    {
+      ASSERT_NE(fd->GetArray(name), nullptr) << name;
+    }
+    // One count per OperatorNames entry, equal to the Operator cell array's.
+    auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("OperatorNames"));
+    ASSERT_EQ(perOperator->GetNumberOfTuples(), names->GetNumberOfValues());
+    std::vector<vtkIdType> counted(static_cast<size_t>(names->GetNumberOfValues()), 0);
+    vtkDataArray* op = mesh->GetCellData()->GetArray("Operator");
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      ++counted[static_cast<size_t>(op->GetTuple1(c))];
+    }
+    for (vtkIdType i = 0; i < perOperator->GetNumberOfTuples(); ++i)
+    {
+      EXPECT_EQ(perOperator->GetTuple1(i), counted[static_cast<size_t>(i)]) << names->GetValue(i);
+    }
+    // Without optimization or recovery every element was built by the front at some level.
+    double built = 0;
+    for (vtkIdType level = 0; level < perLevel->GetNumberOfTuples(); ++level)
+    {
+      built += perLevel->GetTuple1(level);
+    }
+    EXPECT_GT(fd->GetArray("AdvancingFrontSteps")->GetTuple1(0), 0);
+    if (!optimize && fd->GetArray("Recoveries")->GetTuple1(0) == 0)
+    {
+      EXPECT_EQ(built, mesh->GetNumberOfCells());
+    }
+    EXPECT_GT(perLevel->GetTuple1(0), 0.9 * built) << "the strict checks did most of it";
+  }
+}

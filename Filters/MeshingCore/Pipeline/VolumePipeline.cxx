@@ -29,6 +29,7 @@ VolumeMeshingResult meshVolume(const VolumeMeshingInput& input,
     const MeshedSolid& meshed = run.solids[i];
     out.frontSeconds += meshed.frontSeconds;
     out.optimizationSeconds += meshed.optimizationSeconds;
+    out.statistics.add(meshed.result.statistics);
     const std::string name = "solid " + std::to_string(solid.solidId) + ": ";
     if (meshed.result.status != TetrahedralizeResult::Status::Success)
     {

@@ -28,6 +28,7 @@ struct VolumeMeshingResult
   std::string failures;              // "solid N: why" per failed solid, one per line
   std::vector<std::string> warnings; // "solid N: what", per solid meshed with a warning
   double frontSeconds = 0, optimizationSeconds = 0; // summed over solids
+  AdvancingFrontStatistics statistics;              // summed over solids
 };
 
 // `quadratic`: 10-node tets, then their repair. `input` must outlive the result's mesh.

@@ -278,11 +278,14 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
     const int firstTet = static_cast<int>(State.tets.size());
     if (advanceAtEdge(edge, level))
     {
+      Statistics.elementsAtLevel[level] += static_cast<long long>(State.tets.size()) - firstTet;
       ++successesSinceFill;
       pushEdgesOfTetsFrom(firstTet);
     }
   }
   reportProgress();
+  Statistics.steps = steps;
+  Statistics.recoveries = recoveries;
   if (Options.message && Options.verbosity >= 1)
   {
     std::ostringstream text;

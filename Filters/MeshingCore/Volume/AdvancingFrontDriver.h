@@ -26,6 +26,8 @@ public:
   TetrahedralizeResult::Status run();
   /// Why the run failed, with the location.
   const std::string& message() const { return Message; }
+  /// What the run did (after run()).
+  const AdvancingFrontStatistics& statistics() const { return Statistics; }
 
   /// One attempt at the given front edge with the tolerances of `level`; true if it built elements.
   bool advanceAtEdge(const FrontEdge& edge, int level);
@@ -52,6 +54,7 @@ private:
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> Queue;
   std::vector<int> Scratch;
   std::string Message;
+  AdvancingFrontStatistics Statistics;
 };
 
 } // namespace afm

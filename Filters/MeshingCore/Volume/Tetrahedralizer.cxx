@@ -105,6 +105,15 @@ std::vector<FallbackSizing> fallbackSizings(const SurfaceTriangulation& surface,
 }
 } // namespace
 
+void AdvancingFrontStatistics::add(const AdvancingFrontStatistics& other)
+{
+  for (int level = 0; level < checkLevelCount; ++level)
+    elementsAtLevel[level] += other.elementsAtLevel[level];
+  steps += other.steps;
+  recoveries += other.recoveries;
+  fallbackRuns += other.fallbackRuns;
+}
+
 TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
                                     const TetrahedralizeOptions& options)
 {
@@ -151,6 +160,8 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
       state.front.addFace(t);
     AdvancingFrontDriver driver(state, sizes, attemptOptions, valid.enclosedVolume);
     result.status = driver.run();
+    result.statistics = driver.statistics();
+    result.statistics.fallbackRuns = static_cast<int>(a);
     const bool success = result.status == TetrahedralizeResult::Status::Success;
     result.message =
       success ? std::to_string(state.liveTetCount()) + " tetrahedra" : driver.message();

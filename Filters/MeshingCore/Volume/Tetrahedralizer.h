@@ -2,6 +2,8 @@
 // Plain C++17 on Eigen; the VTK filter converts its arrays to and from these types.
 #pragma once
 
+#include "CheckTolerances.h"
+
 #include <Eigen/Dense>
 
 #include <array>
@@ -54,6 +56,20 @@ struct TetrahedralizeOptions
   std::function<void(int, const std::string&)> message;
 };
 
+// What the advancing front did: how much the paper's operators did at the strict checks, how
+// much needed relaxed checks, recovery or a fallback sizing.
+struct AdvancingFrontStatistics
+{
+  // Elements built at each check level (0: strictest; see CheckTolerances.h), the ones
+  // recovery later removed included; recovery's own elements are not in it.
+  std::array<long long, checkLevelCount> elementsAtLevel{};
+  long long steps = 0;  // front edges taken from the queue
+  int recoveries = 0;   // recovery attempts (local removal, Steiner points)
+  int fallbackRuns = 0; // runs from the start again with a fallback sizing
+
+  void add(const AdvancingFrontStatistics& other);
+};
+
 struct TetrahedralizeResult
 {
   enum class Status
@@ -70,6 +86,7 @@ struct TetrahedralizeResult
   std::vector<std::array<int, 4>> tets; // positively oriented: (p1-p0).((p2-p0)x(p3-p0)) > 0
   std::vector<Operator> tetOperator;    // which operator made each tet
   std::vector<std::array<int, 3>> remainingFront; // on failure, what was left
+  AdvancingFrontStatistics statistics;            // of the run that gave the result
 };
 
 /// Validates the surface and fills it with tetrahedra. When the front gets stuck with the
