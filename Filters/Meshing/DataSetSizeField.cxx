@@ -1,16 +1,18 @@
 #include "DataSetSizeField.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkAppendFilter.h"
 #include "vtkCellType.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkGenericCell.h"
 #include "vtkInformation.h"
-#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStaticCellLocator.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <cmath>
 #include <limits>
@@ -103,13 +105,42 @@ int fillSizeFieldPortInformation(vtkInformation* info)
   return 1;
 }
 
-void requestWholeSizeField(vtkInformationVector* sizeFieldPort)
+vtkSmartPointer<vtkDataSet> gatherSizeField(vtkMultiProcessController* controller,
+                                            vtkDataSet* piece)
 {
-  if (vtkInformation* info = sizeFieldPort->GetInformationObject(0))
+  if (!controller || controller->GetNumberOfProcesses() < 2)
   {
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    return piece;
   }
+  int mine = piece ? 1 : 0, any = 0;
+  controller->AllReduce(&mine, &any, 1, vtkCommunicator::MAX_OP);
+  if (!any)
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkDataSet> local = piece;
+  if (!local)
+  {
+    local = vtkSmartPointer<vtkUnstructuredGrid>::New(); // an empty piece
+  }
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  controller->AllGather(local, pieces);
+  vtkNew<vtkAppendFilter> append;
+  for (const auto& received : pieces)
+  {
+    if (auto* data = vtkDataSet::SafeDownCast(received))
+    {
+      if (data->GetNumberOfPoints() > 0)
+      {
+        append->AddInputData(data);
+      }
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) == 0)
+  {
+    return local;
+  }
+  append->Update();
+  return vtkSmartPointer<vtkDataSet>(append->GetOutput());
 }
 }

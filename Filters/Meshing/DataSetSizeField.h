@@ -18,7 +18,7 @@ class vtkAbstractCellLocator;
 class vtkDataArray;
 class vtkDataSet;
 class vtkInformation;
-class vtkInformationVector;
+class vtkMultiProcessController;
 
 namespace afm
 {
@@ -45,8 +45,11 @@ private:
 
 // The filters' optional SizeField input port: any vtkDataSet.
 int fillSizeFieldPortInformation(vtkInformation* info);
-// Every rank meshes with the whole size field: asks its input for piece 0 of 1.
-void requestWholeSizeField(vtkInformationVector* sizeFieldPort);
+// The whole size field on every rank: the pieces of all ranks (ParaView splits a parallel
+// source's output) appended into one. Collective: every rank of `controller` must call it, with
+// null where a rank has no field (then all return null). Without MPI: `piece` itself.
+vtkSmartPointer<vtkDataSet> gatherSizeField(vtkMultiProcessController* controller,
+                                            vtkDataSet* piece);
 }
 
 #endif

@@ -168,15 +168,6 @@ vtkAdvancingFrontTetrahedralize::~vtkAdvancingFrontTetrahedralize()
   this->SetSizeArray(nullptr);
 }
 
-int vtkAdvancingFrontTetrahedralize::RequestUpdateExtent(vtkInformation* request,
-                                                         vtkInformationVector** inputVector,
-                                                         vtkInformationVector* outputVector)
-{
-  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  afm::requestWholeSizeField(inputVector[1]);
-  return 1;
-}
-
 int vtkAdvancingFrontTetrahedralize::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 1)
@@ -217,7 +208,8 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
   const vtkSmartPointer<vtkDataSet> local = afm::distributeSolids(controller, input);
   LocalMesh mesh;
   std::unique_ptr<afm::DataSetSizeField> sizeField;
-  if (vtkDataSet* sizeData = vtkDataSet::GetData(inputVector[1], 0))
+  if (const vtkSmartPointer<vtkDataSet> sizeData =
+        afm::gatherSizeField(controller, vtkDataSet::GetData(inputVector[1], 0)))
   {
     sizeField =
       std::make_unique<afm::DataSetSizeField>(sizeData, this->SizeArray ? this->SizeArray : "");

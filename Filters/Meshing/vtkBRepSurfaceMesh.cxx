@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -51,15 +52,6 @@ int vtkBRepSurfaceMesh::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkBRepSurfaceMesh::RequestUpdateExtent(vtkInformation* request,
-                                            vtkInformationVector** inputVector,
-                                            vtkInformationVector* outputVector)
-{
-  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  afm::requestWholeSizeField(inputVector[1]);
-  return 1;
-}
-
 int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
                                     vtkInformationVector** inputVector,
                                     vtkInformationVector* outputVector)
@@ -77,6 +69,9 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
     return 0;
   }
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  // Collective (every rank, before piece 0 alone goes on): the size field's pieces joined.
+  const vtkSmartPointer<vtkDataSet> sizeData = afm::gatherSizeField(
+    vtkMultiProcessController::GetGlobalController(), vtkDataSet::GetData(inputVector[1], 0));
   if (piece > 0)
   {
     return 1; // the surface is meshed once, on piece 0
@@ -106,7 +101,7 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
   options.progress = [this](double f) { this->UpdateProgress(f); };
   options.abortRequested = [this]() { return this->CheckAbort(); };
   std::unique_ptr<afm::DataSetSizeField> sizeField;
-  if (vtkDataSet* sizeData = vtkDataSet::GetData(inputVector[1], 0))
+  if (sizeData)
   {
     sizeField =
       std::make_unique<afm::DataSetSizeField>(sizeData, this->SizeArray ? this->SizeArray : "");

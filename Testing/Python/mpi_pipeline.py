@@ -15,6 +15,14 @@ model = sys.argv[1]
 reader = IGESBRepReader(FileName=os.path.join(T.DATA_DIR, model))  # noqa: F821
 surface = BRepSurfaceMesh(Input=reader)  # noqa: F821
 tets = AdvancingFrontTetrahedralize(Input=surface)  # noqa: F821
+if "--size-field" in sys.argv:
+    # A size field that ParaView splits over the ranks (an image source with exact integer
+    # coordinates, the same in every run): each filter must still see all of it. About half the
+    # default size of two_boxes (1.118) in a ball across both boxes.
+    image = simple.Wavelet(WholeExtent=[-2, 22, -2, 12, -2, 12])
+    field = simple.Calculator(Input=image, ResultArrayName="Size", Function=(
+        "1.2 - 0.65 * (sqrt((coordsX - 10)^2 + (coordsY - 5)^2 + (coordsZ - 5)^2) < 4.5)"))
+    surface.SizeField = tets.SizeField = field
 tets.UpdatePipeline()
 info = tets.GetDataInformation()
 ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()

@@ -24,15 +24,20 @@ def run(cmd):
 
 
 c = T.Checker()
-for model, solids in (("box_with_hole.igs", 1), ("two_boxes.igs", 2)):
-    rc1, serial, _ = run(["pvbatch", script, model])
+serial_elements = {}
+# The last case: a size field that ParaView distributes over the ranks (SizeField input).
+for model, solids, options in (("box_with_hole.igs", 1, []), ("two_boxes.igs", 2, []),
+                               ("two_boxes.igs", 2, ["--size-field"])):
+    rc1, serial, _ = run(["pvbatch", script, model] + options)
     rc2, parallel, log = run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2",
-                              "pvbatch", script, model])
+                              "pvbatch", script, model] + options)
+    model = " ".join([model] + options)
     c.check(rc1 == 0 and serial is not None, "%s: serial run failed" % model)
     c.check(rc2 == 0 and parallel is not None, "%s: parallel run failed" % model)
     c.check("ERR|" not in log, "%s: errors in the parallel run" % model)
     if not (serial and parallel):
         continue
+    serial_elements[model] = serial["elements"]
     c.check(parallel["ranks"] == 2, "ranks %s" % parallel["ranks"])
     for key in ("cells", "fetched_cells", "surface_cells", "elements", "histogram_count",
                 "histogram_counts"):
@@ -57,4 +62,7 @@ for model, solids in (("box_with_hole.igs", 1), ("two_boxes.igs", 2)):
     else:
         c.check(0.2 < share < 0.8, "%s: the solids are not spread over the ranks (rank 0 has %.2f)"
                 % (model, share))
+plain, sized = serial_elements.get("two_boxes.igs"), serial_elements.get("two_boxes.igs --size-field")
+c.check(plain and sized and sized > 1.5 * plain, "the size field did not refine two_boxes (%s, %s)"
+        % (plain, sized))
 c.close()
