@@ -11,4 +11,5 @@ sh Benchmarks/install-bench-deps.sh
 pvpython Benchmarks/surface_quality.py
 /usr/bin/python3 Benchmarks/volume_speed.py --max-tets "$MAX_TETS"
 /usr/bin/python3 Benchmarks/quality_vs_peers.py
+/usr/bin/python3 Benchmarks/solver_accuracy.py
 /usr/bin/python3 Benchmarks/update_readme.py

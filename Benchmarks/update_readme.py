@@ -10,7 +10,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchlib as bl  # noqa: E402
 
-ORDER = ("surface_quality", "volume_speed", "quality_vs_peers")
+ORDER = ("surface_quality", "volume_speed", "quality_vs_peers", "solver_accuracy")
 
 
 def main():

@@ -2,8 +2,6 @@
 
 #include "SolverMesh.h"
 
-#include "vtkErrorCode.h"
-#include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
@@ -119,54 +117,12 @@ bool writeInp(std::ostream& out, const afm::SolverMesh& mesh)
 }
 }
 
-vtkCalculiXInpWriter::vtkCalculiXInpWriter() = default;
-
-vtkCalculiXInpWriter::~vtkCalculiXInpWriter()
+bool vtkCalculiXInpWriter::WriteMesh(std::ostream& out, const afm::SolverMesh& mesh)
 {
-  this->SetFileName(nullptr);
-}
-
-vtkUnstructuredGrid* vtkCalculiXInpWriter::GetInput()
-{
-  return vtkUnstructuredGrid::SafeDownCast(this->Superclass::GetInput());
-}
-
-int vtkCalculiXInpWriter::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
-  return 1;
-}
-
-void vtkCalculiXInpWriter::WriteData()
-{
-  this->SetErrorCode(vtkErrorCode::NoError);
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro("No FileName: set the .inp file to write.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return;
-  }
-  afm::SolverMesh mesh;
-  const std::string why = afm::extractSolverMesh(this->GetInput(), mesh);
-  if (!why.empty())
-  {
-    vtkErrorMacro("Cannot write " << this->FileName << ": " << why);
-    this->SetErrorCode(vtkErrorCode::UserError);
-    return;
-  }
-  std::string error;
-  if (!afm::writeFileAtomically(
-        this->FileName,
-        [&](std::ostream& out, std::string&) { return writeInp(out, mesh); },
-        error))
-  {
-    vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-  }
+  return writeInp(out, mesh);
 }
 
 void vtkCalculiXInpWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
 }

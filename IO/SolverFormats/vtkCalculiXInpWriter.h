@@ -32,31 +32,20 @@
 
 #include "afmIOSolverFormatsModule.h"
 
-#include "vtkWriter.h"
+#include "vtkSolverMeshWriter.h"
 
-class vtkUnstructuredGrid;
-
-class AFMIOSOLVERFORMATS_EXPORT vtkCalculiXInpWriter : public vtkWriter
+class AFMIOSOLVERFORMATS_EXPORT vtkCalculiXInpWriter : public vtkSolverMeshWriter
 {
 public:
   static vtkCalculiXInpWriter* New();
-  vtkTypeMacro(vtkCalculiXInpWriter, vtkWriter);
+  vtkTypeMacro(vtkCalculiXInpWriter, vtkSolverMeshWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The .inp file to write.
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-
-  vtkUnstructuredGrid* GetInput();
-
 protected:
-  vtkCalculiXInpWriter();
-  ~vtkCalculiXInpWriter() override;
+  vtkCalculiXInpWriter() = default;
+  ~vtkCalculiXInpWriter() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  void WriteData() override;
-
-  char* FileName = nullptr;
+  bool WriteMesh(std::ostream& out, const afm::SolverMesh& mesh) override;
 
 private:
   vtkCalculiXInpWriter(const vtkCalculiXInpWriter&) = delete;

@@ -2,8 +2,6 @@
 
 #include "SolverMesh.h"
 
-#include "vtkErrorCode.h"
-#include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
@@ -244,54 +242,12 @@ bool writeMsh(std::ostream& out, const afm::SolverMesh& mesh)
 }
 }
 
-vtkGmshMeshWriter::vtkGmshMeshWriter() = default;
-
-vtkGmshMeshWriter::~vtkGmshMeshWriter()
+bool vtkGmshMeshWriter::WriteMesh(std::ostream& out, const afm::SolverMesh& mesh)
 {
-  this->SetFileName(nullptr);
-}
-
-vtkUnstructuredGrid* vtkGmshMeshWriter::GetInput()
-{
-  return vtkUnstructuredGrid::SafeDownCast(this->Superclass::GetInput());
-}
-
-int vtkGmshMeshWriter::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
-  return 1;
-}
-
-void vtkGmshMeshWriter::WriteData()
-{
-  this->SetErrorCode(vtkErrorCode::NoError);
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro("No FileName: set the .msh file to write.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return;
-  }
-  afm::SolverMesh mesh;
-  const std::string why = afm::extractSolverMesh(this->GetInput(), mesh);
-  if (!why.empty())
-  {
-    vtkErrorMacro("Cannot write " << this->FileName << ": " << why);
-    this->SetErrorCode(vtkErrorCode::UserError);
-    return;
-  }
-  std::string error;
-  if (!afm::writeFileAtomically(
-        this->FileName,
-        [&](std::ostream& out, std::string&) { return writeMsh(out, mesh); },
-        error))
-  {
-    vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-  }
+  return writeMsh(out, mesh);
 }
 
 void vtkGmshMeshWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
 }

@@ -27,31 +27,20 @@
 
 #include "afmIOSolverFormatsModule.h"
 
-#include "vtkWriter.h"
+#include "vtkSolverMeshWriter.h"
 
-class vtkUnstructuredGrid;
-
-class AFMIOSOLVERFORMATS_EXPORT vtkGmshMeshWriter : public vtkWriter
+class AFMIOSOLVERFORMATS_EXPORT vtkGmshMeshWriter : public vtkSolverMeshWriter
 {
 public:
   static vtkGmshMeshWriter* New();
-  vtkTypeMacro(vtkGmshMeshWriter, vtkWriter);
+  vtkTypeMacro(vtkGmshMeshWriter, vtkSolverMeshWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The .msh file to write.
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-
-  vtkUnstructuredGrid* GetInput();
-
 protected:
-  vtkGmshMeshWriter();
-  ~vtkGmshMeshWriter() override;
+  vtkGmshMeshWriter() = default;
+  ~vtkGmshMeshWriter() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  void WriteData() override;
-
-  char* FileName = nullptr;
+  bool WriteMesh(std::ostream& out, const afm::SolverMesh& mesh) override;
 
 private:
   vtkGmshMeshWriter(const vtkGmshMeshWriter&) = delete;

@@ -103,6 +103,30 @@ MESHCHECK = os.environ.get("AFM_MESHCHECK",
 meshcheck_missing = False
 
 
+def check_grading(checker, grid, p99_limit=1.35, largest_limit=1.6):
+    """Checks that neighbouring triangles of `grid` differ in size by the grading limit."""
+    p99, largest = neighbour_size_ratios(grid)
+    print("neighbouring triangles' size ratio: 99%% within %.3f, largest %.3f" % (p99, largest))
+    checker.check(p99 <= p99_limit and largest <= largest_limit,
+                  "grading: 99%% of neighbours within %.3f, largest %.3f" % (p99, largest))
+
+
+def check_tets(checker, port, min_dihedral=10.0):
+    """Saves the tets of `port` and checks them with meshcheck: valid, conforming, min dihedral."""
+    import tempfile
+    mesh_file = os.path.join(tempfile.mkdtemp(), "tets.vtu")
+    save(mesh_file, port)
+    report = meshcheck(mesh_file)
+    if report is None:
+        return
+    checker.check(report.get("ok"), "meshcheck: %s" % str(report)[:2000])
+    quality = report.get("quality", {})
+    dihedral = quality.get("dihedral_min_deg", 0)
+    print("tets: %d, min dihedral %.2f deg, mean S %.3f"
+          % (report.get("tets", 0), dihedral, quality.get("S_mean", 0)))
+    checker.check(dihedral >= min_dihedral, "min dihedral %.2f deg < %g" % (dihedral, min_dihedral))
+
+
 def neighbour_size_ratios(grid):
     """(99th percentile, largest) over the triangles of `grid` sharing an edge of the ratio of
     their sizes (mean corner-to-corner edge): how far the grading limit holds."""

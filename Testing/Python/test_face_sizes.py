@@ -5,7 +5,6 @@ median (within 10%), neighbouring triangles differ in size by the grading limit 
 99% of neighbour pairs within 1.35, none beyond 1.6), and the tetrahedra of the sized surface are valid and conforming (meshcheck)
 with min dihedral >= 10 deg. A FaceId the model lacks is a warning, not an error."""
 import os
-import tempfile
 
 import numpy as np
 from paraview import simple
@@ -48,21 +47,11 @@ c.check(abs(face_after / size - 1) <= 0.2, "median edge on the face %.4g, asked 
 c.check(abs(rest_after / rest_before - 1) <= 0.1, "median edge elsewhere moved from %.4g to %.4g"
         % (rest_before, rest_after))
 
-p99, largest = T.neighbour_size_ratios(simple.servermanager.Fetch(sized))
-print("neighbouring triangles' size ratio: 99%% within %.3f, largest %.3f" % (p99, largest))
-c.check(p99 <= 1.35 and largest <= 1.6, "grading: 99%% of neighbours within %.3f, largest %.3f"
-        % (p99, largest))
+T.check_grading(c, simple.servermanager.Fetch(sized))
 
 tets = AdvancingFrontTetrahedralize(Input=sized)  # noqa: F821
 tets.UpdatePipeline()
-mesh_file = os.path.join(tempfile.mkdtemp(), "sized.vtu")
-T.save(mesh_file, simple.OutputPort(tets, 0))
-report = T.meshcheck(mesh_file)
-if report is not None:
-    c.check(report.get("ok"), "meshcheck: %s" % str(report)[:2000])
-    dihedral = report.get("quality", {}).get("dihedral_min_deg", 0)
-    print("tets: %d, min dihedral %.2f deg" % (report.get("tets", 0), dihedral))
-    c.check(dihedral >= 10, "min dihedral %.2f deg < 10" % dihedral)
+T.check_tets(c, simple.OutputPort(tets, 0))
 
 # A face the model does not have: a warning naming it, and the mesh of the other settings.
 missing = BRepSurfaceMesh(Input=reader, FaceSizes=[99, size, FACE, size])  # noqa: F821

@@ -7,7 +7,6 @@ The median tet edge in the ball must come within 25% of the halved size, the mes
 and conforming (meshcheck) with min dihedral >= 10 deg, the surface graded (99% of neighbouring
 triangles within 1.35 in size, none beyond 1.6), and a missing array is a clear error."""
 import os
-import tempfile
 
 import numpy as np
 from paraview import simple
@@ -57,19 +56,9 @@ c.check(not messages.errors, "errors: %s" % messages.errors)
 c.check(abs(after / wanted - 1) <= 0.25, "median edge in the ball %.4g, asked %.4g"
         % (after, wanted))
 
-p99, largest = T.neighbour_size_ratios(simple.servermanager.Fetch(sized_surface))
-print("neighbouring triangles' size ratio: 99%% within %.3f, largest %.3f" % (p99, largest))
-c.check(p99 <= 1.35 and largest <= 1.6, "grading: 99%% of neighbours within %.3f, largest %.3f"
-        % (p99, largest))
+T.check_grading(c, simple.servermanager.Fetch(sized_surface))
 
-mesh_file = os.path.join(tempfile.mkdtemp(), "sized.vtu")
-T.save(mesh_file, simple.OutputPort(sized_tets, 0))
-report = T.meshcheck(mesh_file)
-if report is not None:
-    c.check(report.get("ok"), "meshcheck: %s" % str(report)[:2000])
-    dihedral = report.get("quality", {}).get("dihedral_min_deg", 0)
-    print("min dihedral %.2f deg, mean S %.3f" % (dihedral, report.get("quality", {}).get("S_mean", 0)))
-    c.check(dihedral >= 10, "min dihedral %.2f deg < 10" % dihedral)
+T.check_tets(c, simple.OutputPort(sized_tets, 0))
 
 # An array the size field does not have: an error that names it and lists what there is.
 for proxy in (BRepSurfaceMesh(Input=reader, SizeField=field, SizeArray="Spacing"),  # noqa: F821
