@@ -36,7 +36,7 @@ struct LocalMesh
 // Meshes the solids of this rank's `input` into `output` and its boundary triangles.
 LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
                           vtkDataSet* input,
-                          const afm::SizeFunction* sizeField,
+                          const afm::DataSetSizeField* sizeField,
                           vtkUnstructuredGrid* output,
                           vtkUnstructuredGrid* boundary)
 {
@@ -74,6 +74,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   if (sizeField)
   {
     options.sizeField = [sizeField](const Eigen::Vector3d& x) { return sizeField->size(x); };
+    options.sizeFieldSamples = std::make_shared<const afm::SizeSamples>(sizeField->samples());
   }
   options.progress = [self](double f) { self->UpdateProgress(0.98 * f); };
   options.abortRequested = [self]() { return self->CheckAbort(); };

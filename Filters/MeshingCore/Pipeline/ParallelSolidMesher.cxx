@@ -36,6 +36,7 @@ void meshOne(size_t index,
   af.elementSize = options.elementSize;
   af.growthRate = options.growthRate;
   af.sizeField = options.sizeField;
+  af.sizeFieldSamples = options.sizeFieldSamples;
   // The advancing front takes the larger share of a solid's time; optimization the rest.
   const double frontShare = options.optimize ? 0.7 : 1.0;
   af.progress = [&progress, frontShare](double f) { progress.store(frontShare * f); };

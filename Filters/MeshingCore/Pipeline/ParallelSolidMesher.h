@@ -22,6 +22,7 @@ struct SolidMeshingOptions
   int optimizationPasses = defaultOptimizationPasses;
   int threads = 0;                                         // 0: one per core
   std::function<double(const Eigen::Vector3d&)> sizeField; // see TetrahedralizeOptions
+  std::shared_ptr<const SizeSamples> sizeFieldSamples;     // see TetrahedralizeOptions
   std::function<void(double)> progress;                    // called on the calling thread only
   std::function<bool()> abortRequested;                    // called on the calling thread only
   // The memory watchdog: below memoryReserveBytes of availableMemoryBytes() (-1: unknown) the

@@ -154,7 +154,8 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
                                 valid.triangles,
                                 attemptOptions.elementSize,
                                 attemptOptions.growthRate,
-                                options.sizeField);
+                                options.sizeField,
+                                options.sizeFieldSamples.get());
     MeshState state(surface.points);
     for (const auto& t : valid.triangles)
       state.front.addFace(t);

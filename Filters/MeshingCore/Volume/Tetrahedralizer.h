@@ -8,7 +8,9 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace afm
@@ -39,6 +41,8 @@ const char* operatorName(Operator);
 // The interior growth rate every layer defaults to (the filter's GrowthRate property too).
 constexpr double defaultVolumeGrowthRate = 1.2;
 
+using SizeSamples = std::vector<std::pair<Eigen::Vector3d, double>>;
+
 struct TetrahedralizeOptions
 {
   double elementSize = 0; // 0: from the surface only; >0 caps the interior size
@@ -50,6 +54,9 @@ struct TetrahedralizeOptions
   // A wanted size at any point (<= 0 or NaN: none), thread-safe; the interior size is the
   // smallest of it and the graded surface sizes, graded from it by growthRate too. May be empty.
   std::function<double(const Eigen::Vector3d&)> sizeField;
+  // Points where sizeField is given (its data's points, with their sizes): the interior grades
+  // from them as from the surface nodes, also where the field changes within a few elements.
+  std::shared_ptr<const SizeSamples> sizeFieldSamples;
   // Diagnostics: message(level, text) for every level <= verbosity (1: the driver's totals per
   // run, 2: also each recovery step); called on the meshing thread, may be empty.
   int verbosity = 0;

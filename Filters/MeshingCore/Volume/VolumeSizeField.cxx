@@ -9,11 +9,14 @@
 namespace afm
 {
 
-VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
-                                 const std::vector<std::array<int, 3>>& triangles,
-                                 double elementSize,
-                                 double growthRate,
-                                 const std::function<double(const Eigen::Vector3d&)>& wanted)
+VolumeSizeField::VolumeSizeField(
+  const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double elementSize,
+  double growthRate,
+  const std::function<double(const Eigen::Vector3d&)>& wanted,
+  const std::vector<std::pair<Eigen::Vector3d, double>>* wantedSamples)
+  : WantedSamples(wantedSamples)
 {
   Slope = std::max(0.0, growthRate - 1.0);
   // Surface size per node: mean length of its edges.
@@ -55,6 +58,7 @@ VolumeSizeField::VolumeSizeField(const std::vector<Eigen::Vector3d>& points,
   Values.assign(static_cast<std::size_t>(Dims[0]) * Dims[1] * Dims[2], Cap);
   if (wanted)
   {
+    WantedAt = wanted;
     Wanted.resize(Values.size());
     for (int k = 0; k < Dims[2]; ++k)
       for (int j = 0; j < Dims[1]; ++j)
@@ -111,21 +115,21 @@ void VolumeSizeField::propagate(const std::vector<Eigen::Vector3d>& points,
       if (Values[index] < Cap)
         queue.push({ Values[index], static_cast<int>(index) });
   }
-  for (std::size_t n = 0; n < points.size(); ++n)
+  // The grid nodes of the cell holding x get h graded to them.
+  const auto seed = [&](const Eigen::Vector3d& x, double h)
   {
-    if (nodeSize[n] == 0)
-      continue;
-    const double h = nodeSize[n];
-    const Eigen::Vector3d g = (points[n] - Origin) / Spacing;
+    const Eigen::Vector3d g = (x - Origin) / Spacing;
     const int i0 = static_cast<int>(std::floor(g.x())), j0 = static_cast<int>(std::floor(g.y())),
               k0 = static_cast<int>(std::floor(g.z()));
+    if (i0 < 0 || j0 < 0 || k0 < 0 || i0 + 1 >= Dims[0] || j0 + 1 >= Dims[1] || k0 + 1 >= Dims[2])
+      return; // outside the grid (an outside sample)
     for (int dk = 0; dk <= 1; ++dk)
       for (int dj = 0; dj <= 1; ++dj)
         for (int di = 0; di <= 1; ++di)
         {
           const int i = i0 + di, j = j0 + dj, k = k0 + dk;
           const Eigen::Vector3d node = Origin + Spacing * Eigen::Vector3d(i, j, k);
-          const double value = h + Slope * (node - points[n]).norm();
+          const double value = h + Slope * (node - x).norm();
           const int index = cellIndex(i, j, k);
           if (value < Values[index])
           {
@@ -133,7 +137,14 @@ void VolumeSizeField::propagate(const std::vector<Eigen::Vector3d>& points,
             queue.push({ value, index });
           }
         }
-  }
+  };
+  for (std::size_t n = 0; n < points.size(); ++n)
+    if (nodeSize[n] != 0)
+      seed(points[n], nodeSize[n]);
+  if (WantedSamples)
+    for (const auto& [x, h] : *WantedSamples)
+      if (h > 0 && h < Cap)
+        seed(x, h);
   while (!queue.empty())
   {
     const auto [value, index] = queue.top();
@@ -178,6 +189,12 @@ double VolumeSizeField::sizeAt(const Eigen::Vector3d& x) const
         const double w = (di ? fx : 1 - fx) * (dj ? fy : 1 - fy) * (dk ? fz : 1 - fz);
         value += w * Values[cellIndex(i + di, j + dj, k + dk)];
       }
+  if (WantedAt)
+  {
+    const double h = WantedAt(x);
+    if (h > 0 && h < value)
+      value = h;
+  }
   return std::min(value, Cap);
 }
 

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace afm
@@ -21,7 +22,8 @@ public:
                   const std::vector<std::array<int, 3>>& triangles,
                   double elementSize,
                   double growthRate,
-                  const std::function<double(const Eigen::Vector3d&)>& wanted = {});
+                  const std::function<double(const Eigen::Vector3d&)>& wanted = {},
+                  const std::vector<std::pair<Eigen::Vector3d, double>>* wantedSamples = nullptr);
 
   double sizeAt(const Eigen::Vector3d& x) const;
   double minimumSize() const { return Minimum; }
@@ -35,6 +37,10 @@ private:
   std::array<int, 3> Dims{ 1, 1, 1 };
   std::vector<double> Values; // at grid nodes
   std::vector<double> Wanted; // the outside size function at grid nodes (empty: none)
+  // The outside size function itself: where it changes within a grid cell (a ball smaller
+  // than the cell), the grid alone would miss it.
+  std::function<double(const Eigen::Vector3d&)> WantedAt;
+  const std::vector<std::pair<Eigen::Vector3d, double>>* WantedSamples = nullptr; // seeds too
   double Cap = 0;
   double Minimum = 0;
   double Slope = 0.2;
