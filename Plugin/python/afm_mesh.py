@@ -155,6 +155,31 @@ def print_summary(model, fd_owner):
         print("sewn at      %.3g %s" % (sew, unit))
 
 
+def write_exodus(mesh, path):
+    """The mesh as Exodus II with one element block per solid (block id SolidId + 1: Exodus ids
+    are positive). ParaView 5.11's writer factory does not offer its Exodus writer for these
+    extensions, and its proxy has no block-id array property: VTK's writer is used directly."""
+    from paraview.vtk.vtkCommonDataModel import vtkUnstructuredGrid
+    from paraview.vtk.vtkCommonCore import vtkIntArray
+    from paraview.vtk.vtkIOExodus import vtkExodusIIWriter
+    grid = vtkUnstructuredGrid()
+    grid.ShallowCopy(mesh)
+    solid = grid.GetCellData().GetArray("SolidId")
+    blocks = vtkIntArray()
+    blocks.SetName("ObjectId")
+    blocks.SetNumberOfTuples(grid.GetNumberOfCells())
+    for cell in range(grid.GetNumberOfCells()):
+        blocks.SetValue(cell, int(solid.GetValue(cell)) + 1)
+    grid.GetCellData().AddArray(blocks)
+    writer = vtkExodusIIWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(grid)
+    writer.SetBlockIdArrayName("ObjectId")
+    writer.WriteAllTimeStepsOff()
+    if not writer.Write():
+        raise RuntimeError("the Exodus writer failed")
+
+
 def print_statistics(mesh):
     """What made the elements: operators (of the final mesh), the advancing front's check levels,
     recoveries and fallback runs."""
@@ -312,12 +337,7 @@ def main(argv):
                 if error:
                     raise RuntimeError(error)
             elif ext.lower() in EXODUS_EXTENSIONS:
-                # ParaView 5.11's writer factory does not offer its ExodusIIWriter for these
-                # extensions ("No matching writer found"); the writer proxy itself works.
-                writer = simple.servermanager.writers.ExodusIIWriter(Input=simple.OutputPort(tets, 0),
-                                                                     FileName=partial)
-                writer.UpdatePipeline()
-                simple.Delete(writer)
+                write_exodus(mesh, partial)
             else:
                 simple.SaveData(partial, proxy=simple.OutputPort(tets, 0), **options)
         except Exception as error:  # noqa: BLE001 (report whatever the writer raised)

@@ -59,6 +59,21 @@ if os.path.exists(exo):
              vtu.GetNumberOfCells(), vtu.GetNumberOfPoints()))
     c.check(grid.GetCellData().GetArray("NormalizedRadiusRatio") is not None,
             "Exodus file lacks NormalizedRadiusRatio")
+# Two solids: one element block each (block id SolidId + 1).
+exo2 = os.path.join(tmp, "two_boxes.exo")
+p = subprocess.run([exe, os.path.join(T.DATA_DIR, "two_boxes.igs"), "-o", exo2],
+                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=600)
+c.check(p.returncode == 0 and os.path.exists(exo2), "Exodus two_boxes: exit %d" % p.returncode)
+if os.path.exists(exo2):
+    blocks = simple.servermanager.Fetch(simple.ExodusIIReader(FileName=exo2))
+    counts = []
+    it = blocks.NewIterator()
+    it.InitTraversal()
+    while not it.IsDoneWithTraversal():
+        counts.append(it.GetCurrentDataObject().GetNumberOfCells())
+        it.GoToNextItem()
+    print("two_boxes.exo: element blocks with %s cells" % counts)
+    c.check(len(counts) == 2 and min(counts) > 0, "two_boxes.exo: blocks %s" % counts)
 
 # On a terminal each stage shows its progress on one line (pvpython's sys.stderr is never a
 # terminal, so this needs the process's own standard error).
