@@ -2,7 +2,6 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendFilter.h"
-#include "vtkCellType.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
