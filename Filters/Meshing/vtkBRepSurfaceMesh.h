@@ -39,7 +39,8 @@ public:
   vtkSetClampMacro(ElementSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ElementSize, double);
 
-  /// Smallest edge length curvature refinement may ask for; 0: ElementSize / 100.
+  /// Smallest edge length curvature refinement may ask for; 0: ElementSize / 100, less where a
+  /// full turn would get fewer than 4 elements (down to ElementSize / 1000).
   vtkSetClampMacro(MinElementSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinElementSize, double);
 

@@ -479,6 +479,14 @@ FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
   }
   removeInteriorNodesForQuality(mesh, options.nodeRemovalCutoff);
   swapEdgesForQuality(mesh);
+  // Where the size is about half a circumference (a thin rod), the metric is content with one
+  // triangle across half a turn, flat through the axis and the same for both halves of the rod:
+  // split those, then let the optimizers rework the new points; a split refused next to an
+  // earlier point is tried again once the swaps have joined its neighbours to that point.
+  for (int split = 0; split < 4 && frontal.splitTrianglesAcrossTurns().inserted > 0; ++split)
+    for (int round = 0; round < options.optimizationRounds; ++round)
+      if (swapEdgesForQuality(mesh) == 0 && smoothInteriorNodes(mesh, metric, 1) == 0)
+        break;
 
   mesh.countKeyEdges();
   FaceMesh result;

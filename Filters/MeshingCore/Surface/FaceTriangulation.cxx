@@ -3,6 +3,7 @@
 #include "TriangleQuality.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <tuple>
 
 namespace afm
@@ -65,19 +66,161 @@ double FaceTriangulation::quality(int a, int b, int c) const
   return triangleRadiusRatio(xa, xb, xc);
 }
 
+namespace
+{
+constexpr double kMinNormalCosine = 0.35; // about 70 degrees
+constexpr double kMaxEdgeCosine = -0.8;   // an edge's ends about 145 degrees apart
+
+// Unit normal of the surface at uv; zero where Su x Sv is too small to have a direction.
+Eigen::Vector3d unitNormal(const ParametricSurface& surface,
+                           const Eigen::Vector2d& uv,
+                           double relativeTolerance)
+{
+  const SurfaceDerivatives d = surface.derivatives(uv.x(), uv.y());
+  const Eigen::Vector3d n = d.su.cross(d.sv);
+  return n.norm() > relativeTolerance * d.su.norm() * d.sv.norm() ? Eigen::Vector3d(n.normalized())
+                                                                  : Eigen::Vector3d::Zero();
+}
+} // namespace
+
 bool FaceTriangulation::turnsAwayFromSurface(int a, int b, int c) const
 {
-  constexpr double kMinNormalCosine = 0.35;
   const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];
   const Eigen::Vector3d normal =
     (xyz[static_cast<std::size_t>(b)] - xa).cross(xyz[static_cast<std::size_t>(c)] - xa);
+  const double length = normal.norm();
+  if (!(length > 0))
+    return false; // a triangle without area: nothing to compare
   const Eigen::Vector2d centroid = (tri.point(a) + tri.point(b) + tri.point(c)) / 3.0;
-  const SurfaceDerivatives d = surface->derivatives(centroid.x(), centroid.y());
-  const Eigen::Vector3d surfaceNormal = d.su.cross(d.sv);
-  const double scale = normal.norm() * surfaceNormal.norm();
-  if (!(surfaceNormal.norm() > 1e-9 * d.su.norm() * d.sv.norm()) || !(scale > 0))
-    return false; // a pole, or a triangle without area: nothing to compare
-  return normal.dot(surfaceNormal) < kMinNormalCosine * scale;
+  const Eigen::Vector3d n = unitNormal(*surface, centroid, 1e-9);
+  if (!n.isZero() && normal.dot(n) < kMinNormalCosine * length)
+    return true;
+  return spansTurn(a, b, c);
+}
+
+bool FaceTriangulation::spansTurn(int a, int b, int c) const
+{
+  if (!surface)
+    return false;
+  const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];
+  const Eigen::Vector3d normal =
+    (xyz[static_cast<std::size_t>(b)] - xa).cross(xyz[static_cast<std::size_t>(c)] - xa);
+  const double length = normal.norm();
+  if (!(length > 0))
+    return false;
+  const int corners[4] = { a, b, c, a };
+  for (int k = 0; k < 3; ++k)
+    if (normalCosine(corners[k], corners[k + 1]) < kMaxEdgeCosine &&
+        !isBoundarySegment(corners[k], corners[k + 1]))
+      return true;
+  auto disagrees = [&](const Eigen::Vector3d& n)
+  { return !n.isZero() && normal.dot(n) < kMinNormalCosine * length; };
+  // The corners' normals are cached: most triangles end here without evaluating the surface.
+  if (!disagrees(vertexNormal(a)) && !disagrees(vertexNormal(b)) && !disagrees(vertexNormal(c)))
+    return false;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector2d mid = 0.5 * (tri.point(corners[k]) + tri.point(corners[k + 1]));
+    if (disagrees(unitNormal(*surface, mid, 1e-6)))
+      return true;
+  }
+  return false;
+}
+
+int FaceTriangulation::mostTurningEdge(int t) const
+{
+  const Triangulation2D::Triangle& tr = tri.triangle(t);
+  int best = -1;
+  double lowest = 2;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (tr.constrained[static_cast<std::size_t>(i)])
+      continue;
+    const double cosine = normalCosine(tr.v[static_cast<std::size_t>(Triangulation2D::next(i))],
+                                       tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))]);
+    if (cosine < lowest)
+    {
+      lowest = cosine;
+      best = i;
+    }
+  }
+  return best;
+}
+
+bool FaceTriangulation::spansTurnAwayFromItsBoundary(int t) const
+{
+  const Triangulation2D::Triangle& tr = tri.triangle(t);
+  if (!spansTurn(tr.v[0], tr.v[1], tr.v[2]))
+    return false;
+  for (int i = 0; i < 3; ++i)
+  {
+    const int p = tr.v[static_cast<std::size_t>(Triangulation2D::next(i))];
+    const int q = tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))];
+    if (!tr.constrained[static_cast<std::size_t>(i)] || normalCosine(p, q) >= kMinNormalCosine)
+      continue;
+    // A boundary segment across the turn: every triangle on it spans, and the best has its apex
+    // facing the segment's middle. One whose apex faces away (towards an end) is split.
+    const Eigen::Vector3d middle = unitNormal(*surface, 0.5 * (tri.point(p) + tri.point(q)), 1e-6);
+    const Eigen::Vector3d apex = vertexNormal(tr.v[static_cast<std::size_t>(i)]);
+    if (middle.isZero() || apex.isZero() || middle.dot(apex) >= kMinNormalCosine)
+      return false;
+  }
+  return true;
+}
+
+bool FaceTriangulation::isBoundarySegment(int a, int b) const
+{
+  if (!boundarySegmentsBuilt_)
+  {
+    // Constrained edges are the boundary: the mesher never adds or splits them.
+    for (int t = 0; t < tri.triangleCount(); ++t)
+    {
+      const Triangulation2D::Triangle& tr = tri.triangle(t);
+      if (!tr.alive)
+        continue;
+      for (int i = 0; i < 3; ++i)
+        if (tr.constrained[static_cast<std::size_t>(i)])
+        {
+          const auto p =
+            static_cast<std::uint32_t>(tr.v[static_cast<std::size_t>(Triangulation2D::next(i))]);
+          const auto q =
+            static_cast<std::uint32_t>(tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))]);
+          boundarySegments_.insert((static_cast<std::uint64_t>(std::min(p, q)) << 32) |
+                                   std::max(p, q));
+        }
+    }
+    boundarySegmentsBuilt_ = true;
+  }
+  const auto p = static_cast<std::uint32_t>(a), q = static_cast<std::uint32_t>(b);
+  return boundarySegments_.count((static_cast<std::uint64_t>(std::min(p, q)) << 32) |
+                                 std::max(p, q)) > 0;
+}
+
+double FaceTriangulation::normalCosine(int a, int b) const
+{
+  const Eigen::Vector3d na = vertexNormal(a), nb = vertexNormal(b);
+  return na.isZero() || nb.isZero() ? 1.0 : na.dot(nb);
+}
+
+Eigen::Vector3d FaceTriangulation::vertexNormal(int v) const
+{
+  const auto i = static_cast<std::size_t>(v);
+  if (normal_.size() <= i)
+  {
+    normal_.resize(i + 1);
+    normalUV_.resize(i + 1);
+    normalKnown_.resize(i + 1, 0);
+  }
+  const Eigen::Vector2d& uv = tri.point(v);
+  if (!normalKnown_[i] || normalUV_[i] != uv)
+  {
+    // A stricter test than at the centroid: corners sit on poles and degenerate edges, where
+    // the direction of a nearly vanishing cross product means nothing.
+    normal_[i] = unitNormal(*surface, uv, 1e-6);
+    normalUV_[i] = uv;
+    normalKnown_[i] = 1;
+  }
+  return normal_[i];
 }
 
 double FaceTriangulation::quality(int t) const

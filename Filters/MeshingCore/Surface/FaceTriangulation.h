@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace afm
@@ -39,9 +40,24 @@ struct FaceTriangulation
   /// 3D normalized radius ratio of the triangle on vertices a, b, c; 0 when a node repeats, or
   /// when its 3D normal is more than about 70 degrees off the surface normal at its uv centroid
   /// (a uv sliver through three nodes of one curved edge whose pcurve is a uv line: in 3D a flat
-  /// triangle across the surface, e.g. a half disc across a coarsely meshed hole).
+  /// triangle across the surface, e.g. a half disc across a coarsely meshed hole) or at one of
+  /// its corners (a triangle spanning half a turn of a cylinder, whose centroid normal agrees).
   double quality(int a, int b, int c) const;
   double quality(int t) const;
+  /// True when the triangle spans so much of a curved surface that its normal is more than about
+  /// 70 degrees off the surface normal at a corner and at an edge midpoint (e.g. the flat
+  /// triangle across the diameter of a half cylinder between its two straight edges, whose
+  /// centroid normal agrees with it), or when an edge that is no boundary segment joins points
+  /// whose normals are over 145 degrees apart (it passes near the axis of a rod, where the other
+  /// half of the rod may take it too). Cheap: the corners' normals are cached.
+  bool spansTurn(int a, int b, int c) const;
+  /// The unconstrained local edge of triangle t whose ends' surface normals differ most (the
+  /// edge a point should split when t spans a turn); -1 when every edge is constrained.
+  int mostTurningEdge(int t) const;
+  /// True when triangle t spans a turn and splitting it can help: not when it stands on a
+  /// boundary segment across the turn (every triangle on that spans) with its apex facing the
+  /// segment's middle.
+  bool spansTurnAwayFromItsBoundary(int t) const;
 
   /// Directed node-id edges of the non-collapsed triangles. On a valid surface each occurs once;
   /// twice means two uv triangles claim the same 3D edge from the same side (a tangle across a
@@ -60,6 +76,17 @@ struct FaceTriangulation
 private:
   bool shared(int v) const { return sharedKey[static_cast<std::size_t>(v)]; }
   bool turnsAwayFromSurface(int a, int b, int c) const;
+  /// Unit surface normal at vertex v, zero where the parametrization is singular (a pole).
+  /// Cached per vertex: recomputed only when the vertex has moved in uv since.
+  Eigen::Vector3d vertexNormal(int v) const;
+  /// Cosine between the surface normals at vertices a and b (1 where one is undefined).
+  double normalCosine(int a, int b) const;
+  mutable std::vector<Eigen::Vector3d> normal_;
+  mutable std::vector<Eigen::Vector2d> normalUV_;
+  mutable std::vector<char> normalKnown_;
+  bool isBoundarySegment(int a, int b) const;
+  mutable std::unordered_set<std::uint64_t> boundarySegments_; ///< built on first use
+  mutable bool boundarySegmentsBuilt_ = false;
   std::uint64_t keyEdge(int a, int b) const;
   std::unordered_map<std::uint64_t, int> keyEdgeCount_;
 };

@@ -95,7 +95,9 @@ int FrontalMesher2D::bestFrontEdge(int t) const
 void FrontalMesher2D::updateQueue(int t)
 {
   TriangleData& d = data_[static_cast<std::size_t>(t)];
-  const bool wanted = mesh_.tri.triangle(t).alive && !d.accepted && bestFrontEdge(t) >= 0;
+  // Splits need no front edge: their point is not built on one.
+  const bool wanted =
+    mesh_.tri.triangle(t).alive && !d.accepted && (splitting_ || bestFrontEdge(t) >= 0);
   if (d.queuedKey >= 0 && (!wanted || d.queuedKey != d.radius))
   {
     queue_.erase({ d.queuedKey, t });
@@ -193,10 +195,37 @@ bool FrontalMesher2D::newPoint(int t, int i, Eigen::Vector2d& x) const
   return true;
 }
 
-bool FrontalMesher2D::tooClose(const Eigen::Vector2d& x, int containing) const
+bool FrontalMesher2D::spans(int t) const
+{
+  return mesh_.spansTurnAwayFromItsBoundary(t);
+}
+
+bool FrontalMesher2D::accepted(int t) const
+{
+  return splitting_ ? !spans(t) : data_[static_cast<std::size_t>(t)].radius < options_.acceptRadius;
+}
+
+bool FrontalMesher2D::splitPoint(int t, Eigen::Vector2d& x) const
+{
+  // The middle of the edge whose ends face most apart, moved a little into the triangle so the
+  // insertion does not start on an edge. Rebay's point would sit next to the far corner.
+  const int i = mesh_.mostTurningEdge(t);
+  if (i < 0)
+    return false;
+  const Triangulation2D::Triangle& tr = mesh_.tri.triangle(t);
+  const Eigen::Vector2d& a =
+    mesh_.tri.point(tr.v[static_cast<std::size_t>(Triangulation2D::next(i))]);
+  const Eigen::Vector2d& b =
+    mesh_.tri.point(tr.v[static_cast<std::size_t>(Triangulation2D::prev(i))]);
+  const Eigen::Vector2d& c = mesh_.tri.point(tr.v[static_cast<std::size_t>(i)]);
+  x = metric_.clamp(0.9 * (0.5 * (a + b)) + 0.1 * c);
+  return true;
+}
+
+bool FrontalMesher2D::tooClose(const Eigen::Vector2d& x, int containing, double distance) const
 {
   const Eigen::Matrix2d m = metric_.metric(x);
-  const double limit2 = options_.minPointDistance * options_.minPointDistance;
+  const double limit2 = distance * distance;
   auto check = [&](int t)
   {
     for (int v : mesh_.tri.triangle(t).v)
@@ -217,6 +246,24 @@ bool FrontalMesher2D::tooClose(const Eigen::Vector2d& x, int containing) const
 
 FrontalMesherReport FrontalMesher2D::run()
 {
+  splitting_ = false;
+  return advance();
+}
+
+FrontalMesherReport FrontalMesher2D::splitTrianglesAcrossTurns()
+{
+  // Most faces have none: look before building the circles of every triangle.
+  bool any = false;
+  for (int t = 0; t < mesh_.tri.triangleCount() && !any; ++t)
+    any = mesh_.tri.triangle(t).alive && !mesh_.collapsed(t) && spans(t);
+  if (!any)
+    return {};
+  splitting_ = true;
+  return advance();
+}
+
+FrontalMesherReport FrontalMesher2D::advance()
+{
   FrontalMesherReport report;
   data_.assign(static_cast<std::size_t>(mesh_.tri.triangleCount()), TriangleData());
   data_.reserve(4 * data_.size() + 1024);
@@ -224,8 +271,7 @@ FrontalMesherReport FrontalMesher2D::run()
     if (mesh_.tri.triangle(t).alive)
     {
       computeCircle(t);
-      data_[static_cast<std::size_t>(t)].accepted =
-        data_[static_cast<std::size_t>(t)].radius < options_.acceptRadius;
+      data_[static_cast<std::size_t>(t)].accepted = accepted(t);
     }
   for (int t = 0; t < mesh_.tri.triangleCount(); ++t)
     if (mesh_.tri.triangle(t).alive)
@@ -239,13 +285,16 @@ FrontalMesherReport FrontalMesher2D::run()
       break;
     }
     const int t = queue_.begin()->second;
+    // A triangle across a turn of the surface is split where it strays most from it; its point
+    // may come closer to the others (a thin rod: the size is about its half circumference).
     const int edge = bestFrontEdge(t);
     Eigen::Vector2d x;
     int containing = -1;
-    if (edge >= 0 && newPoint(t, edge, x))
+    if (splitting_ ? splitPoint(t, x) : edge >= 0 && newPoint(t, edge, x))
       containing = mesh_.tri.locate(x, t, 1000);
+    const double spacing = splitting_ ? 0.5 * options_.minPointDistance : options_.minPointDistance;
     Triangulation2D::Insertion insertion;
-    const bool inserted = containing >= 0 && !tooClose(x, containing) &&
+    const bool inserted = containing >= 0 && !tooClose(x, containing, spacing) &&
                           mesh_.tri.insert(
                             x,
                             containing,
@@ -272,8 +321,7 @@ FrontalMesherReport FrontalMesher2D::run()
     for (int c : insertion.created)
     {
       computeCircle(c);
-      data_[static_cast<std::size_t>(c)].accepted =
-        data_[static_cast<std::size_t>(c)].radius < options_.acceptRadius;
+      data_[static_cast<std::size_t>(c)].accepted = accepted(c);
     }
     for (int c : insertion.created)
     {

@@ -38,6 +38,9 @@ public:
   /// Inserts points until every triangle is accepted or was rejected once. Bounded: every
   /// iteration inserts a point (at most maxPoints) or retires a triangle for good.
   FrontalMesherReport run();
+  /// Splits the triangles that span a turn of the surface (FaceTriangulation::spansTurn), and
+  /// those the splits make, until none does or each was tried once; nothing else is refined.
+  FrontalMesherReport splitTrianglesAcrossTurns();
 
 private:
   struct TriangleData
@@ -55,7 +58,12 @@ private:
   void updateQueue(int t);
   void retire(int t);
   bool newPoint(int t, int i, Eigen::Vector2d& x) const;
-  bool tooClose(const Eigen::Vector2d& x, int containing) const;
+  bool tooClose(const Eigen::Vector2d& x, int containing, double distance) const;
+  bool spans(int t) const;
+  FrontalMesherReport advance();
+  bool accepted(int t) const; ///< small enough; when splitting, not across a turn
+  /// The point that splits a triangle spanning a turn (see FaceTriangulation::spansTurn).
+  bool splitPoint(int t, Eigen::Vector2d& x) const;
   bool inCircle(int t, const Eigen::Vector2d& x) const;
 
   FaceTriangulation& mesh_;
@@ -70,6 +78,7 @@ private:
     }
   };
   std::set<std::pair<double, int>, QueueOrder> queue_;
+  bool splitting_ = false;
 };
 
 } // namespace afm

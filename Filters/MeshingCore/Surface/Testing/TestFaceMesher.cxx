@@ -422,7 +422,33 @@ TEST(FaceMesher, TubeThinnerThanTheElementSize)
   appendSegment(loop, cylinder, size, ids, Eigen::Vector2d(0, 1), Eigen::Vector2d(0, 0));
   FaceMesh mesh;
   const MeshStatistics stats = meshAndCheck("thin tube", cylinder, size, { loop }, &mesh);
-  expectTargets(stats);
+  // Below the usual targets: at 3.5 elements around, the best-shaped triangles in 3D wrap round
+  // the tube (a corner and an edge midpoint over 90 degrees off their normal), cutting through
+  // it; those are refused.
+  expectQuality(stats, 0.95, 20.0, 0.85);
+  for (const auto& t : mesh.triangles)
+  {
+    const FaceMeshNode* corners[3] = { &mesh.nodes[static_cast<std::size_t>(t[0])],
+                                       &mesh.nodes[static_cast<std::size_t>(t[1])],
+                                       &mesh.nodes[static_cast<std::size_t>(t[2])] };
+    const Eigen::Vector3d normal = (corners[1]->point - corners[0]->point)
+                                     .cross(corners[2]->point - corners[0]->point)
+                                     .normalized();
+    auto cosine = [&](const Eigen::Vector2d& uv)
+    {
+      const SurfaceDerivatives d = cylinder.derivatives(uv.x(), uv.y());
+      return normal.dot(d.su.cross(d.sv).normalized());
+    };
+    double corner = 1, midpoint = 1;
+    for (int k = 0; k < 3; ++k)
+    {
+      corner = std::min(corner, cosine(corners[k]->uv));
+      midpoint = std::min(midpoint, cosine(0.5 * (corners[k]->uv + corners[(k + 1) % 3]->uv)));
+    }
+    EXPECT_TRUE(corner > 0.35 || midpoint > 0.35)
+      << "a triangle wraps round the tube at uv " << corners[0]->uv.transpose() << " (corner "
+      << corner << ", edge midpoint " << midpoint << ")";
+  }
   EXPECT_GT(mesh.interiorNodeCount(), 20u);
   // The triangulated tube has a triangular cross-section at the ends: area below the cylinder's.
   EXPECT_GT(stats.area, 0.8 * 2 * M_PI * 0.02);

@@ -288,6 +288,51 @@ TEST(FaceMesherFamilies, CoarseArcIsNotBridgedByAFlatTriangle)
   }
 }
 
+// A rod of radius 5 written as two half cylinders (as1_motor's rods), meshed at about half its
+// circumference: each arc is one segment, so the metric is content with triangles from one
+// straight edge to the other. Those are flat through the axis and the same for both halves
+// (the rod's surface is then not closed); the face mesher must split them.
+TEST(FaceMesherFamilies, HalvesOfAThinRodAreNotBridgedAcrossTheAxis)
+{
+  Cylinder cylinder(5.0);
+  UniformSizeField size(14.9);
+  NodeRegistry ids;
+  std::map<std::pair<int, int>, int> directedEdges;
+  int nextInteriorId = 1000000;
+  for (const double u0 : { 0.0, M_PI })
+  {
+    const double u1 = u0 + M_PI;
+    BoundaryLoop loop;
+    appendSegment(loop, cylinder, size, ids, V2(u0, 0), V2(u1, 0));
+    appendSegment(loop, cylinder, size, ids, V2(u1, 0), V2(u1, 90));
+    appendSegment(loop, cylinder, size, ids, V2(u1, 90), V2(u0, 90));
+    appendSegment(loop, cylinder, size, ids, V2(u0, 90), V2(u0, 0));
+    const FaceMesh mesh = meshFace(cylinder, size, { loop });
+    expectValidMesh(mesh, cylinder, { loop });
+    std::vector<int> id(mesh.nodes.size());
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+      id[n] = mesh.nodes[n].boundaryId >= 0 ? mesh.nodes[n].boundaryId : nextInteriorId++;
+
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k)
+        ++directedEdges[{ id[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])],
+                          id[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 3)])] }];
+  }
+  // The two halves together: every edge once each way, except on the end circles.
+  int bad = 0;
+  for (const auto& [edge, uses] : directedEdges)
+  {
+    const auto back = directedEdges.find({ edge.second, edge.first });
+    const bool onEnd = edge.first < 1000000 && edge.second < 1000000 &&
+                       std::abs(ids.point(edge.first).z() - ids.point(edge.second).z()) < 1e-9 &&
+                       (std::abs(ids.point(edge.first).z()) < 1e-9 ||
+                        std::abs(ids.point(edge.first).z() - 90) < 1e-9);
+    if (uses != 1 || (!onEnd && (back == directedEdges.end() || back->second != 1)))
+      ++bad;
+  }
+  EXPECT_EQ(bad, 0) << "edges of the two half cylinders not used once each way";
+}
+
 // A cylinder of radius 4000 with two notches cut from its top edge (as1_motor face 120), the
 // loop as the filter gives it: its uv rectangle is 2 pi by 4000 wide. The plain parameter plane
 // cannot recover a seam segment there; the scaled plane can, but the two copies of a seam node,
