@@ -146,8 +146,7 @@
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Smallest edge length the curvature refinement may ask for. 0 uses
-          ElementSize / 100, and less where a full turn of curvature (a thin rod, a small hole)
-          would otherwise get fewer than 4 elements, but never less than ElementSize / 1000.</Documentation>
+          ElementSize / 100.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CurvatureElements" command="SetCurvatureElements"
         number_of_elements="1" default_values="12">

@@ -118,8 +118,6 @@ void SurfaceMesher::buildSizeField()
   SizeParameters p;
   p.elementSize = Options.elementSize > 0 ? Options.elementSize : diagonal / 20.0;
   p.minElementSize = Options.minElementSize > 0 ? Options.minElementSize : p.elementSize / 100.0;
-  // An automatic minimum yields to 4 elements per full turn, down to 1/1000 of the size.
-  p.curvatureFloor = Options.minElementSize > 0 ? 0.0 : p.elementSize / 1000.0;
   p.curvatureElements = Options.curvatureElements;
   p.growthRate = Options.growthRate;
   Result.elementSize = p.elementSize;

@@ -39,8 +39,7 @@ public:
   vtkSetClampMacro(ElementSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ElementSize, double);
 
-  /// Smallest edge length curvature refinement may ask for; 0: ElementSize / 100, less where a
-  /// full turn would get fewer than 4 elements (down to ElementSize / 1000).
+  /// Smallest edge length curvature refinement may ask for; 0: ElementSize / 100.
   vtkSetClampMacro(MinElementSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinElementSize, double);
 

@@ -12,19 +12,12 @@ GradedSizeField::GradedSizeField(const SizeParameters& parameters)
 {
   parameters_.growthRate = std::max(parameters_.growthRate, 1.01);
   parameters_.minElementSize = std::clamp(parameters_.minElementSize, 0.0, parameters_.elementSize);
-  parameters_.curvatureFloor =
-    std::clamp(parameters_.curvatureFloor, 0.0, parameters_.minElementSize);
   slope_ = parameters_.growthRate - 1.0;
 }
 
 void GradedSizeField::addSizeSource(const Eigen::Vector3d& x, double h)
 {
-  addSource(x, h, parameters_.minElementSize);
-}
-
-void GradedSizeField::addSource(const Eigen::Vector3d& x, double h, double lowest)
-{
-  h = std::clamp(h, lowest, parameters_.elementSize);
+  h = std::clamp(h, parameters_.minElementSize, parameters_.elementSize);
   if (h >= parameters_.elementSize || size(x) <= h)
     return; // dominated: the field already asks for h or less here
   sources_.push_back({ x, h });
@@ -97,10 +90,7 @@ void GradedSizeField::addCurvatureSample(const Eigen::Vector3d& x, double kappa)
 {
   if (parameters_.curvatureElements <= 0 || !(std::abs(kappa) > 0))
     return;
-  double lowest = parameters_.minElementSize;
-  if (parameters_.curvatureFloor > 0)
-    lowest = std::clamp(0.5 * M_PI / std::abs(kappa), parameters_.curvatureFloor, lowest);
-  addSource(x, 2 * M_PI / (std::abs(kappa) * parameters_.curvatureElements), lowest);
+  addSizeSource(x, 2 * M_PI / (std::abs(kappa) * parameters_.curvatureElements));
 }
 
 void GradedSizeField::addSurfaceCurvature(const ParametricSurface& surface,
@@ -228,9 +218,7 @@ double GradedSizeField::size(const Eigen::Vector3d& x) const
     searchBlock(block, x, best);
   for (std::size_t i = indexed_; i < sources_.size(); ++i)
     best = std::min(best, sources_[i].h + slope_ * (x - sources_[i].x).norm());
-  // Every source is clamped already; this bounds the field where it has none.
-  return std::max(
-    best, parameters_.curvatureFloor > 0 ? parameters_.curvatureFloor : parameters_.minElementSize);
+  return std::max(best, parameters_.minElementSize);
 }
 
 } // namespace afm

@@ -82,19 +82,14 @@ constexpr double defaultSurfaceGrowthRate = 1.3;
 /// The user's size settings (the filter's properties).
 struct SizeParameters
 {
-  double elementSize = 1.0;    ///< largest edge length
-  double minElementSize = 0.0; ///< smallest edge length curvature may ask for
-  /// When > 0 (an automatic minimum): curvature may ask for less than minElementSize where that
-  /// keeps 4 elements per full turn (2 pi rho / 4: a rod thinner than the minimum size is not
-  /// meshed as a triangular prism), but never for less than this.
-  double curvatureFloor = 0.0;
+  double elementSize = 1.0;     ///< largest edge length
+  double minElementSize = 0.0;  ///< smallest edge length curvature may ask for
   double curvatureElements = 0; ///< elements per 2*pi radians of curvature; 0 = off
   double growthRate =
     defaultSurfaceGrowthRate; ///< largest ratio of neighbouring sizes (clamped to >= 1.01)
 };
 
-/// h(x) = clamp(min(elementSize, min_i h_i + (growthRate - 1) |x - x_i|), minElementSize)
-/// (a curvature source's own lower bound may be below minElementSize, see curvatureFloor),
+/// h(x) = clamp(min(elementSize, min_i h_i + (growthRate - 1) |x - x_i|), minElementSize),
 /// where the sources (x_i, h_i) come from curvature samples (h_i = 2 pi rho_i / N) or local sizes.
 /// The slope (growthRate - 1) makes the sizes of neighbouring elements differ by at most about
 /// growthRate. Queries search bounding-box trees of the sources, best first, skipping every
@@ -127,9 +122,6 @@ public:
   std::size_t sourceCount() const { return sources_.size(); }
 
 private:
-  // A request clamped to [lowest, elementSize].
-  void addSource(const Eigen::Vector3d& x, double h, double lowest);
-
   struct Source
   {
     Eigen::Vector3d x;

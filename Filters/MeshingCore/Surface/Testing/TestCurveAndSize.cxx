@@ -90,28 +90,6 @@ TEST(CurveDiscretizer, SpacingFollowsAGradedField)
   }
 }
 
-TEST(SizeFunction, AnAutomaticMinimumYieldsToFourElementsPerTurn)
-{
-  SizeParameters parameters;
-  parameters.elementSize = 100;
-  parameters.minElementSize = 1;
-  parameters.curvatureElements = 12;
-  const Eigen::Vector3d rod(0, 0, 0), wire(1000, 0, 0), corner(0, 1000, 0);
-  {
-    GradedSizeField hardMinimum(parameters);
-    hardMinimum.addCurvatureSample(rod, 1 / 0.5);
-    EXPECT_DOUBLE_EQ(hardMinimum.size(rod), 1.0); // 3.1 elements around a rod of radius 0.5
-  }
-  parameters.curvatureFloor = 0.1;
-  GradedSizeField size(parameters);
-  size.addCurvatureSample(rod, 1 / 0.5);
-  EXPECT_DOUBLE_EQ(size.size(rod), 0.25 * M_PI); // 4 around: 2 pi 0.5 / 4
-  size.addCurvatureSample(wire, 1 / 0.01);
-  EXPECT_DOUBLE_EQ(size.size(wire), 0.1); // never below the floor
-  size.addSizeSource(corner, 0.05);
-  EXPECT_DOUBLE_EQ(size.size(corner), 1.0); // other requests keep the minimum
-}
-
 TEST(SizeFunction, ManySourcesGiveTheBruteForceMinimum)
 {
   // Sources arrive between queries, as the surface mesher adds them: every query must see all
