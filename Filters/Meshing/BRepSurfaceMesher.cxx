@@ -165,7 +165,7 @@ void SurfaceMesher::buildSizeField()
   }
   addFaceSizes(p);
   Sizing = Size.get();
-  if (Options.sizeField)
+  if (Options.sizeField && Options.sizeFieldSamples)
   {
     WithSizeField =
       std::make_unique<MinimumSizeFunction>(*Size, *Options.sizeField, p.minElementSize);
@@ -173,7 +173,7 @@ void SurfaceMesher::buildSizeField()
     // Grading from the field's points; one whose cone reaches the shape's box only above
     // elementSize changes nothing.
     const double slope = std::max(p.growthRate - 1.0, 0.01);
-    for (const auto& [x, h] : Options.sizeFieldSamples)
+    for (const auto& [x, h] : *Options.sizeFieldSamples)
     {
       Bnd_Box at;
       at.Add(gp_Pnt(x[0], x[1], x[2]));

@@ -37,7 +37,7 @@ struct BRepSurfaceMeshOptions
   // A size field given as data (the filter's SizeField input), or null: the size is the
   // smallest of it and the other sizes, and it grades from sizeFieldSamples (its points).
   const SizeFunction* sizeField = nullptr;
-  std::vector<std::pair<Eigen::Vector3d, double>> sizeFieldSamples;
+  const std::vector<std::pair<Eigen::Vector3d, double>>* sizeFieldSamples = nullptr;
   std::function<void(double)> progress;
   std::function<bool()> abortRequested;
 };

@@ -39,6 +39,7 @@ DataSetSizeField::DataSetSizeField(vtkDataSet* data, const std::string& arrayNam
                   "' (its point arrays: " + (names.empty() ? "none" : names) + ")";
     return;
   }
+  auto samples = std::make_shared<SizeSamples>();
   for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
   {
     const double h = this->Sizes->GetComponent(i, 0);
@@ -46,10 +47,11 @@ DataSetSizeField::DataSetSizeField(vtkDataSet* data, const std::string& arrayNam
     {
       Eigen::Vector3d x;
       data->GetPoint(i, x.data());
-      this->Samples.emplace_back(x, h);
+      samples->emplace_back(x, h);
     }
   }
-  if (this->Samples.empty())
+  this->Samples = samples;
+  if (this->Samples->empty())
   {
     this->Error = "the size field's array '" + arrayName + "' has no positive value";
     return;

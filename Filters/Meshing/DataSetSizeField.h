@@ -5,11 +5,13 @@
 #define afm_DataSetSizeField_h
 
 #include "SizeFunction.h"
+#include "Tetrahedralizer.h" // SizeSamples
 
 #include "vtkSmartPointer.h"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,8 +33,9 @@ public:
 
   const std::string& error() const { return this->Error; }
   double size(const Eigen::Vector3d& x) const override;
-  // The dataset's points with a positive size, for grading from them.
-  const std::vector<std::pair<Eigen::Vector3d, double>>& samples() const { return this->Samples; }
+  // The dataset's points with a positive size, for grading from them (shared with the meshing
+  // options, not copied).
+  const std::shared_ptr<const SizeSamples>& samples() const { return this->Samples; }
 
 private:
   vtkSmartPointer<vtkDataSet> Data;
@@ -40,7 +43,7 @@ private:
   vtkDataArray* Sizes = nullptr;
   int MaxCellSize = 0;
   std::string Error;
-  std::vector<std::pair<Eigen::Vector3d, double>> Samples;
+  std::shared_ptr<const SizeSamples> Samples;
 };
 
 // The filters' optional SizeField input port: any vtkDataSet.

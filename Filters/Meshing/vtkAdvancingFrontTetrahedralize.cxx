@@ -74,7 +74,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   if (sizeField)
   {
     options.sizeField = [sizeField](const Eigen::Vector3d& x) { return sizeField->size(x); };
-    options.sizeFieldSamples = std::make_shared<const afm::SizeSamples>(sizeField->samples());
+    options.sizeFieldSamples = sizeField->samples();
   }
   options.progress = [self](double f) { self->UpdateProgress(0.98 * f); };
   options.abortRequested = [self]() { return self->CheckAbort(); };

@@ -111,7 +111,7 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
       return 0;
     }
     options.sizeField = sizeField.get();
-    options.sizeFieldSamples = sizeField->samples();
+    options.sizeFieldSamples = sizeField->samples().get();
   }
   afm::BRepSurfaceMeshResult mesh;
   try
