@@ -26,6 +26,21 @@ FaceMesherOptions parameterPlaneOnly()
   return options;
 }
 
+// Counts the directed edges of `mesh`'s triangles in `edges`, by the nodes' boundary ids, and
+// interior nodes numbered from `nextInteriorId` on (so the faces of one surface can be joined).
+void countDirectedEdges(const FaceMesh& mesh,
+                        int& nextInteriorId,
+                        std::map<std::pair<int, int>, int>& edges)
+{
+  std::vector<int> id(mesh.nodes.size());
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+    id[n] = mesh.nodes[n].boundaryId >= 0 ? mesh.nodes[n].boundaryId : nextInteriorId++;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      ++edges[{ id[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])],
+                id[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 3)])] }];
+}
+
 double meshArea(const FaceMesh& mesh)
 {
   double area = 0;
@@ -226,13 +241,7 @@ TEST(FaceMesherFamilies, HalfConesMeetOnlyAlongTheirLines)
     appendSegment(loop, cone, size, ids, V2(u1, slant), V2(u0, slant));
     const FaceMesh mesh = meshFace(cone, size, { loop });
     expectValidMesh(mesh, cone, { loop });
-    std::vector<int> id(mesh.nodes.size());
-    for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
-      id[n] = mesh.nodes[n].boundaryId >= 0 ? mesh.nodes[n].boundaryId : nextInteriorId++;
-    for (const auto& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k)
-        ++directedEdges[{ id[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])],
-                          id[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 3)])] }];
+    countDirectedEdges(mesh, nextInteriorId, directedEdges);
   }
   // The two halves together: every edge once each way, except along the base circle.
   int bad = 0;
@@ -309,14 +318,7 @@ TEST(FaceMesherFamilies, HalvesOfAThinRodAreNotBridgedAcrossTheAxis)
     appendSegment(loop, cylinder, size, ids, V2(u0, 90), V2(u0, 0));
     const FaceMesh mesh = meshFace(cylinder, size, { loop });
     expectValidMesh(mesh, cylinder, { loop });
-    std::vector<int> id(mesh.nodes.size());
-    for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
-      id[n] = mesh.nodes[n].boundaryId >= 0 ? mesh.nodes[n].boundaryId : nextInteriorId++;
-
-    for (const auto& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k)
-        ++directedEdges[{ id[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])],
-                          id[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 3)])] }];
+    countDirectedEdges(mesh, nextInteriorId, directedEdges);
   }
   // The two halves together: every edge once each way, except on the end circles.
   int bad = 0;
