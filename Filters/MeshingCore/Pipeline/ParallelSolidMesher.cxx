@@ -37,6 +37,7 @@ void meshOne(size_t index,
   af.growthRate = options.growthRate;
   af.sizeField = options.sizeField;
   af.sizeFieldSamples = options.sizeFieldSamples;
+  af.threads = optimizerThreads; // the spare threads (the mesh does not depend on them)
   // The advancing front takes the larger share of a solid's time; optimization the rest.
   const double frontShare = options.optimize ? 0.7 : 1.0;
   af.progress = [&progress, frontShare](double f) { progress.store(frontShare * f); };
@@ -111,7 +112,8 @@ SolidMeshingRun meshSolids(const std::vector<const SurfaceTriangulation*>& surfa
   }
   const size_t allThreads = static_cast<size_t>(resolveThreadCount(options.threads));
   const size_t threads = std::min(n, allThreads);
-  // Fewer solids than threads: the optimizer of each uses the spare ones (same result).
+  // Fewer solids than threads: the front and the optimizer of each use the spare ones (same
+  // result).
   const int optimizerThreads = static_cast<int>(std::max<size_t>(1, allThreads / threads));
 
   // Progress weighs each solid by its number of surface triangles.

@@ -1,7 +1,8 @@
 // Meshes several solids at once: the advancing front and the optimization of each solid run on
 // a pool of worker threads while the calling thread reports progress, polls for abort and
-// watches the machine's free memory. Each solid is meshed by one thread from start to end, so
-// the results do not depend on the number of threads.
+// watches the machine's free memory. Each solid is meshed by one worker from start to end, with
+// the spare threads when there are fewer solids than threads (a big solid's front in boxes,
+// ParallelFront.h, and its optimizer); the results do not depend on the number of threads.
 #ifndef afm_ParallelSolidMesher_h
 #define afm_ParallelSolidMesher_h
 

@@ -22,17 +22,34 @@ constexpr int candidatesTried = 8;
 AdvancingFrontDriver::AdvancingFrontDriver(MeshState& state,
                                            const VolumeSizeField& sizes,
                                            const TetrahedralizeOptions& options,
-                                           double enclosedVolume)
+                                           double enclosedVolume,
+                                           const Confinement* confinement)
   : State(state)
   , Sizes(sizes)
   , Options(options)
   , EnclosedVolume(enclosedVolume)
+  , Confine(confinement)
 {
+}
+
+bool AdvancingFrontDriver::confined(const Move& move) const
+{
+  if (!Confine)
+    return true;
+  for (const Tet& t : move.tets)
+    for (int n : t)
+      if (!Confinement::strictlyInside(Confine->nodes,
+                                       n == newNodePlaceholder ? move.newNode : State.points[n]))
+        return false;
+  return true;
 }
 
 void AdvancingFrontDriver::pushEdge(int u, int v)
 {
   const int a = std::min(u, v), b = std::max(u, v);
+  if (Confine &&
+      !Confinement::strictlyInside(Confine->edges, 0.5 * (State.points[a] + State.points[b])))
+    return;
   State.front.facesWithDirectedEdge(a, b, Scratch);
   const std::vector<int> left = Scratch;
   for (int f : left)
@@ -104,7 +121,9 @@ bool AdvancingFrontDriver::advanceAtEdge(const FrontEdge& edge, int level)
 {
   if (edge.c == edge.d)
     return false;
-  const CheckTolerances tolerances = checkTolerances(level);
+  CheckTolerances tolerances = checkTolerances(level);
+  if (Confine)
+    tolerances.maxDiggingAngle = checkTolerances(1).maxDiggingAngle;
   const auto& P = State.points;
   const double localSize = ((P[edge.a] - P[edge.b]).norm() + (P[edge.b] - P[edge.c]).norm() +
                             (P[edge.c] - P[edge.a]).norm() + (P[edge.a] - P[edge.d]).norm() +
@@ -117,7 +136,7 @@ bool AdvancingFrontDriver::advanceAtEdge(const FrontEdge& edge, int level)
   // Topological operators first: they close parts of the front.
   for (auto propose : { octahedralMove, localFinishingMove, trimmingMove })
     if (const auto move = propose(State, edge))
-      if (executeMove(State, *move, tolerances, localSize))
+      if (confined(*move) && executeMove(State, *move, tolerances, localSize))
         return true;
 
   // Wedging or splitting against digging: the best quality wins.
@@ -135,7 +154,7 @@ bool AdvancingFrontDriver::advanceAtEdge(const FrontEdge& edge, int level)
   int tried = 0;
   for (const Move& move : candidates)
   {
-    if (move.quality <= tolerances.minQuality)
+    if (move.quality <= tolerances.minQuality || !confined(move))
       continue;
     if (executeMove(State, move, tolerances, localSize))
       return true;
@@ -214,8 +233,13 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
     {
       if (successesSinceFill > 0)
         level = std::max(0, level - 1);
-      else if (level + 1 < checkLevelCount)
+      else if (!Confine && level + 1 < checkLevelCount)
         ++level;
+      else if (Confine)
+      {
+        reason = "no front edge in the box can advance";
+        break;
+      }
       else
       {
         // Stuck at the most relaxed checks: recover, unless recovery stopped making progress.

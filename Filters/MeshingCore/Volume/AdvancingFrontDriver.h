@@ -5,6 +5,7 @@
 #pragma once
 
 #include "MeshState.h"
+#include "Move.h"
 #include "Tetrahedralizer.h"
 #include "VolumeSizeField.h"
 
@@ -14,13 +15,29 @@
 namespace afm
 {
 
+/// Keeps a run inside a box (ParallelFront): only front edges with their midpoint in `edges`
+/// advance, every node of every element built lies strictly inside `nodes` (which holds
+/// `edges`), so runs in disjoint `nodes` boxes build disjoint elements. The checks stay at the
+/// strictest level (digging also at flat edges, as level 1 allows, so that a fine flat surface
+/// can start) and nothing is recovered: the run ends when no front edge can advance.
+struct Confinement
+{
+  Box nodes;
+  Box edges;
+  static bool strictlyInside(const Box& box, const Eigen::Vector3d& p)
+  {
+    return (box.min.array() < p.array()).all() && (p.array() < box.max.array()).all();
+  }
+};
+
 class AdvancingFrontDriver
 {
 public:
   AdvancingFrontDriver(MeshState& state,
                        const VolumeSizeField& sizes,
                        const TetrahedralizeOptions& options,
-                       double enclosedVolume);
+                       double enclosedVolume,
+                       const Confinement* confinement = nullptr);
 
   /// Runs until the front is empty, the run is aborted, or it cannot continue.
   TetrahedralizeResult::Status run();
@@ -45,12 +62,14 @@ private:
   /// The front edges of all front faces at the nodes of the live tets from `firstTet` on.
   void pushEdgesAroundTetsFrom(int firstTet);
   bool entryIsCurrent(const QueueEntry& entry) const;
+  bool confined(const Move& move) const;
   void reportProgress();
 
   MeshState& State;
   const VolumeSizeField& Sizes;
   const TetrahedralizeOptions& Options;
   double EnclosedVolume;
+  const Confinement* Confine;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> Queue;
   std::vector<int> Scratch;
   std::string Message;

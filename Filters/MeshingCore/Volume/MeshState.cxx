@@ -43,6 +43,11 @@ int MeshState::addTet(const Tet& t, Operator op)
     else
       front.addFace({ f[0], f[2], f[1] });
   }
+  return recordTet(t, op);
+}
+
+int MeshState::recordTet(const Tet& t, Operator op)
+{
   tets.push_back(t);
   tetOperator.push_back(op);
   tetAlive.push_back(true);

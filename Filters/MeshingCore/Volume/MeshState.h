@@ -33,6 +33,9 @@ public:
   /// Adds a tetrahedron (assumed checked): its faces already on the front are consumed, the
   /// others become front faces facing into it. Returns the tetrahedron id.
   int addTet(const Tet& t, Operator op);
+  /// Records a tetrahedron whose front changes were made elsewhere (merging ParallelFront's
+  /// boxes). Returns the tetrahedron id.
+  int recordTet(const Tet& t, Operator op);
   /// Removes a tetrahedron again, giving its volume back to the region to mesh.
   void removeTet(int tetId);
   /// Takes back the most recently added tetrahedron entirely (used to roll back a move).

@@ -2,6 +2,7 @@
 
 #include "AdvancingFrontDriver.h"
 #include "MeshState.h"
+#include "ParallelFront.h"
 #include "SurfaceValidation.h"
 #include "VolumeSizeField.h"
 
@@ -110,6 +111,8 @@ void AdvancingFrontStatistics::add(const AdvancingFrontStatistics& other)
   for (int level = 0; level < checkLevelCount; ++level)
     elementsAtLevel[level] += other.elementsAtLevel[level];
   steps += other.steps;
+  boxes += other.boxes;
+  boxElements += other.boxElements;
   recoveries += other.recoveries;
   fallbackRuns += other.fallbackRuns;
 }
@@ -159,13 +162,19 @@ TetrahedralizeResult tetrahedralize(const SurfaceTriangulation& surface,
     MeshState state(surface.points);
     for (const auto& t : valid.triangles)
       state.front.addFace(t);
+    const ParallelFrontReport boxes =
+      advanceInBoxes(state, sizes, attemptOptions, valid.enclosedVolume);
     AdvancingFrontDriver driver(state, sizes, attemptOptions, valid.enclosedVolume);
-    result.status = driver.run();
+    result.status = boxes.aborted ? TetrahedralizeResult::Status::Aborted : driver.run();
     result.statistics = driver.statistics();
+    result.statistics.add(boxes.statistics);
+    result.statistics.boxes = boxes.boxes;
+    result.statistics.boxElements = boxes.tets;
     result.statistics.fallbackRuns = static_cast<int>(a);
     const bool success = result.status == TetrahedralizeResult::Status::Success;
-    result.message =
-      success ? std::to_string(state.liveTetCount()) + " tetrahedra" : driver.message();
+    result.message = success         ? std::to_string(state.liveTetCount()) + " tetrahedra"
+                     : boxes.aborted ? std::string("aborted on request")
+                                     : driver.message();
     collectResult(state, static_cast<int>(surface.points.size()), result);
     if (success)
     {

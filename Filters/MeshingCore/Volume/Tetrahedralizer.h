@@ -61,6 +61,12 @@ struct TetrahedralizeOptions
   // run, 2: also each recovery step); called on the meshing thread, may be empty.
   int verbosity = 0;
   std::function<void(int, const std::string&)> message;
+  // One solid on several threads (ParallelFront.h): a solid of at least two boxes' worth of
+  // about tetsPerBox elements (<= 0: never) is first meshed in boxes on `threads` threads
+  // (0: one per core). The mesh does not depend on `threads`; progress and abortRequested are
+  // called on the calling thread only.
+  int threads = 1;
+  double tetsPerBox = 60000;
 };
 
 // What the advancing front did: how much the paper's operators did at the strict checks, how
@@ -70,9 +76,11 @@ struct AdvancingFrontStatistics
   // Elements built at each check level (0: strictest; see CheckTolerances.h), the ones
   // recovery later removed included; recovery's own elements are not in it.
   std::array<long long, checkLevelCount> elementsAtLevel{};
-  long long steps = 0;  // front edges taken from the queue
-  int recoveries = 0;   // recovery attempts (local removal, Steiner points)
-  int fallbackRuns = 0; // runs from the start again with a fallback sizing
+  long long steps = 0;       // front edges taken from the queue
+  int recoveries = 0;        // recovery attempts (local removal, Steiner points)
+  int fallbackRuns = 0;      // runs from the start again with a fallback sizing
+  int boxes = 0;             // boxes the front advanced in on several threads (ParallelFront.h)
+  long long boxElements = 0; // elements built in them (also counted at level 0)
 
   void add(const AdvancingFrontStatistics& other);
 };

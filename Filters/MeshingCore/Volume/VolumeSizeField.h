@@ -27,6 +27,10 @@ public:
 
   double sizeAt(const Eigen::Vector3d& x) const;
   double minimumSize() const { return Minimum; }
+  /// No size anywhere is larger.
+  double maximumSize() const { return Cap; }
+  /// The largest rate of change of the size with position.
+  double slope() const { return Slope; }
 
 private:
   void propagate(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& nodeSize);

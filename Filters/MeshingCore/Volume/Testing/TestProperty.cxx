@@ -83,6 +83,13 @@ Outcome runCase(const RandomCase& c)
   // a wall-clock limit of five budgets backs it up.
   const auto deadline = start + std::chrono::duration<double>(5 * budgetSeconds);
   TetrahedralizeOptions options;
+  // AFM_PROPERTY_TETS_PER_BOX=N: every case of at least 2 N elements is first meshed in boxes
+  // of about N on two threads (ParallelFront), as large solids are.
+  if (const char* perBox = std::getenv("AFM_PROPERTY_TETS_PER_BOX"))
+  {
+    options.tetsPerBox = std::atof(perBox);
+    options.threads = 2;
+  }
   options.abortRequested = [deadline, cpuStart]()
   {
     return static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC > budgetSeconds ||

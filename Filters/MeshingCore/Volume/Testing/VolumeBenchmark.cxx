@@ -1,6 +1,7 @@
 // Benchmark of the volume step (not a test): tets per CPU second (the machine may be shared) on
 // icospheres and tori of growing size, and on a cube with an interior element size.
-// Usage: afm_volume_benchmark [max icosphere level, default 5]
+// Usage: afm_volume_benchmark [max icosphere level, default 5] [threads, default 1]
+//        [tets per box, default TetrahedralizeOptions' (0: one solid on one thread)]
 #include "MeshValidation.h"
 #include "SyntheticSurfaces.h"
 
@@ -14,9 +15,11 @@ using namespace afm::testing;
 
 namespace
 {
+TetrahedralizeOptions defaults;
+
 void run(const std::string& name,
          const SurfaceTriangulation& surface,
-         const TetrahedralizeOptions& options = {})
+         const TetrahedralizeOptions& options = defaults)
 {
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();
@@ -28,7 +31,9 @@ void run(const std::string& name,
   std::cout << name << ": " << surface.triangles.size() << " triangles -> " << report.tets
             << " tets in " << seconds << " s wall, " << cpuSeconds
             << " s CPU = " << static_cast<long>(report.tets / cpuSeconds)
-            << " tets per CPU second; "
+            << " tets per CPU second, " << static_cast<long>(report.tets / seconds)
+            << " per second; " << result.statistics.boxElements << " tets in "
+            << result.statistics.boxes << " boxes; "
             << (result.status == TetrahedralizeResult::Status::Success ? "ok" : result.message)
             << "; " << report.summary() << std::endl;
 }
@@ -37,13 +42,17 @@ void run(const std::string& name,
 int main(int argc, char** argv)
 {
   const int maxLevel = argc > 1 ? std::atoi(argv[1]) : 5;
+  if (argc > 2)
+    defaults.threads = std::atoi(argv[2]);
+  if (argc > 3)
+    defaults.tetsPerBox = std::atof(argv[3]);
   for (int level = 2; level <= maxLevel; ++level)
     run("icosphere-" + std::to_string(level), icosphere(level));
   for (int n : { 24, 48, 96 })
     run("torus-" + std::to_string(n), torus(2.0, 0.7, 2 * n, n / 2));
   for (double size : { 0.25, 0.125 })
   {
-    TetrahedralizeOptions options;
+    TetrahedralizeOptions options = defaults;
     options.elementSize = size;
     run("cube-8-elementSize-" + std::to_string(size), subdividedCube(8), options);
   }
