@@ -129,7 +129,8 @@ def surface(simple, args):
 def volume(simple, args):
     reader = simple.XMLUnstructuredGridReader(FileName=[os.path.abspath(args.input)])
     reader.UpdatePipeline()
-    tets = simple.AdvancingFrontTetrahedralize(Input=reader, ElementSize=args.element_size)
+    tets = simple.AdvancingFrontTetrahedralize(Input=reader, ElementSize=args.element_size,
+                                               NumberOfThreads=args.threads)
     errors = Errors(tets)
     before = peak_rss_kb()
     start = time.time()
@@ -141,6 +142,10 @@ def volume(simple, args):
     result = {"rss_before_kb": before, "rss_after_kb": after, "wall": wall,
               "tets": int(fd.GetArray("NumberOfElements").GetValue(0)) if fd.GetArray("NumberOfElements") else 0,
               "seconds": fd.GetArray("SecondsVolumeMeshing").GetValue(0) if fd.GetArray("SecondsVolumeMeshing") else wall}
+    for key, name in (("front_seconds", "SecondsAdvancingFront"),
+                      ("optimization_seconds", "SecondsOptimization")):
+        if fd.GetArray(name):
+            result[key] = fd.GetArray(name).GetValue(0)
     if errors.messages:
         result["error"] = "; ".join(errors.messages)
     elif args.out:
@@ -227,6 +232,8 @@ def main():
     parser.add_argument("input")
     parser.add_argument("--element-size", type=float, default=0.0)
     parser.add_argument("--out", default="")
+    parser.add_argument("--threads", type=int, default=1,
+                        help="NumberOfThreads of the volume step (default 1; 0: one per core)")
     args = parser.parse_args()
     from paraview import simple
     simple.LoadPlugin(bl.PLUGIN, ns=simple.__dict__)

@@ -7,8 +7,9 @@ Run with the system Python (it starts pvpython, tetgen and gmsh as subprocesses)
 
 For each target count N: our linear surface mesh of Data/MODEL.igs at an ElementSize h chosen for
 N (calibrated on the previous case), written once as .vtu, .stl and .smesh with the same triangles.
-Then on that surface, each in its own process on one core:
-  ours    AdvancingFrontTetrahedralize(ElementSize=h); time = the filter's SecondsVolumeMeshing
+Then on that surface, each in its own process on one core (and ours and HXT also on two):
+  ours    AdvancingFrontTetrahedralize(ElementSize=h, NumberOfThreads=1 and 2); time = the
+          filter's SecondsVolumeMeshing (optimization included) and SecondsAdvancingFront
   tetgen  tetgen -pYq1.414a<V> (-Y keeps the surface); time = its "Total running seconds"
   gmsh    gmsh -3 -nt 1, Mesh.Algorithm3D 1 (Delaunay, Mesh.Optimize 1) and 10 (HXT), on a .geo
           that merges the STL and makes a volume of it, Mesh.MeshSizeExtendFromBoundary 0,
@@ -75,13 +76,16 @@ def checked(mesh, surface, row):
     return row
 
 
-def ours(surface_vtu, h, workdir, timeout):
+def ours(surface_vtu, h, workdir, timeout, threads=1):
     out = os.path.join(workdir, "ours.vtu")
-    result, run = pvpython_step(["volume", surface_vtu, "--element-size", repr(h), "--out", out], timeout)
+    tool = "ours, %d thread%s" % (threads, "" if threads == 1 else "s")
+    result, run = pvpython_step(["volume", surface_vtu, "--element-size", repr(h), "--out", out,
+                                 "--threads", str(threads)], timeout)
     if result is None or "error" in result:
-        return {"tool": "ours (advancing front)",
+        return {"tool": tool,
                 "failed": run.failure() if result is None else "failed: " + result["error"][:150]}
-    row = {"tool": "ours (advancing front)", "tets": result["tets"], "seconds": result["seconds"],
+    row = {"tool": tool, "tets": result["tets"], "seconds": result["seconds"],
+           "front_seconds": result.get("front_seconds"),
            "peak_kb": run.peak_kb, "added_kb": result["rss_after_kb"] - result["rss_before_kb"]}
     checked(out, surface_vtu, row)
     os.remove(out)
@@ -114,7 +118,7 @@ def tetgen(smesh, target, volume, tries, timeout):
     return row
 
 
-def gmsh(stl, algorithm, name, target, h, tries, timeout):
+def gmsh(stl, algorithm, name, target, h, tries, timeout, threads=1):
     """gmsh -3 on the merged STL with its size adjusted until its count is within 20% of target."""
     geo = stl[:-4] + ".geo"
     with open(geo, "w") as f:
@@ -124,7 +128,7 @@ def gmsh(stl, algorithm, name, target, h, tries, timeout):
     row = {"tool": name}
     size = h
     for _ in range(tries):
-        run = bl.run(["gmsh", geo, "-3", "-nt", "1", "-bin", "-clmax", repr(size),
+        run = bl.run(["gmsh", geo, "-3", "-nt", str(threads), "-bin", "-clmax", repr(size),
                       "-setnumber", "Mesh.Algorithm3D", str(algorithm),
                       "-setnumber", "Mesh.Optimize", "1",
                       "-setnumber", "Mesh.MeshSizeExtendFromBoundary", "0", "-o", out],
@@ -145,10 +149,12 @@ def gmsh(stl, algorithm, name, target, h, tries, timeout):
 
 def table_row(case, row):
     if "failed" in row:
-        return [case, row["tool"], row["failed"]] + [None] * 9
+        return [case, row["tool"], row["failed"]] + [None] * 11
     tets = row["tets"]
+    front = row.get("front_seconds")
     return [case, row["tool"], tets, "%.2f" % row["seconds"],
             "%.0f" % (tets / row["seconds"]) if row["seconds"] > 0 else None,
+            "%.2f" % front if front else None, "%.0f" % (tets / front) if front else None,
             "%.0f" % (row["peak_kb"] / 1024.0), "%.2f" % (row["added_kb"] / tets),
             bl.fmt(row.get("mean_s")), bl.fmt(row.get("min_s")), bl.fmt(row.get("min_dihedral")),
             "yes" if row.get("valid") else "no", (row.get("setting", "") + " " + row.get("note", "")).strip() or None]
@@ -168,17 +174,20 @@ def measure(args, workroot):
         made, run = pvpython_step(["surface", os.path.join(bl.DATA, args.model + ".igs"),
                                    "--element-size", repr(h), "--out", prefix], args.timeout)
         if made is None or "error" in made:
-            rows.append([case, "surface", run.failure() if made is None else made["error"]] + [None] * 9)
+            rows.append([case, "surface", run.failure() if made is None else made["error"]] + [None] * 11)
             continue
         case += " (h=%.3g, %d triangles)" % (h, made["triangles"])
         volume = stl_volume(prefix + ".stl")
-        results = [ours(prefix + ".vtu", h, workdir, args.timeout)]
+        results = [ours(prefix + ".vtu", h, workdir, args.timeout, threads)
+                   for threads in (1, 2)]
         matched = results[0].get("tets", target)
         if "tets" in results[0]:
             calibration *= results[0]["tets"] / target
         results.append(tetgen(prefix + ".smesh", matched, volume, args.tries, args.timeout))
         results.append(gmsh(prefix + ".stl", 1, "gmsh Delaunay", matched, h, args.tries, args.timeout))
         results.append(gmsh(prefix + ".stl", 10, "gmsh HXT", matched, h, args.tries, args.timeout))
+        results.append(gmsh(prefix + ".stl", 10, "gmsh HXT, 2 threads", matched, h, args.tries,
+                            args.timeout, threads=2))
         for r in results:
             if "tets" in r and "failed" not in r:
                 timings.setdefault(r["tool"], []).append((r["tets"], r["seconds"]))
@@ -217,19 +226,25 @@ def main():
     else:
         with tempfile.TemporaryDirectory(prefix="afm-bench-") as workroot:
             rows, timings = measure(args, workroot)
-    headers = ["surface", "mesher", "tets", "seconds", "tets/s", "peak RSS MB", "KB/tet added",
+    headers = ["surface", "mesher", "tets", "seconds", "tets/s", "AF seconds", "AF tets/s",
+               "peak RSS MB", "KB/tet added",
                "mean S", "min S", "min dihedral °", "valid", "setting / note"]
     bl.write_results(
         "volume_speed", "Volume step: speed and memory vs TetGen and gmsh",
         ["Same closed surface for every tool (our linear surface mesh of `Data/%s.igs`); one core "
-         "(gmsh `-nt 1`); the peers' sizes adjusted until their count is within ±20%% of ours. "
-         "Seconds: the volume step as each tool times it (ours: SecondsVolumeMeshing; TetGen: "
+         "(gmsh `-nt 1`, ours `NumberOfThreads` 1) unless the row says 2 threads; the peers' sizes "
+         "adjusted until their count is within ±20%% of ours (of our 1-thread mesh: the 2-thread "
+         "mesh is the same). "
+         "Seconds: the volume step as each tool times it (ours: SecondsVolumeMeshing, default "
+         "optimization included; AF seconds: SecondsAdvancingFront, the front alone; TetGen: "
          "Total running seconds; gmsh: Done meshing 3D wall time, optimization included). "
          "KB/tet added: peak RSS minus the process with the surface loaded (ours: pvpython "
          "before the filter runs; gmsh: loading the .geo only; TetGen: whole process), divided "
          "by tets. S = 3r/R and dihedral angles from meshcheck.py, which also checks validity "
-         "and conformity with the surface (valid). Per-run time limit %d s. Goal (issue 4): "
-         "≥ 100k tets/s, ≤ 0.5 KB/tet, n log n growth." % (args.model, args.timeout)],
+         "and conformity with the surface (valid). Per-run time limit %d s. Goals (issue 12): "
+         "advancing front ≥ 150k tets/s and the volume step ≥ 100k tets/s on one core, 2 "
+         "threads ≥ 1.7× one at 1M tets, ≤ 0.5 KB/tet, n log n growth."
+         % (args.model, args.timeout)],
         [("", bl.markdown_table(headers, rows)),
          ("Growth of the time with the count (seconds ~ tets^p)", growth_table(timings))])
 

@@ -292,8 +292,9 @@
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Threads that mesh solids in parallel, each solid on one thread from start
-          to end, so the mesh is the same whatever the number. 0: one per core.</Documentation>
+        <Documentation>Threads that mesh solids in parallel; spare threads mesh a big solid's
+          front in boxes at once (a solid of more than about 120 000 elements) and run its
+          optimizer. The mesh is the same whatever the number. 0: one per core.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MemoryReserve" command="SetMemoryReserve"
         number_of_elements="1" default_values="-1" panel_visibility="advanced">

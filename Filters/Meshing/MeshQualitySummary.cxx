@@ -51,6 +51,7 @@ void MeshQualitySummary::addStatistics(const AdvancingFrontStatistics& statistic
   this->frontSteps += static_cast<double>(statistics.steps);
   this->recoveries += statistics.recoveries;
   this->fallbackRuns += statistics.fallbackRuns;
+  this->elementsInBoxes += static_cast<double>(statistics.boxElements);
 }
 
 void MeshQualitySummary::addElement(double s, double minDihedralDegrees)
@@ -109,6 +110,7 @@ void MeshQualitySummary::writeFieldData(vtkFieldData* fd, bool quadratic) const
   addValue(fd, "AdvancingFrontSteps", this->frontSteps);
   addValue(fd, "Recoveries", this->recoveries);
   addValue(fd, "FallbackRuns", this->fallbackRuns);
+  addValue(fd, "ElementsInBoxes", this->elementsInBoxes);
   if (quadratic)
   {
     addValue(fd, "InvalidCurvedElementsBeforeRepair", this->invalidCurvedBefore);

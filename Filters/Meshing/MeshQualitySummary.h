@@ -33,6 +33,7 @@ struct MeshQualitySummary
   std::array<double, operatorCount + 1> elementsPerOperator{};
   std::array<double, checkLevelCount> elementsAtCheckLevel{};
   double frontSteps = 0, recoveries = 0, fallbackRuns = 0;
+  double elementsInBoxes = 0; // built in boxes on several threads (afm::advanceInBoxes)
 
   void addStatistics(const AdvancingFrontStatistics& statistics);
 
@@ -61,7 +62,8 @@ struct MeshQualitySummary
                        &s.optimizationSeconds,
                        &s.frontSteps,
                        &s.recoveries,
-                       &s.fallbackRuns })
+                       &s.fallbackRuns,
+                       &s.elementsInBoxes })
       f(*sum, Reduction::Sum);
     for (auto& bin : s.bins)
       f(bin, Reduction::Sum);

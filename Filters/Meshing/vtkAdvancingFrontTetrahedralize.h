@@ -27,7 +27,8 @@
  * SolidId, ElementId (the tet's cell index in port 0) and ElementFace (its local face, 0-3 in
  * VTK's order). A face two solids share appears once for each.
  *
- * Solids are meshed in parallel on NumberOfThreads threads. Under MPI, when only rank 0 holds
+ * Solids are meshed in parallel on NumberOfThreads threads, and the spare threads mesh a big
+ * solid's front in boxes at once (afm::advanceInBoxes). Under MPI, when only rank 0 holds
  * the surface (as the B-Rep Surface Mesh produces it), its solids are spread over the ranks;
  * the field-data summary on every rank describes the whole mesh.
  */
@@ -74,8 +75,9 @@ public:
   vtkSetClampMacro(OptimizationPasses, int, 1, 100);
   vtkGetMacro(OptimizationPasses, int);
 
-  /// Worker threads; solids are meshed in parallel, one thread per solid at a time (the result
-  /// does not depend on this). 0 (default): one per core.
+  /// Worker threads; solids are meshed in parallel, and the spare ones mesh a big solid's front
+  /// in boxes and run its optimizer (the result does not depend on this). 0 (default): one per
+  /// core.
   vtkSetClampMacro(NumberOfThreads, int, 0, 256);
   vtkGetMacro(NumberOfThreads, int);
 

@@ -199,6 +199,9 @@ def print_statistics(mesh):
     print("recoveries   %d, fallback runs %d, %d front steps"
           % (field(mesh, "Recoveries"), field(mesh, "FallbackRuns"),
              field(mesh, "AdvancingFrontSteps")))
+    if field(mesh, "ElementsInBoxes"):
+        print("in boxes     %d elements built in boxes on several threads"
+              % field(mesh, "ElementsInBoxes"))
 
 
 def print_quality(mesh, histogram, surface, seconds):

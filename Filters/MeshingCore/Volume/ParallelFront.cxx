@@ -26,6 +26,7 @@ struct BoxResult
   std::vector<Operator> tetOperator;
   std::vector<int> consumedFaces; // global ids of the copied faces the box's elements consumed
   std::vector<Face> newFaces;     // faces of its elements left on the front
+  double volume = 0;              // of the elements
   AdvancingFrontStatistics statistics;
   bool aborted = false;
 };
@@ -152,6 +153,7 @@ BoxResult meshBox(const MeshState& state,
   AdvancingFrontDriver driver(box, sizes, boxOptions, 0, &confinement);
   out.aborted = driver.run() == TetrahedralizeResult::Status::Aborted;
   out.statistics = driver.statistics();
+  out.volume = box.meshedVolume();
 
   out.newPoints.assign(box.points.begin() + out.copiedNodes, box.points.end());
   for (std::size_t t = 0; t < box.tets.size(); ++t)
@@ -200,18 +202,20 @@ ParallelFrontReport advanceInBoxes(MeshState& state,
   if (options.tetsPerBox <= 0 || state.front.faceCount() == 0)
     return report;
   // Elements expected: the enclosed volume over the volume of a regular tetrahedron with the
-  // surface's mean edge (about what the front builds near the surface; graded interiors need
-  // fewer, which only makes the boxes fewer than they could be).
+  // surface's mean edge (about what the front builds near the surface; a graded interior needs
+  // fewer, so its boxes hold fewer).
+  const std::vector<int> faces = state.front.liveFaces();
+  const Eigen::Vector3d& first = state.points[state.front.face(faces.front())[0]];
+  Box extent{ first, first };
   double edgeSum = 0;
-  Box extent{ state.points[state.front.face(state.front.liveFaces().front())[0]],
-              state.points[state.front.face(state.front.liveFaces().front())[0]] };
-  for (int f : state.front.liveFaces())
+  for (int f : faces)
   {
     const Face& face = state.front.face(f);
     for (int k = 0; k < 3; ++k)
     {
-      edgeSum += (state.points[face[k]] - state.points[face[(k + 1) % 3]]).norm();
-      extent = extent.merged({ state.points[face[k]], state.points[face[k]] });
+      const Eigen::Vector3d& p = state.points[face[k]];
+      edgeSum += (p - state.points[face[(k + 1) % 3]]).norm();
+      extent = extent.merged({ p, p });
     }
   }
   const double meanEdge = edgeSum / (3.0 * state.front.faceCount());
@@ -265,6 +269,7 @@ ParallelFrontReport advanceInBoxes(MeshState& state,
 
     std::vector<BoxResult> results(cells.size());
     std::atomic<std::size_t> next{ 0 };
+    std::atomic<double> meshed{ state.meshedVolume() };
     parallelFor(static_cast<std::size_t>(threads),
                 threads,
                 1,
@@ -274,6 +279,13 @@ ParallelFrontReport advanceInBoxes(MeshState& state,
                   {
                     results[c] =
                       meshBox(state, liveFaces, faceBoxes, cells[c], sizes, options, stopRequested);
+                    double before = meshed.load();
+                    while (!meshed.compare_exchange_weak(before, before + results[c].volume))
+                    {
+                    }
+                    if (std::this_thread::get_id() == caller && options.progress &&
+                        enclosedVolume > 0)
+                      options.progress(std::clamp(meshed.load() / enclosedVolume, 0.0, 1.0));
                   }
                 });
     for (const BoxResult& result : results)
