@@ -186,6 +186,13 @@
           </ShowComponentLabels>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads that mesh faces in parallel, each face on one thread, the faces
+          then put together in FaceId order, so the mesh is the same whatever the number. 0: one
+          per core.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Meshing"/>
       </Hints>

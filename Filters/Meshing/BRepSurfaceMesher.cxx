@@ -4,6 +4,7 @@
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "MidsideNode.h"
+#include "ParallelFor.h"
 #include "SurfaceIntersections.h"
 #include "WallThickness.h"
 
@@ -27,12 +28,14 @@
 #include <TopoDS_Wire.hxx>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <thread>
 
 namespace afm
 {
@@ -52,12 +55,6 @@ struct EdgeMesh
   std::vector<int> mids;
 };
 
-// A face's triangles before they are assigned to solids: along Su x Sv of the forward face.
-struct FaceTriangles
-{
-  std::vector<std::array<int, 6>> triangles;
-};
-
 using NodeList = std::vector<Eigen::Vector3d>;
 
 int addNode(NodeList& points, const Eigen::Vector3d& p)
@@ -65,6 +62,27 @@ int addNode(NodeList& points, const Eigen::Vector3d& p)
   points.push_back(p);
   return static_cast<int>(points.size()) - 1;
 }
+
+// A face's triangles before they are assigned to solids: along Su x Sv of the forward face.
+// Faces are meshed apart (on several threads), each adding its own nodes (inside the face, and
+// the mid-nodes of its interior edges) to `points`; until the faces are merged in face order the
+// triangles refer to them as firstOwnNode + k, firstOwnNode being the number of edge nodes, so
+// that ids below it are the shared edge nodes.
+struct FaceTriangles
+{
+  std::vector<std::array<int, 6>> triangles;
+  NodeList points;
+  int firstOwnNode = 0;
+
+  int addOwnNode(const Eigen::Vector3d& p) { return firstOwnNode + addNode(points, p); }
+};
+
+// What meshing one face said, merged into the result in face order.
+struct FaceOutcome
+{
+  bool failed = false;
+  std::string message; // the error when failed, else a warning or empty
+};
 
 std::array<int, 6> flipped(const std::array<int, 6>& t)
 {
@@ -92,7 +110,10 @@ private:
   bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
   void addFaceSizes(const SizeParameters& p);
-  bool meshFace(int faceIndex, FaceTriangles& out, std::string& error);
+  // The face loop: reads the members only (run on several threads at once).
+  bool meshFace(int faceIndex, FaceTriangles& out, std::string& error) const;
+  FaceOutcome meshOneFace(int faceIndex, FaceTriangles& out) const;
+  void mergeFace(int faceIndex, FaceTriangles& face, const FaceOutcome& outcome);
   void assembleSolids(const std::vector<FaceTriangles>& faces);
   void checkClosed(int solidId, size_t firstTriangle);
   bool aborted() const { return Options.abortRequested && Options.abortRequested(); }
@@ -462,7 +483,7 @@ void SurfaceMesher::meshEdges()
   }
 }
 
-bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& error)
+bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& error) const
 {
   const TopoDS_Face face = TopoDS::Face(Faces(faceIndex).Oriented(TopAbs_FORWARD));
   const BRepFaceSurface surface(face);
@@ -530,7 +551,7 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
   for (size_t i = 0; i < mesh.nodes.size(); ++i)
   {
     const FaceMeshNode& node = mesh.nodes[i];
-    global[i] = node.boundaryId >= 0 ? node.boundaryId : addNode(Result.points, node.point);
+    global[i] = node.boundaryId >= 0 ? node.boundaryId : out.addOwnNode(node.point);
   }
   // Interior edges get the surface point closest to their chord midpoint, shared by the two
   // triangles of the edge (keyed by global ids, so the uv copies of a pole or seam node agree).
@@ -554,7 +575,7 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
           {
             const MidsideNode m =
               projectedMidsideNode(midSurface, mesh.nodes[a].uv, mesh.nodes[b].uv);
-            found = interiorMid.emplace(key, addNode(Result.points, m.point)).first;
+            found = interiorMid.emplace(key, out.addOwnNode(m.point)).first;
           }
         }
         cell[3 + k] = found->second;
@@ -719,66 +740,154 @@ bool SurfaceMesher::addWallSizes()
   return added;
 }
 
+// Meshes one face into `out`. Touches nothing shared: OCCT exceptions and any other are caught
+// here, in the thread that meshes the face.
+FaceOutcome SurfaceMesher::meshOneFace(int faceIndex, FaceTriangles& out) const
+{
+  FaceOutcome outcome;
+  std::string error;
+  bool ok = false;
+  const TopoDS_Face& face = TopoDS::Face(Faces(faceIndex));
+  std::string gap;
+  try
+  {
+    gap = openWireGap(face);
+    if (!gap.empty() && !FacesInSolids.Contains(face))
+    {
+      // A face of no solid that encloses nothing: skipped, and said.
+      outcome.message = "face " + std::to_string(faceIndex - 1) +
+                        " is not meshed: it belongs to no solid and " + gap +
+                        ", so it encloses nothing";
+      return outcome;
+    }
+    ok = meshFace(faceIndex, out, error);
+  }
+  catch (const Standard_Failure& failure)
+  {
+    error = std::string("OpenCASCADE failed: ") + failure.GetMessageString();
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+  }
+  catch (...)
+  {
+    // Nothing may leave a worker thread (std::terminate).
+    error = "an unknown exception";
+  }
+  if (!ok)
+  {
+    outcome.failed = true;
+    outcome.message = (gap.empty() ? "" : gap + ": ") + error;
+    out.triangles.clear();
+  }
+  return outcome;
+}
+
+// Appends a meshed face's own nodes to Result.points and renumbers its triangles to match, and
+// records what it said: called in face order, it gives what meshing the faces one after the
+// other in one thread gives.
+void SurfaceMesher::mergeFace(int faceIndex, FaceTriangles& face, const FaceOutcome& outcome)
+{
+  const int shift = static_cast<int>(Result.points.size()) - face.firstOwnNode;
+  for (std::array<int, 6>& t : face.triangles)
+  {
+    for (int& n : t)
+    {
+      if (n >= face.firstOwnNode)
+      {
+        n += shift;
+      }
+    }
+  }
+  // A failed face's nodes stay too (as they did when faces were meshed into one list).
+  Result.points.insert(Result.points.end(), face.points.begin(), face.points.end());
+  NodeList().swap(face.points);
+  if (outcome.failed)
+  {
+    Result.failedFaces.push_back(faceIndex - 1);
+    Result.errors.push_back("face " + std::to_string(faceIndex - 1) +
+                            " could not be meshed: " + outcome.message);
+  }
+  else if (!outcome.message.empty() &&
+           std::find(Result.warnings.begin(), Result.warnings.end(), outcome.message) ==
+             Result.warnings.end())
+  {
+    Result.warnings.push_back(outcome.message); // once over the passes
+  }
+}
+
 // Discretizes every edge, then meshes every face, reporting progress from progressStart to
 // progressEnd. False if aborted.
+//
+// The faces are meshed on Options.threads threads, each taking the next face not yet started
+// (faces differ widely in cost). meshFace only reads the mesher's state (the shape's maps, the
+// edge meshes, the size field, the options) and builds its own OCCT adaptors; each face's nodes,
+// triangles and messages are its own until they are merged in face order, so the result does
+// not depend on the number of threads. Progress and abort go through the calling thread only
+// (they reach VTK); a face not started after an abort is skipped.
 bool SurfaceMesher::meshEdgesAndFaces(double progressStart, double progressEnd)
 {
   meshEdges();
-  std::vector<FaceTriangles> faces(Faces.Extent());
-  for (int f = 1; f <= Faces.Extent(); ++f)
+  const int faceCount = Faces.Extent();
+  const int firstOwnNode = static_cast<int>(Result.points.size());
+  std::vector<FaceTriangles> faces(faceCount);
+  std::vector<FaceOutcome> outcomes(faceCount);
+  for (FaceTriangles& face : faces)
   {
-    if (aborted())
+    face.firstOwnNode = firstOwnNode;
+  }
+
+  std::atomic<int> next{ 0 }, finished{ 0 };
+  std::atomic<bool> stop{ false };
+  const std::thread::id caller = std::this_thread::get_id();
+  auto work = [&]()
+  {
+    const bool onCaller = std::this_thread::get_id() == caller;
+    for (;;)
     {
-      Result.aborted = true;
-      return false;
-    }
-    std::string error;
-    bool ok = false;
-    const std::string gap = openWireGap(TopoDS::Face(Faces(f)));
-    const bool enclosesNothing = !gap.empty() && !FacesInSolids.Contains(Faces(f));
-    if (enclosesNothing)
-    {
-      // A face of no solid that encloses nothing: skipped, and said (once over the passes).
-      const std::string warning = "face " + std::to_string(f - 1) +
-                                  " is not meshed: it belongs to no solid and " + gap +
-                                  ", so it encloses nothing";
-      if (std::find(Result.warnings.begin(), Result.warnings.end(), warning) ==
-          Result.warnings.end())
+      if (onCaller && !stop && aborted())
       {
-        Result.warnings.push_back(warning);
+        stop = true;
       }
-      ok = true;
-    }
-    else
-    {
-      try
+      if (stop)
       {
-        ok = meshFace(f, faces[f - 1], error);
+        return;
       }
-      catch (const Standard_Failure& failure)
+      const int f = next++;
+      if (f >= faceCount)
       {
-        error = std::string("OpenCASCADE failed: ") + failure.GetMessageString();
+        return;
       }
-      catch (const std::exception& e)
+      outcomes[f] = meshOneFace(f + 1, faces[f]);
+      const int done = ++finished;
+      if (onCaller && Options.progress)
       {
-        error = e.what();
+        Options.progress(progressStart +
+                         (progressEnd - progressStart) * static_cast<double>(done) / faceCount);
       }
     }
-    if (!ok && !gap.empty())
-    {
-      error = gap + ": " + error;
-    }
-    if (!ok)
-    {
-      faces[f - 1].triangles.clear();
-      Result.failedFaces.push_back(f - 1);
-      Result.errors.push_back("face " + std::to_string(f - 1) + " could not be meshed: " + error);
-    }
-    if (Options.progress)
-    {
-      Options.progress(progressStart +
-                       (progressEnd - progressStart) * static_cast<double>(f) / Faces.Extent());
-    }
+  };
+  const int threads = std::max(1, std::min(resolveThreadCount(Options.threads), faceCount));
+  parallelFor(static_cast<std::size_t>(threads),
+              threads,
+              1,
+              [&](std::size_t begin, std::size_t end)
+              {
+                for (std::size_t k = begin; k < end; ++k)
+                {
+                  work();
+                }
+              });
+  // A backend may run no worker on the calling thread: ask once more.
+  if (stop || aborted())
+  {
+    Result.aborted = true;
+    return false;
+  }
+  for (int f = 0; f < faceCount; ++f)
+  {
+    mergeFace(f + 1, faces[f], outcomes[f]);
   }
   assembleSolids(faces);
   return true;

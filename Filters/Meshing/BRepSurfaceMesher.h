@@ -36,8 +36,13 @@ struct BRepSurfaceMeshOptions
   std::map<int, double> faceSizes;
   // A size field given as data (the filter's SizeField input), or null: the size is the
   // smallest of it and the other sizes, and it grades from sizeFieldSamples (its points).
+  // Faces are meshed on several threads at once: its size() must be thread-safe.
   const SizeFunction* sizeField = nullptr;
   const std::vector<std::pair<Eigen::Vector3d, double>>* sizeFieldSamples = nullptr;
+  // Threads that mesh the faces (0: one per core). The result is the same for any number: each
+  // face is meshed on its own and the faces are merged in face order.
+  int threads = 0;
+  // Called from the calling thread only.
   std::function<void(double)> progress;
   std::function<bool()> abortRequested;
 };

@@ -92,6 +92,7 @@ int vtkBRepSurfaceMesh::RequestData(vtkInformation*,
   options.curvatureElements = this->CurvatureElements;
   options.growthRate = this->GrowthRate;
   options.elementsAcrossThickness = this->ElementsAcrossThickness;
+  options.threads = this->NumberOfThreads;
   for (const auto& [faceId, size] : this->FaceSizes)
   {
     // The smallest where a face is listed twice.
@@ -231,4 +232,5 @@ void vtkBRepSurfaceMesh::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n";
   os << indent << "SizeArray: " << (this->SizeArray ? this->SizeArray : "(none)") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -73,6 +73,11 @@ public:
   vtkSetStringMacro(SizeArray);
   vtkGetStringMacro(SizeArray);
 
+  /// Threads that mesh the faces (each face on one thread, merged in face order, so the mesh is
+  /// the same whatever the number); 0 (default): one per core.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+
 protected:
   vtkBRepSurfaceMesh();
   ~vtkBRepSurfaceMesh() override;
@@ -92,6 +97,7 @@ private:
   int ElementsAcrossThickness = 2;
   std::vector<std::pair<int, double>> FaceSizes;
   char* SizeArray = nullptr;
+  int NumberOfThreads = 0;
 };
 
 #endif

@@ -9,13 +9,16 @@ target_compile_options(TestAdvancingFrontTetrahedralize PRIVATE ${AFM_VTK_WARNIN
 gtest_discover_tests(TestAdvancingFrontTetrahedralize TEST_PREFIX "tetrahedralize.cxx."
   DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "tetrahedralize" TIMEOUT 300)
 
-# The B-Rep surface mesher on shapes made with OCCT (its sources are private to the module).
+# The B-Rep surface mesher on shapes made with OCCT and on a Data model (its sources are private
+# to the module), on one and on several threads.
 add_executable(TestBRepSurfaceMesher TestBRepSurfaceMesher.cxx
   ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepSurfaceMesher.cxx
   ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepFaceSurface.cxx)
 target_include_directories(TestBRepSurfaceMesher PRIVATE ${PROJECT_SOURCE_DIR}/Filters/Meshing)
 target_link_libraries(TestBRepSurfaceMesher PRIVATE
-  afm_surface afm_geometry afm_occt_brep TKPrim GTest::gtest_main)
+  afm_surface afm_geometry afm_threads afm_occt_brep TKPrim TKFillet GTest::gtest_main)
+target_compile_definitions(TestBRepSurfaceMesher PRIVATE
+  "AFM_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_compile_options(TestBRepSurfaceMesher PRIVATE ${AFM_WARNING_FLAGS})
 gtest_discover_tests(TestBRepSurfaceMesher TEST_PREFIX "surface.brep." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "surface")

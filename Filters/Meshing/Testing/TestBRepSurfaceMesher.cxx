@@ -1,31 +1,47 @@
 // The B-Rep surface mesher (Filters/Meshing/BRepSurfaceMesher) on shapes made with OCCT here:
-// faces a file can hold that the mesher must handle without failing the model.
+// faces a file can hold that the mesher must handle without failing the model, and the same
+// mesh for any number of threads.
 #include "BRepSurfaceMesher.h"
 
+#include "OCCT/BRepModel.h"
+#include "ParallelFor.h"
+
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRep_Builder.hxx>
 #include <Geom2d_Line.hxx>
 #include <Geom_ToroidalSurface.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Wire.hxx>
+#include <gp_Ax2.hxx>
 #include <gp_Ax3.hxx>
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace
 {
 // A torus face whose only wire is a quarter of a circle, open (as a corrupted STEP file holds
 // it: its closed edge kept a pcurve over a quarter turn only): it encloses nothing.
-TopoDS_Face torusFaceWithAnOpenWire()
+TopoDS_Face torusFaceWithAnOpenWire(const gp_Ax3& placement = gp_Ax3())
 {
-  Handle(Geom_ToroidalSurface) torus = new Geom_ToroidalSurface(gp_Ax3(), 40, 8);
+  Handle(Geom_ToroidalSurface) torus = new Geom_ToroidalSurface(placement, 40, 8);
   Handle(Geom2d_Line) line = new Geom2d_Line(gp_Pnt2d(0, 0), gp_Dir2d(1, 0));
   TopoDS_Edge edge = BRepBuilderAPI_MakeEdge(line, torus, 0, M_PI / 2);
   BRepLib::BuildCurves3d(edge);
@@ -63,5 +79,174 @@ TEST(BRepSurfaceMesher, FreeFaceWithAnOpenWireIsSkipped)
     (t.solidId == 0 ? boxTriangles : freeTriangles) += 1;
   EXPECT_GT(boxTriangles, 0);
   EXPECT_EQ(freeTriangles, 0);
+}
+
+// A model of many faces of many kinds, as the corpus files are: a filleted plate with holes
+// through it and a spherical pocket (planes, cylinders, a sphere, fillets, B-splines where the
+// fillets meet), a torus and a cylinder as further solids, and two free faces that enclose
+// nothing (one warning each, in face order).
+TopoDS_Shape multiFaceModel()
+{
+  TopoDS_Shape plate = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 120, 60, 20).Shape();
+  BRepFilletAPI_MakeFillet fillet(plate);
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(plate, TopAbs_EDGE, edges);
+  for (int e = 1; e <= edges.Extent(); ++e)
+    fillet.Add(4, TopoDS::Edge(edges(e)));
+  plate = fillet.Shape();
+  for (int k = 0; k < 5; ++k)
+  {
+    const gp_Ax2 axis(gp_Pnt(15 + 22.5 * k, 15 + 10 * (k % 3), -5), gp_Dir(0, 0, 1));
+    plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeCylinder(axis, 3 + k, 30).Shape()).Shape();
+  }
+  plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeSphere(gp_Pnt(60, 45, 25), 12).Shape()).Shape();
+  BRep_Builder builder;
+  TopoDS_Compound model;
+  builder.MakeCompound(model);
+  for (TopExp_Explorer ex(plate, TopAbs_SOLID); ex.More(); ex.Next())
+    builder.Add(model, ex.Current());
+  builder.Add(model,
+              BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(60, 0, 60), gp_Dir(0, 1, 0)), 25, 6).Solid());
+  builder.Add(
+    model, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-40, 30, 0), gp_Dir(0, 0, 1)), 10, 30).Solid());
+  builder.Add(model, torusFaceWithAnOpenWire());
+  builder.Add(model, torusFaceWithAnOpenWire(gp_Ax3(gp_Pnt(0, 0, 100), gp_Dir(0, 0, 1))));
+  return model;
+}
+
+void expectSameMesh(const afm::BRepSurfaceMeshResult& a,
+                    const afm::BRepSurfaceMeshResult& b,
+                    const std::string& what)
+{
+  EXPECT_EQ(a.aborted, b.aborted) << what;
+  ASSERT_EQ(a.points.size(), b.points.size()) << what;
+  size_t differentPoints = 0;
+  for (size_t i = 0; i < a.points.size(); ++i)
+    differentPoints += a.points[i] == b.points[i] ? 0 : 1; // exact: the same computation
+  EXPECT_EQ(differentPoints, 0u) << what;
+  ASSERT_EQ(a.triangles.size(), b.triangles.size()) << what;
+  size_t differentTriangles = 0;
+  for (size_t t = 0; t < a.triangles.size(); ++t)
+    differentTriangles += a.triangles[t].nodes == b.triangles[t].nodes &&
+                              a.triangles[t].faceId == b.triangles[t].faceId &&
+                              a.triangles[t].solidId == b.triangles[t].solidId
+                            ? 0
+                            : 1;
+  EXPECT_EQ(differentTriangles, 0u) << what;
+  EXPECT_EQ(a.failedFaces, b.failedFaces) << what;
+  EXPECT_EQ(a.errors, b.errors) << what;
+  EXPECT_EQ(a.warnings, b.warnings) << what;
+  EXPECT_EQ(a.elementSize, b.elementSize) << what;
+}
+
+// Meshes `model` on 1, 2 and 3 threads (through a backend that counts what parallelFor is asked
+// for, so that the faces are known to have gone to threads) and expects the same result;
+// returns the one-thread result.
+afm::BRepSurfaceMeshResult expectSameOnThreads(const TopoDS_Shape& model,
+                                               afm::BRepSurfaceMeshOptions options,
+                                               const std::string& name)
+{
+  std::atomic<int> widest{ 0 };
+  afm::setParallelBackend(
+    [&widest](std::size_t n, int threads, const afm::RangeBody& body)
+    {
+      widest = std::max(widest.load(), threads);
+      std::vector<std::thread> pool;
+      for (int k = 1; k < threads; ++k)
+        pool.emplace_back(body, n * k / threads, n * (k + 1) / threads);
+      body(0, n / threads);
+      for (std::thread& t : pool)
+        t.join();
+    });
+  options.threads = 1;
+  const afm::BRepSurfaceMeshResult one = afm::meshBRepSurface(model, options);
+  EXPECT_EQ(widest.load(), 0) << name << ": one thread started others";
+  for (const int threads : { 2, 3 })
+  {
+    widest = 0;
+    options.threads = threads;
+    const afm::BRepSurfaceMeshResult many = afm::meshBRepSurface(model, options);
+    EXPECT_EQ(widest.load(), threads) << name << ": the faces did not go to threads";
+    expectSameMesh(one, many, name + " on " + std::to_string(threads) + " threads");
+  }
+  afm::setParallelBackend({});
+  return one;
+}
+
+TEST(BRepSurfaceMesher, SameMeshOnAnyNumberOfThreadsMultiFaceModel)
+{
+  const TopoDS_Shape model = multiFaceModel();
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(model, TopAbs_FACE, faces);
+  ASSERT_GE(faces.Extent(), 30);
+  afm::BRepSurfaceMeshOptions options;
+  options.elementSize = 6;
+  const afm::BRepSurfaceMeshResult one = expectSameOnThreads(model, options, "multi-face model");
+  EXPECT_TRUE(one.errors.empty()) << one.errors.front();
+  EXPECT_GT(one.triangles.size(), 2000u);
+  int skipped = 0;
+  for (const std::string& w : one.warnings)
+    skipped += w.find("encloses nothing") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(skipped, 2);
+  // Linear too (no mid-nodes: other node numbering).
+  options.order = 1;
+  expectSameOnThreads(model, options, "multi-face model, order 1");
+}
+
+TEST(BRepSurfaceMesher, SameMeshOnAnyNumberOfThreadsDataModel)
+{
+  afm::BRepLoadOptions load;
+  load.isolate = false;
+  const afm::BRepLoadResult loaded = afm::loadBRepFile(AFM_DATA_DIR "/connecting_rod.igs", load);
+  ASSERT_TRUE(loaded.ok) << loaded.error;
+  const afm::BRepSurfaceMeshResult one =
+    expectSameOnThreads(loaded.shape, afm::BRepSurfaceMeshOptions(), "connecting_rod");
+  EXPECT_TRUE(one.errors.empty()) << one.errors.front();
+  EXPECT_GT(one.triangles.size(), 1000u);
+}
+
+// Progress and abort go through the calling thread only; an abort stops the faces not started
+// and marks the result aborted.
+TEST(BRepSurfaceMesher, ProgressAndAbortOnTheCallingThread)
+{
+  const TopoDS_Shape model = multiFaceModel();
+  const std::thread::id caller = std::this_thread::get_id();
+  afm::BRepSurfaceMeshOptions options;
+  options.elementSize = 6;
+  options.threads = 3;
+  int progressCalls = 0, otherThreadCalls = 0;
+  double last = 0;
+  bool monotonic = true;
+  options.progress = [&](double f)
+  {
+    ++progressCalls;
+    otherThreadCalls += std::this_thread::get_id() == caller ? 0 : 1;
+    monotonic = monotonic && f >= last;
+    last = f;
+  };
+  int abortCalls = 0;
+  options.abortRequested = [&]()
+  {
+    otherThreadCalls += std::this_thread::get_id() == caller ? 0 : 1;
+    return ++abortCalls > 1000000; // never
+  };
+  const afm::BRepSurfaceMeshResult done = afm::meshBRepSurface(model, options);
+  EXPECT_FALSE(done.aborted);
+  EXPECT_GT(progressCalls, 0);
+  EXPECT_GT(abortCalls, 0);
+  EXPECT_EQ(otherThreadCalls, 0);
+  EXPECT_TRUE(monotonic);
+  EXPECT_GT(last, 0.0);
+  EXPECT_LE(last, 1.0);
+
+  // Aborted after the third question: some faces are not meshed, the result says aborted.
+  abortCalls = 0;
+  options.abortRequested = [&]() { return ++abortCalls > 3; };
+  progressCalls = 0;
+  const afm::BRepSurfaceMeshResult aborted = afm::meshBRepSurface(model, options);
+  EXPECT_TRUE(aborted.aborted);
+  EXPECT_TRUE(aborted.triangles.empty());
+  EXPECT_LT(progressCalls, 10);
+  EXPECT_EQ(otherThreadCalls, 0);
 }
 } // namespace
