@@ -38,6 +38,8 @@ afm_add_python_test(plugin.proxies LABEL pipeline
   COMMAND ${AFM_PVPYTHON} ${here}/test_plugin_proxies.py)
 afm_add_python_test(surface.face_sizes LABEL surface
   COMMAND ${AFM_PVPYTHON} ${here}/test_face_sizes.py)
+afm_add_python_test(surface.threads LABEL surface
+  COMMAND ${AFM_PVPYTHON} ${here}/test_surface_threads.py)
 afm_add_python_test(pipeline.size_field LABEL pipeline
   COMMAND ${AFM_PVPYTHON} ${here}/test_size_field.py)
 afm_add_python_test(main.job LABEL reader
