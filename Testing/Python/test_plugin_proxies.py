@@ -29,8 +29,9 @@ for proxy in (reader, surface, tets):
                 "%s.%s has no Documentation" % (label, name))
         c.check(prop.GetPanelVisibility() in ("default", "advanced", "never"),
                 "%s.%s panel visibility %r" % (label, name, prop.GetPanelVisibility()))
-c.check(tets.GetProperty("NumberOfThreads").SMProperty.GetPanelVisibility() == "advanced",
-        "NumberOfThreads is not behind the gear")
+for proxy in (surface, tets):
+    c.check(proxy.GetProperty("NumberOfThreads").SMProperty.GetPanelVisibility() == "advanced",
+            "%s: NumberOfThreads is not behind the gear" % proxy.SMProxy.GetXMLLabel())
 
 
 def accepts(filter_proxy, source):
