@@ -32,8 +32,9 @@ simple.LoadPlugin(bl.PLUGIN, ns=simple.__dict__)
 reader = simple.IGESBRepReader(FileName=os.path.abspath(args.model), DisplayTessellation=0)
 reader.UpdatePipeline()
 seconds = []
-for run in range(max(1, args.repeat)):
-    if run:
+surface = None
+for _ in range(max(1, args.repeat)):
+    if surface is not None:
         simple.Delete(surface)
     # A new filter each time: the reader's output is reused, the surface is meshed again.
     surface = simple.BRepSurfaceMesh(Input=reader, Order=args.order,
