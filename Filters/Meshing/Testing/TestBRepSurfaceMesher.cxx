@@ -82,9 +82,9 @@ TEST(BRepSurfaceMesher, FreeFaceWithAnOpenWireIsSkipped)
 }
 
 // A model of many faces of many kinds, as the corpus files are: a filleted plate with holes
-// through it and a spherical pocket (planes, cylinders, a sphere, fillets, B-splines where the
-// fillets meet), a torus and a cylinder as further solids, and two free faces that enclose
-// nothing (one warning each, in face order).
+// through it and a spherical pocket (planes, cylinders, a sphere, the fillets and their corner
+// blends), a torus and a cylinder as further solids, and two free faces that enclose nothing
+// (one warning each, in face order).
 TopoDS_Shape multiFaceModel()
 {
   TopoDS_Shape plate = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 120, 60, 20).Shape();
