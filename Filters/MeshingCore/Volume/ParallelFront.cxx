@@ -38,6 +38,27 @@ struct Grid
   std::array<int, 3> count{ 1, 1, 1 };
 };
 
+// Elements the sizes ask for: the enclosed volume times the mean over the extent of one over the
+// volume of an element of the local size h. The front's elements average 0.7 of a regular
+// tetrahedron's volume h^3 / (6 sqrt 2): 1.30 to 1.47 times the regular count on icosphere-5,
+// torus-96 and a 150k-element CAD part.
+double expectedElements(const Box& extent, const VolumeSizeField& sizes, double enclosedVolume)
+{
+  constexpr double elementVolumePerCube = 0.7 / (6 * 1.4142135623730951);
+  constexpr int samples = 16;
+  double sum = 0;
+  for (int i = 0; i < samples; ++i)
+    for (int j = 0; j < samples; ++j)
+      for (int k = 0; k < samples; ++k)
+      {
+        const Eigen::Vector3d f((i + 0.5) / samples, (j + 0.5) / samples, (k + 0.5) / samples);
+        const double h = sizes.sizeAt(extent.min + f.cwiseProduct(extent.max - extent.min));
+        if (h > 0)
+          sum += 1 / (elementVolumePerCube * h * h * h);
+      }
+  return enclosedVolume * sum / (samples * samples * samples);
+}
+
 // Cells of about equal sides, `boxes` of them over the extent (fewer along thin directions).
 Grid gridOver(const Box& extent, int boxes)
 {
@@ -70,10 +91,17 @@ Grid gridOver(const Box& extent, int boxes)
       break;
   }
   for (int k = 0; k < 3; ++k)
-  {
     grid.count[k] = split[k] ? std::max(1, static_cast<int>(std::lround(size[k] / side))) : 1;
-    grid.cell[k] = size[k] / grid.count[k];
+  if (grid.count[0] * grid.count[1] * grid.count[2] < 2) // at least two: halve the longest side
+  {
+    int longest = 0;
+    for (int k = 1; k < 3; ++k)
+      if (size[k] > size[longest])
+        longest = k;
+    grid.count[longest] = 2;
   }
+  for (int k = 0; k < 3; ++k)
+    grid.cell[k] = size[k] / grid.count[k];
   return grid;
 }
 
@@ -201,25 +229,13 @@ ParallelFrontReport advanceInBoxes(MeshState& state,
   ParallelFrontReport report;
   if (options.tetsPerBox <= 0 || state.front.faceCount() == 0)
     return report;
-  // Elements expected: the enclosed volume over the volume of a regular tetrahedron with the
-  // surface's mean edge (about what the front builds near the surface; a graded interior needs
-  // fewer, so its boxes hold fewer).
   const std::vector<int> faces = state.front.liveFaces();
   const Eigen::Vector3d& first = state.points[state.front.face(faces.front())[0]];
   Box extent{ first, first };
-  double edgeSum = 0;
   for (int f : faces)
-  {
-    const Face& face = state.front.face(f);
-    for (int k = 0; k < 3; ++k)
-    {
-      const Eigen::Vector3d& p = state.points[face[k]];
-      edgeSum += (p - state.points[face[(k + 1) % 3]]).norm();
-      extent = extent.merged({ p, p });
-    }
-  }
-  const double meanEdge = edgeSum / (3.0 * state.front.faceCount());
-  const double expectedTets = enclosedVolume / (std::pow(meanEdge, 3) / (6 * std::sqrt(2.0)));
+    for (int n : state.front.face(f))
+      extent = extent.merged({ state.points[n], state.points[n] });
+  const double expectedTets = expectedElements(extent, sizes, enclosedVolume);
   const int boxes =
     static_cast<int>(std::min<double>(maxBoxes, std::floor(expectedTets / options.tetsPerBox)));
   if (boxes < 2)
