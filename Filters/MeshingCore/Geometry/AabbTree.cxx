@@ -29,7 +29,7 @@ int AabbTree::insert(const Box& box, int payload)
 {
   const int leaf = allocateNode();
   Nodes[leaf].box = box;
-  Nodes[leaf].payload = payload;
+  Nodes[leaf].right = payload;
   insertLeaf(leaf);
   ++Count;
   return leaf;
@@ -181,24 +181,25 @@ int AabbTree::balance(int iA)
 
 void AabbTree::query(const Box& box, std::vector<int>& out) const
 {
-  if (Root < 0)
+  // Children are tested before they are pushed; the nodes visited, and the order of `out`, are
+  // those of a depth-first walk pushing left, then right.
+  if (Root < 0 || !Nodes[Root].box.overlaps(box))
     return;
   Stack.clear();
   Stack.push_back(Root);
   while (!Stack.empty())
   {
-    const int index = Stack.back();
+    const Node& n = Nodes[Stack.back()];
     Stack.pop_back();
-    const Node& n = Nodes[index];
-    if (!n.box.overlaps(box))
-      continue;
     if (n.isLeaf())
-      out.push_back(n.payload);
-    else
     {
-      Stack.push_back(n.left);
-      Stack.push_back(n.right);
+      out.push_back(n.right);
+      continue;
     }
+    if (Nodes[n.left].box.overlaps(box))
+      Stack.push_back(n.left);
+    if (Nodes[n.right].box.overlaps(box))
+      Stack.push_back(n.right);
   }
 }
 

@@ -16,7 +16,9 @@ struct Box
 
   bool overlaps(const Box& other) const
   {
-    return (min.array() <= other.max.array()).all() && (other.min.array() <= max.array()).all();
+    // Scalar and without early exits: the tree query runs this for every node it visits.
+    return (min.x() <= other.max.x()) & (min.y() <= other.max.y()) & (min.z() <= other.max.z()) &
+           (other.min.x() <= max.x()) & (other.min.y() <= max.y()) & (other.min.z() <= max.z());
   }
   Box merged(const Box& other) const
   {
@@ -43,14 +45,14 @@ public:
   int height() const;
 
 private:
-  struct Node
+  // One cache line per node, the box first: the query reads little else.
+  struct alignas(64) Node
   {
     Box box;
+    int left = -1;  // -1 for a leaf
+    int right = -1; // a leaf's payload
     int parent = -1;
-    int left = -1;
-    int right = -1;
     int height = 0; // leaf = 0, free = -1
-    int payload = -1;
     bool isLeaf() const { return left < 0; }
   };
   int allocateNode();

@@ -34,14 +34,12 @@ void AdvancingFrontDriver::pushEdge(int u, int v)
 {
   const int a = std::min(u, v), b = std::max(u, v);
   State.front.facesWithDirectedEdge(a, b, Scratch);
-  const std::vector<int> left = Scratch;
-  for (int f : left)
+  for (int f : Scratch)
   {
-    const int g = State.front.partnerFace(f, a, b);
-    if (g < 0)
-      continue;
-    const FrontEdge edge = State.front.edge(f, a, b, g);
-    Queue.push({ edge.angle, f, g, a, b });
+    double angle = 0;
+    const int g = State.front.partnerFace(f, a, b, &angle);
+    if (g >= 0)
+      Queue.push({ angle, f, g, a, b });
   }
 }
 
@@ -120,21 +118,23 @@ bool AdvancingFrontDriver::advanceAtEdge(const FrontEdge& edge, int level)
       if (executeMove(State, *move, tolerances, localSize))
         return true;
 
-  // Wedging or splitting against digging: the best quality wins.
-  std::vector<Move> candidates;
+  // Wedging or splitting against digging: the best quality wins. The buffers are reused: this
+  // runs at every step.
+  thread_local std::vector<Move> candidates;
+  candidates.clear();
   for (auto propose : { wedgingMove, splittingMove })
     if (auto move = propose(State, edge))
       if (move->quality > 0)
-        candidates.push_back(std::move(*move));
+        candidates.push_back(*move);
   if (edge.angle < tolerances.maxDiggingAngle)
-    for (Move& move : diggingMoves(State, edge, targetSize))
-      candidates.push_back(std::move(move));
-  std::stable_sort(candidates.begin(),
-                   candidates.end(),
-                   [](const Move& x, const Move& y) { return x.score > y.score; });
+    diggingMoves(State, edge, targetSize, candidates);
+  thread_local std::vector<int> order;
+  rankMoves(
+    candidates, [](const Move& m) { return m.score; }, order);
   int tried = 0;
-  for (const Move& move : candidates)
+  for (int i : order)
   {
+    const Move& move = candidates[i];
     if (move.quality <= tolerances.minQuality)
       continue;
     if (executeMove(State, move, tolerances, localSize))
@@ -274,7 +274,9 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
     Queue.pop();
     if (!entryIsCurrent(entry))
       continue;
-    const FrontEdge edge = State.front.edge(entry.leftFace, entry.a, entry.b, entry.rightFace);
+    // A face's nodes never change, so the angle queued with the pair is still the edge's angle.
+    const FrontEdge edge =
+      State.front.edge(entry.leftFace, entry.a, entry.b, entry.rightFace, entry.angle);
     const int firstTet = static_cast<int>(State.tets.size());
     if (advanceAtEdge(edge, level))
     {

@@ -18,11 +18,16 @@ Move diggingMoveAround(const FrontEdge& edge, int keyNode, const Eigen::Vector3d
 }
 } // namespace
 
-std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, double targetSize)
+void diggingMoves(const MeshState& state,
+                  const FrontEdge& edge,
+                  double targetSize,
+                  std::vector<Move>& out)
 {
-  std::vector<Move> moves;
   if (edge.c == edge.d)
-    return moves;
+    return;
+  // Reused buffers: this runs at almost every step of the front.
+  thread_local std::vector<Move> moves;
+  moves.clear();
   const auto& P = state.points;
   const Eigen::Vector3d& pa = P[edge.a];
   const Eigen::Vector3d& pb = P[edge.b];
@@ -64,7 +69,8 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
   nearby.clear();
   const double radius = 0.6 * size;
   state.front.queryFaces(Box{ ideal, ideal }.inflated(radius), nearby);
-  std::vector<int> candidates;
+  thread_local std::vector<int> candidates;
+  candidates.clear();
   for (int f : nearby)
     for (int n : state.front.face(f))
       if (n != edge.a && n != edge.b && n != edge.c && n != edge.d &&
@@ -79,17 +85,13 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
     if (move.quality > 0)
       moves.push_back(std::move(move));
   }
-  std::stable_sort(moves.begin(),
-                   moves.end(),
-                   [](const Move& x, const Move& y)
-                   {
-                     // An existing node closes the front where a new one would crowd it: prefer it
-                     // when the quality is comparable.
-                     const double wx = x.hasNewNode ? x.quality : 1.1 * x.quality;
-                     const double wy = y.hasNewNode ? y.quality : 1.1 * y.quality;
-                     return wx > wy;
-                   });
-  return moves;
+  // An existing node closes the front where a new one would crowd it: prefer it when the
+  // quality is comparable.
+  thread_local std::vector<int> order;
+  rankMoves(
+    moves, [](const Move& m) { return m.hasNewNode ? m.quality : 1.1 * m.quality; }, order);
+  for (int i : order)
+    out.push_back(moves[i]);
 }
 
 } // namespace afm

@@ -148,7 +148,7 @@ double Front::interiorAngle(int a, int b, int c, int d) const
   return angle;
 }
 
-int Front::partnerFace(int faceId, int a, int b) const
+int Front::partnerFace(int faceId, int a, int b, double* angle) const
 {
   const Face& f = Faces[faceId].nodes;
   const int c = thirdNode(f, a, b);
@@ -161,17 +161,26 @@ int Front::partnerFace(int faceId, int a, int b) const
       continue;
     const int d = thirdNode(face, a, b);
     // The same triangle with the opposite orientation closes a zero-volume pocket: angle 0.
-    const double angle = d == c ? 0.0 : interiorAngle(a, b, c, d);
-    if (angle < bestAngle)
+    const double gAngle = d == c ? 0.0 : interiorAngle(a, b, c, d);
+    if (gAngle < bestAngle)
     {
-      bestAngle = angle;
+      bestAngle = gAngle;
       best = g;
     }
   }
+  if (angle && best >= 0)
+    *angle = bestAngle;
   return best;
 }
 
 FrontEdge Front::edge(int leftFace, int a, int b, int rightFace) const
+{
+  const int c = thirdNode(Faces[leftFace].nodes, a, b);
+  const int d = thirdNode(Faces[rightFace].nodes, a, b);
+  return edge(leftFace, a, b, rightFace, c == d ? 0.0 : interiorAngle(a, b, c, d));
+}
+
+FrontEdge Front::edge(int leftFace, int a, int b, int rightFace, double angle) const
 {
   FrontEdge e;
   e.a = a;
@@ -184,7 +193,7 @@ FrontEdge Front::edge(int leftFace, int a, int b, int rightFace) const
   e.el2 = { e.c, a };
   e.er1 = { a, e.d };
   e.er2 = { e.d, b };
-  e.angle = e.c == e.d ? 0.0 : interiorAngle(a, b, e.c, e.d);
+  e.angle = angle;
   return e;
 }
 

@@ -66,10 +66,13 @@ public:
   /// Live faces holding the directed edge a->b.
   void facesWithDirectedEdge(int a, int b, std::vector<int>& out) const;
   /// For face f holding a->b, the face holding b->a that bounds the same part of the region
-  /// (the one reached first rotating from f through the region); -1 if none.
-  int partnerFace(int faceId, int a, int b) const;
+  /// (the one reached first rotating from f through the region); -1 if none. When `angle` is
+  /// given and there is a partner, it receives the edge angle to it (what edge() computes).
+  int partnerFace(int faceId, int a, int b, double* angle = nullptr) const;
   /// The edge view for face f's directed edge a->b with the given right face.
   FrontEdge edge(int leftFace, int a, int b, int rightFace) const;
+  /// The same with the edge angle already known (from partnerFace()): saves its atan2.
+  FrontEdge edge(int leftFace, int a, int b, int rightFace, double angle) const;
   /// Interior dihedral angle at a->b between face (a,b,c) and face (b,a,d), in [0, 2 pi).
   double interiorAngle(int a, int b, int c, int d) const;
 

@@ -46,7 +46,7 @@ bool executeMove(MeshState& state,
   if (!(quality > tolerances.minQuality)) // also rejects elements flat in floating point
     return false;
 
-  std::vector<Tet> tets = move.tets;
+  MoveTets tets = move.tets;
   if (move.hasNewNode)
   {
     const int id = state.addPoint(move.newNode);
@@ -70,7 +70,8 @@ bool executeMove(MeshState& state,
   // Edge-based distance check on the edges the move creates.
   if (tolerances.edgeDistance > 0)
   {
-    std::vector<std::pair<int, int>> newEdges;
+    thread_local std::vector<std::pair<int, int>> newEdges;
+    newEdges.clear();
     for (const Tet& t : tets)
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)

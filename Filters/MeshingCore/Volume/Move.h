@@ -4,6 +4,7 @@
 
 #include "CheckTolerances.h"
 #include "MeshState.h"
+#include "MoveTets.h"
 
 #include <vector>
 
@@ -16,13 +17,30 @@ constexpr int newNodePlaceholder = -2;
 struct Move
 {
   Operator op = Operator::Wedging;
-  std::vector<Tet> tets;
+  MoveTets tets;
   bool hasNewNode = false;
   Eigen::Vector3d newNode = Eigen::Vector3d::Zero();
   double quality = 0; // smallest S over the tets
   double score = 0;   // for ranking candidates: quality weighted by how well the move follows
                       // the size field and whether it closes the front
 };
+
+/// Indices of `moves` by decreasing key(move), equal keys in their order: the order
+/// std::stable_sort would give, without its buffer and without moving the moves around.
+template<class Key>
+void rankMoves(const std::vector<Move>& moves, Key key, std::vector<int>& order)
+{
+  order.clear();
+  for (int i = 0; i < static_cast<int>(moves.size()); ++i)
+  {
+    const double k = key(moves[i]);
+    int j = static_cast<int>(order.size());
+    order.push_back(i);
+    for (; j > 0 && key(moves[order[j - 1]]) < k; --j)
+      order[j] = order[j - 1];
+    order[j] = i;
+  }
+}
 
 /// Smallest S = 3r/R over the move's tetrahedra (0 if any is inverted or flat).
 double moveQuality(const std::vector<Eigen::Vector3d>& points, const Move& move);

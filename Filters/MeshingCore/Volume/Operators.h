@@ -39,9 +39,12 @@ std::optional<Move> localFinishingMove(const MeshState& state, const FrontEdge& 
 
 /// Digging: two tetrahedra (b,a,c,k) and (a,b,d,k) around a key node k placed from the size field
 /// along the inward bisector of the edge angle (E +3, F +2, V +1). Candidates with several
-/// placements are returned best first; when an existing front node lies where the key node would
-/// go, it is offered as the key node too (merging instead of crowding the front).
-std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, double targetSize);
+/// placements are appended to `out` best first; when an existing front node lies where the key
+/// node would go, it is offered as the key node too (merging instead of crowding the front).
+void diggingMoves(const MeshState& state,
+                  const FrontEdge& edge,
+                  double targetSize,
+                  std::vector<Move>& out);
 
 /// Octahedral: the front component around IE is an octahedron in the pathological topology
 /// (8 faces, 6 nodes, every node on four edges; e.g. a Schonhardt prism). One interior node and

@@ -131,7 +131,8 @@ TEST(Operators, DiggingAddsThreeEdgesTwoFacesOneNode)
   const auto edge = frontEdge(*state, a, b);
   ASSERT_TRUE(edge);
   EXPECT_NEAR(edge->angle, M_PI / 2, 1e-12);
-  const auto moves = diggingMoves(*state, *edge, 1.0);
+  std::vector<Move> moves;
+  diggingMoves(*state, *edge, 1.0, moves);
   ASSERT_FALSE(moves.empty());
   const Move& best = moves.front();
   EXPECT_TRUE(best.hasNewNode);
