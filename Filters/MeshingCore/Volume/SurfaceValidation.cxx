@@ -154,12 +154,15 @@ SurfaceValidation validateSurface(const SurfaceTriangulation& input)
     const long long key = edgeKey(T[edgeOf / 3][edgeOf % 3], T[edgeOf / 3][(edgeOf % 3 + 1) % 3]);
     const EdgeUse& use = edges.at(key);
     const int u = static_cast<int>(key >> 32), v = static_cast<int>(key & 0xffffffff);
-    const std::string where = "edge (" + std::to_string(u) + ", " + std::to_string(v) + ") from " +
-                              format(P[u]) + " to " + format(P[v]) + " (triangle " +
-                              std::to_string(use.firstTriangle) + ")";
+    // Formatted only for the message: this loop runs over every edge of a valid surface too.
+    auto where = [&]
+    {
+      return "edge (" + std::to_string(u) + ", " + std::to_string(v) + ") from " + format(P[u]) +
+             " to " + format(P[v]) + " (triangle " + std::to_string(use.firstTriangle) + ")";
+    };
     const int uses = use.forward + use.backward;
     if (uses == 1)
-      return fail("surface is not closed: " + where + " belongs to one triangle only");
+      return fail("surface is not closed: " + where() + " belongs to one triangle only");
     if (uses > 2)
     {
       std::string list;
@@ -167,11 +170,11 @@ SurfaceValidation validateSurface(const SurfaceTriangulation& input)
         for (int k = 0; k < 3; ++k)
           if (edgeKey(T[t][k], T[t][(k + 1) % 3]) == key)
             list += (list.empty() ? "" : ", ") + std::to_string(t);
-      return fail("surface is not edge-manifold: " + where + " belongs to " + std::to_string(uses) +
-                  " triangles (" + list + ")");
+      return fail("surface is not edge-manifold: " + where() + " belongs to " +
+                  std::to_string(uses) + " triangles (" + list + ")");
     }
     if (use.forward != 1)
-      return fail("surface is not consistently oriented: " + where +
+      return fail("surface is not consistently oriented: " + where() +
                   " is used twice in the same direction, by triangles " +
                   std::to_string(use.firstTriangle) + " and " + std::to_string(use.lastTriangle));
   }
