@@ -20,6 +20,11 @@ struct Box
     return (min.x() <= other.max.x()) & (min.y() <= other.max.y()) & (min.z() <= other.max.z()) &
            (other.min.x() <= max.x()) & (other.min.y() <= max.y()) & (other.min.z() <= max.z());
   }
+  bool contains(const Eigen::Vector3d& p) const
+  {
+    return (min.x() <= p.x()) & (min.y() <= p.y()) & (min.z() <= p.z()) & (p.x() <= max.x()) &
+           (p.y() <= max.y()) & (p.z() <= max.z());
+  }
   Box merged(const Box& other) const
   {
     return { min.cwiseMin(other.min), max.cwiseMax(other.max) };

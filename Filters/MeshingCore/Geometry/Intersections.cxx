@@ -2,6 +2,7 @@
 
 #include "Predicates.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace afm
@@ -82,13 +83,29 @@ bool segmentIntersectsTriangle(const Eigen::Vector3d& p,
                                const Eigen::Vector3d& q,
                                const Triangle& t)
 {
-  const int op = orient3d(t[0], t[1], t[2], p);
-  const int oq = orient3d(t[0], t[1], t[2], q);
+  return segmentIntersectsTriangle(
+    p, q, orient3d(t[0], t[1], t[2], p), orient3d(t[0], t[1], t[2], q), t);
+}
+
+bool segmentIntersectsTriangle(const Eigen::Vector3d& p,
+                               const Eigen::Vector3d& q,
+                               int op,
+                               int oq,
+                               const Triangle& t)
+{
   if (op * oq > 0)
     return false;
   if (op == 0 && oq == 0)
     return coplanarSegmentIntersectsTriangle(p, q, t);
-  // The segment reaches the plane; does its line pass through the closed triangle?
+  // The segment reaches the plane, off it at one end at least (so t is not degenerate): it meets
+  // t exactly when its point in the plane is in t, and that point lies in both boxes. Disjoint
+  // boxes decide it without the three orientations below.
+  const Eigen::Vector3d lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+  for (int k = 0; k < 3; ++k)
+    if (hi[k] < std::min({ t[0][k], t[1][k], t[2][k] }) ||
+        lo[k] > std::max({ t[0][k], t[1][k], t[2][k] }))
+      return false;
+  // Does the segment's line pass through the closed triangle?
   const int s1 = orient3d(p, q, t[0], t[1]);
   const int s2 = orient3d(p, q, t[1], t[2]);
   const int s3 = orient3d(p, q, t[2], t[0]);
@@ -101,12 +118,20 @@ bool trianglesIntersect(const Triangle& t1, const Triangle& t2)
 {
   // Two closed triangles meet iff an edge of one meets the other (the intersection of two
   // non-coplanar triangles is a segment whose ends lie on edges; coplanar containment puts the
-  // inner triangle's edges inside the outer one).
+  // inner triangle's edges inside the outer one). Each vertex's side of the other triangle's
+  // plane is shared by its two edges.
+  int side1[3], side2[3];
   for (int i = 0; i < 3; ++i)
   {
-    if (segmentIntersectsTriangle(t1[i], t1[(i + 1) % 3], t2))
+    side1[i] = orient3d(t2[0], t2[1], t2[2], t1[i]);
+    side2[i] = orient3d(t1[0], t1[1], t1[2], t2[i]);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const int j = (i + 1) % 3;
+    if (segmentIntersectsTriangle(t1[i], t1[j], side1[i], side1[j], t2))
       return true;
-    if (segmentIntersectsTriangle(t2[i], t2[(i + 1) % 3], t1))
+    if (segmentIntersectsTriangle(t2[i], t2[j], side2[i], side2[j], t1))
       return true;
   }
   return false;

@@ -16,6 +16,14 @@ bool segmentIntersectsTriangle(const Eigen::Vector3d& p,
                                const Eigen::Vector3d& q,
                                const Triangle& t);
 
+/// The same with the sides of p and q already known: op = orient3d(t[0], t[1], t[2], p), oq the
+/// same for q.
+bool segmentIntersectsTriangle(const Eigen::Vector3d& p,
+                               const Eigen::Vector3d& q,
+                               int op,
+                               int oq,
+                               const Triangle& t);
+
 /// Do two closed, non-degenerate triangles meet?
 bool trianglesIntersect(const Triangle& t1, const Triangle& t2);
 

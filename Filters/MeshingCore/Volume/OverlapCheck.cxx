@@ -1,6 +1,7 @@
 #include "OverlapCheck.h"
 
 #include "Intersections.h"
+#include "Predicates.h"
 
 #include <algorithm>
 
@@ -42,6 +43,9 @@ bool passesOverlapCheck(const MeshState& state, const Tet& tet)
   const Eigen::Vector3d &p0 = P[tet[0]], &p1 = P[tet[1]], &p2 = P[tet[2]], &p3 = P[tet[3]];
   const Box box{ p0.cwiseMin(p1).cwiseMin(p2).cwiseMin(p3),
                  p0.cwiseMax(p1).cwiseMax(p2).cwiseMax(p3) };
+  // A positive tetrahedron contains only points of its box: the exact test runs for those only.
+  // (A flat one, all orientations zero, would contain every point of its plane.)
+  const bool positive = orient3d(p0, p1, p2, p3) > 0;
   thread_local std::vector<int> nearby;
   nearby.clear();
   front.queryFaces(box, nearby);
@@ -51,7 +55,7 @@ bool passesOverlapCheck(const MeshState& state, const Tet& tet)
       continue;
     const Face& gn = front.face(g);
     for (int v : gn)
-      if (std::find(tet.begin(), tet.end(), v) == tet.end() &&
+      if (std::find(tet.begin(), tet.end(), v) == tet.end() && (!positive || box.contains(P[v])) &&
           pointInTetrahedron(P[v], p0, p1, p2, p3))
         return false;
     const Triangle gt{ P[gn[0]], P[gn[1]], P[gn[2]] };
