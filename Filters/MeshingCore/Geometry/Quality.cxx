@@ -22,15 +22,35 @@ double tetRadiusRatio(const Eigen::Vector3d& p0,
                       const Eigen::Vector3d& p2,
                       const Eigen::Vector3d& p3)
 {
-  const Eigen::Vector3d a = p1 - p0, b = p2 - p0, c = p3 - p0;
-  const double volume = a.dot(b.cross(c)) / 6.0;
+  return TetRadiusRatioOnFace(p0, p1, p2)(p3);
+}
+
+TetRadiusRatioOnFace::TetRadiusRatioOnFace(const Eigen::Vector3d& p0,
+                                           const Eigen::Vector3d& p1,
+                                           const Eigen::Vector3d& p2)
+  : P0(p0)
+  , P1(p1)
+  , A(p1 - p0)
+  , B(p2 - p0)
+  , Opposite(p2 - p1)
+  , AxB(A.cross(B))
+  , AxBNorm(AxB.norm())
+  , A2(A.squaredNorm())
+  , B2(B.squaredNorm())
+{
+}
+
+double TetRadiusRatioOnFace::operator()(const Eigen::Vector3d& p3) const
+{
+  const Eigen::Vector3d c = p3 - P0;
+  const Eigen::Vector3d bxc = B.cross(c);
+  const double volume = A.dot(bxc) / 6.0;
   if (!(volume > 0))
     return 0.0;
-  const double area = 0.5 * ((p2 - p1).cross(p3 - p1).norm() + b.cross(c).norm() +
-                             a.cross(c).norm() + a.cross(b).norm());
+  const double area =
+    0.5 * (Opposite.cross(p3 - P1).norm() + bxc.norm() + A.cross(c).norm() + AxBNorm);
   const double inradius = 3.0 * volume / area;
-  const Eigen::Vector3d numerator =
-    a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b);
+  const Eigen::Vector3d numerator = A2 * bxc + B2 * c.cross(A) + c.squaredNorm() * AxB;
   const double circumradius = numerator.norm() / (12.0 * volume);
   return std::min(1.0, 3.0 * inradius / circumradius);
 }

@@ -21,6 +21,23 @@ double tetRadiusRatio(const Eigen::Vector3d& p0,
                       const Eigen::Vector3d& p2,
                       const Eigen::Vector3d& p3);
 
+/// tetRadiusRatio(p0, p1, p2, p3) for one face (p0, p1, p2) and many apexes p3 (digging tries
+/// some 30 per step): the face's terms are computed once, the result is the same bit for bit.
+class TetRadiusRatioOnFace
+{
+public:
+  TetRadiusRatioOnFace(const Eigen::Vector3d& p0,
+                       const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& p2);
+  double operator()(const Eigen::Vector3d& p3) const;
+
+private:
+  Eigen::Vector3d P0, P1;
+  Eigen::Vector3d A, B, Opposite; // p1 - p0, p2 - p0, p2 - p1
+  Eigen::Vector3d AxB;
+  double AxBNorm, A2, B2;
+};
+
 struct DihedralRange
 {
   double minDegrees;

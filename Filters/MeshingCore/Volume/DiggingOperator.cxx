@@ -1,4 +1,5 @@
 #include "Operators.h"
+#include "Quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,13 +8,17 @@ namespace afm
 {
 namespace
 {
-Move diggingMoveAround(const FrontEdge& edge, int keyNode, const Eigen::Vector3d& position)
+Move diggingMoveAround(const FrontEdge& edge,
+                       int keyNode,
+                       const Eigen::Vector3d& position,
+                       double quality)
 {
   Move move;
   move.op = Operator::Digging;
   move.tets = { Tet{ edge.b, edge.a, edge.c, keyNode }, Tet{ edge.a, edge.b, edge.d, keyNode } };
   move.hasNewNode = keyNode == newNodePlaceholder;
   move.newNode = position;
+  move.quality = quality;
   return move;
 }
 } // namespace
@@ -43,26 +48,32 @@ void diggingMoves(const MeshState& state,
   const double size = std::max(targetSize, 1.05 * halfEdge);
   const double height = std::sqrt(size * size - halfEdge * halfEdge);
   const double half = 0.5 * edge.angle;
+  // moveQuality() of the two tetrahedra (b,a,c,k), (a,b,d,k), their fixed faces computed once.
+  const TetRadiusRatioOnFace left(pb, pa, P[edge.c]), right(pa, pb, P[edge.d]);
+  auto quality = [&](const Eigen::Vector3d& k)
+  { return std::min(std::min(1.0, left(k)), right(k)); };
   Eigen::Vector3d ideal = mid;
   for (double turn : { 0.0, -0.15, 0.15, -0.3, 0.3 })
+  {
+    const double phi = half * (1.0 + turn);
+    const Eigen::Vector3d direction = std::cos(phi) * u1 + std::sin(phi) * inward;
     for (double scale : { 1.0, 0.9, 1.1, 0.8, 1.2 })
     {
-      const double phi = half * (1.0 + turn);
-      const Eigen::Vector3d direction = std::cos(phi) * u1 + std::sin(phi) * inward;
       const Eigen::Vector3d p = mid + scale * height * direction;
       if (turn == 0.0 && scale == 1.0)
         ideal = p;
-      Move move = diggingMoveAround(edge, newNodePlaceholder, p);
-      move.quality = moveQuality(P, move);
+      const double q = quality(p);
+      if (!(q > 0))
+        continue;
+      Move& move = moves.emplace_back(diggingMoveAround(edge, newNodePlaceholder, p, q));
       // A key node off the size field would shrink (or coarsen) the front layer by layer:
       // rank by quality times the (square root of the) fit of its mean edge length to the
       // target size. Weaker weights refine the mesh, stronger ones cost quality.
       const double meanLength =
         ((p - pa).norm() + (p - pb).norm() + (p - P[edge.c]).norm() + (p - P[edge.d]).norm()) / 4.0;
-      move.score = move.quality * std::exp(-0.5 * std::abs(std::log(meanLength / size)));
-      if (move.quality > 0)
-        moves.push_back(std::move(move));
+      move.score = q * std::exp(-0.5 * std::abs(std::log(meanLength / size)));
     }
+  }
 
   // Existing front nodes near the ideal key node.
   thread_local std::vector<int> nearby;
@@ -79,11 +90,9 @@ void diggingMoves(const MeshState& state,
         candidates.push_back(n);
   for (int n : candidates)
   {
-    Move move = diggingMoveAround(edge, n, P[n]);
-    move.quality = moveQuality(P, move);
-    move.score = move.quality;
-    if (move.quality > 0)
-      moves.push_back(std::move(move));
+    const double q = quality(P[n]);
+    if (q > 0)
+      moves.emplace_back(diggingMoveAround(edge, n, P[n], q)).score = q;
   }
   // An existing node closes the front where a new one would crowd it: prefer it when the
   // quality is comparable.

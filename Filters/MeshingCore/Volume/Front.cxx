@@ -114,7 +114,8 @@ bool Front::hasEdge(int a, int b) const
 
 int Front::nodeDegree(int node) const
 {
-  std::vector<int> neighbours;
+  thread_local std::vector<int> neighbours; // reused: the octahedral operator asks at every step
+  neighbours.clear();
   for (int f : facesAt(node))
     for (int n : Faces[f].nodes)
       if (n != node && std::find(neighbours.begin(), neighbours.end(), n) == neighbours.end())
