@@ -20,6 +20,11 @@ struct Box
     return (min.x() <= other.max.x()) & (min.y() <= other.max.y()) & (min.z() <= other.max.z()) &
            (other.min.x() <= max.x()) & (other.min.y() <= max.y()) & (other.min.z() <= max.z());
   }
+  bool contains(const Box& other) const
+  {
+    return (min.x() <= other.min.x()) & (min.y() <= other.min.y()) & (min.z() <= other.min.z()) &
+           (other.max.x() <= max.x()) & (other.max.y() <= max.y()) & (other.max.z() <= max.z());
+  }
   bool contains(const Eigen::Vector3d& p) const
   {
     return (min.x() <= p.x()) & (min.y() <= p.y()) & (min.z() <= p.z()) & (p.x() <= max.x()) &
@@ -45,6 +50,8 @@ public:
   void remove(int handle);
   /// Appends the payload of every stored box that overlaps `box` (closed boxes) to `out`.
   void query(const Box& box, std::vector<int>& out) const;
+  /// The box stored under a handle from insert().
+  const Box& box(int handle) const { return Nodes[handle].box; }
   int size() const { return Count; }
   /// Height of the tree (0 when empty); for tests of the balancing.
   int height() const;

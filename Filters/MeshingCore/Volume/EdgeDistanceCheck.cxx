@@ -22,7 +22,7 @@ bool passesEdgeDistanceCheck(const MeshState& state,
     box = box.merged({ P[u].cwiseMin(P[v]), P[u].cwiseMax(P[v]) });
   thread_local std::vector<int> nearby;
   nearby.clear();
-  state.front.queryFaces(box.inflated(minDistance), nearby);
+  state.front.queryFacesAnyOrder(box.inflated(minDistance), nearby);
   for (int g : nearby)
   {
     const Face& f = state.front.face(g);

@@ -1,6 +1,7 @@
 #include "Front.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <unordered_set>
 
@@ -196,6 +197,40 @@ FrontEdge Front::edge(int leftFace, int a, int b, int rightFace, double angle) c
   e.er2 = { e.d, b };
   e.angle = angle;
   return e;
+}
+
+void Front::queryFacesAnyOrder(const Box& box, std::vector<int>& out) const
+{
+  if (!Nearby.open || !Nearby.box.contains(box))
+  {
+    Tree.query(box, out);
+    return;
+  }
+  auto take = [&](int g)
+  {
+    if (Faces[g].alive && Tree.box(Faces[g].treeHandle).overlaps(box))
+      out.push_back(g);
+  };
+  for (int g : Nearby.faces)
+    take(g);
+  for (int g = Nearby.idBound; g < faceIdBound(); ++g)
+    take(g);
+}
+
+Front::NearbyFaces::NearbyFaces(const Front& front, const Box& box)
+  : Owner(front)
+{
+  assert(!Owner.Nearby.open);
+  Owner.Nearby.open = true;
+  Owner.Nearby.box = box;
+  Owner.Nearby.faces.clear();
+  Owner.Tree.query(box, Owner.Nearby.faces);
+  Owner.Nearby.idBound = Owner.faceIdBound();
+}
+
+Front::NearbyFaces::~NearbyFaces()
+{
+  Owner.Nearby.open = false;
 }
 
 std::vector<int> Front::liveFaces() const

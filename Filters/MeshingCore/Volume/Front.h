@@ -76,7 +76,27 @@ public:
   /// Interior dihedral angle at a->b between face (a,b,c) and face (b,a,d), in [0, 2 pi).
   double interiorAngle(int a, int b, int c, int d) const;
 
+  /// Live faces whose boxes overlap `box`, in the tree's order (digging ranks by it).
   void queryFaces(const Box& box, std::vector<int>& out) const { Tree.query(box, out); }
+  /// The same faces in no particular order, from the open NearbyFaces when its box holds `box`:
+  /// for the checks, which only answer yes or no.
+  void queryFacesAnyOrder(const Box& box, std::vector<int>& out) const;
+
+  /// While it lives, queryFacesAnyOrder() for boxes inside `box` is served from one tree query
+  /// (a move's checks ask once for its new edges and once per tetrahedron, around the same few
+  /// nodes). Faces removed since are skipped, faces added since are included (ids are issued in
+  /// increasing order).
+  class NearbyFaces
+  {
+  public:
+    NearbyFaces(const Front& front, const Box& box);
+    ~NearbyFaces();
+    NearbyFaces(const NearbyFaces&) = delete;
+    NearbyFaces& operator=(const NearbyFaces&) = delete;
+
+  private:
+    const Front& Owner;
+  };
   Box faceBox(int faceId) const;
   std::vector<int> liveFaces() const;
   /// Counts of edges, faces and nodes of the front (O(front size); for tests and reports).
@@ -96,6 +116,14 @@ private:
   std::vector<std::vector<int>> NodeFaces;
   AabbTree Tree;
   int AliveCount = 0;
+  struct NearbyCache
+  {
+    bool open = false;
+    Box box;
+    std::vector<int> faces; // live, overlapping `box`, when it was opened
+    int idBound = 0;        // faceIdBound() when it was opened
+  };
+  mutable NearbyCache Nearby;
 };
 
 } // namespace afm

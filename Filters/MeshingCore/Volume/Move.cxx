@@ -67,6 +67,15 @@ bool executeMove(MeshState& state,
     if (orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) <= 0)
       return giveUp(0);
 
+  // One tree query serves the edge distance check and the overlap checks of all the tetrahedra
+  // (not the node-face check above: it fails often, and the larger query would cost more).
+  Box around{ P[tets[0][0]], P[tets[0][0]] };
+  for (const Tet& t : tets)
+    for (int n : t)
+      around = around.merged({ P[n], P[n] });
+  const Front::NearbyFaces nearby(
+    state.front, around.inflated(std::max(0.0, tolerances.edgeDistance * localSize)));
+
   // Edge-based distance check on the edges the move creates.
   if (tolerances.edgeDistance > 0)
   {

@@ -13,7 +13,7 @@ bool passesNodeFaceDistanceCheck(const MeshState& state,
     return true;
   thread_local std::vector<int> nearby;
   nearby.clear();
-  state.front.queryFaces(Box{ node, node }.inflated(minDistance), nearby);
+  state.front.queryFacesAnyOrder(Box{ node, node }.inflated(minDistance), nearby);
   for (int g : nearby)
   {
     const Face& f = state.front.face(g);

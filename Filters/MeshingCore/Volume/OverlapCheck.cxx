@@ -48,7 +48,7 @@ bool passesOverlapCheck(const MeshState& state, const Tet& tet)
   const bool positive = orient3d(p0, p1, p2, p3) > 0;
   thread_local std::vector<int> nearby;
   nearby.clear();
-  front.queryFaces(box, nearby);
+  front.queryFacesAnyOrder(box, nearby);
   for (int g : nearby)
   {
     if (std::find(consumed, consumed + consumedCount, g) != consumed + consumedCount)
