@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cassert>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace afm
 {
 
@@ -64,27 +68,36 @@ void AabbTree::insertLeaf(int leaf)
     return;
   }
   // Descend towards the sibling that increases the surface area least (surface area heuristic).
+  // A child's areas (its own, merged with the leaf) are the next level's: computed once.
   const Box leafBox = Nodes[leaf].box;
   int index = Root;
+  double area = Nodes[Root].box.surfaceArea();
+  double combinedArea = Nodes[Root].box.merged(leafBox).surfaceArea();
+  struct ChildCost
+  {
+    double mergedArea, ownArea, cost;
+  };
   while (!Nodes[index].isLeaf())
   {
     const Node& n = Nodes[index];
-    const double area = n.box.surfaceArea();
-    const double combinedArea = n.box.merged(leafBox).surfaceArea();
     const double cost = 2.0 * combinedArea;
     const double inheritance = 2.0 * (combinedArea - area);
-    auto childCost = [&](int child)
+    auto childCost = [&](int child) -> ChildCost
     {
-      const Box merged = leafBox.merged(Nodes[child].box);
+      const double mergedArea = leafBox.merged(Nodes[child].box).surfaceArea();
       if (Nodes[child].isLeaf())
-        return merged.surfaceArea() + inheritance;
-      return merged.surfaceArea() - Nodes[child].box.surfaceArea() + inheritance;
+        return { mergedArea, 0.0, mergedArea + inheritance };
+      const double ownArea = Nodes[child].box.surfaceArea();
+      return { mergedArea, ownArea, mergedArea - ownArea + inheritance };
     };
-    const double costLeft = childCost(n.left);
-    const double costRight = childCost(n.right);
-    if (cost < costLeft && cost < costRight)
+    const ChildCost left = childCost(n.left);
+    const ChildCost right = childCost(n.right);
+    if (cost < left.cost && cost < right.cost)
       break;
-    index = costLeft < costRight ? n.left : n.right;
+    const bool goLeft = left.cost < right.cost;
+    index = goLeft ? n.left : n.right;
+    area = goLeft ? left.ownArea : right.ownArea;
+    combinedArea = goLeft ? left.mergedArea : right.mergedArea;
   }
   const int sibling = index;
   const int oldParent = Nodes[sibling].parent;
@@ -179,27 +192,67 @@ int AabbTree::balance(int iA)
   return iA;
 }
 
+namespace
+{
+// The query box, laid out for Box::overlaps against stored boxes two coordinates at a time (the
+// same six comparisons).
+class QueryBox
+{
+public:
+  explicit QueryBox(const Box& box)
+    : Original(box)
+  {
+#if defined(__SSE2__)
+    MinXY = _mm_loadu_pd(box.min.data());
+    MaxXY = _mm_loadu_pd(box.max.data());
+#endif
+  }
+  bool overlaps(const Box& stored) const
+  {
+#if defined(__SSE2__)
+    const __m128d below = _mm_cmple_pd(_mm_loadu_pd(stored.min.data()), MaxXY);
+    const __m128d above = _mm_cmple_pd(MinXY, _mm_loadu_pd(stored.max.data()));
+    return (_mm_movemask_pd(_mm_and_pd(below, above)) == 3) & (stored.min.z() <= Original.max.z()) &
+           (Original.min.z() <= stored.max.z());
+#else
+    return stored.overlaps(Original);
+#endif
+  }
+
+private:
+  const Box& Original;
+#if defined(__SSE2__)
+  __m128d MinXY, MaxXY;
+#endif
+};
+} // namespace
+
 void AabbTree::query(const Box& box, std::vector<int>& out) const
 {
   // Children are tested before they are pushed; the nodes visited, and the order of `out`, are
-  // those of a depth-first walk pushing left, then right.
-  if (Root < 0 || !Nodes[Root].box.overlaps(box))
+  // those of a depth-first walk pushing left, then right. The stack holds at most one pending
+  // node per level and two at the deepest.
+  const QueryBox query(box);
+  if (Root < 0 || !query.overlaps(Nodes[Root].box))
     return;
-  Stack.clear();
-  Stack.push_back(Root);
-  while (!Stack.empty())
+  if (Stack.size() < static_cast<std::size_t>(Nodes[Root].height) + 2)
+    Stack.resize(Nodes[Root].height + 2);
+  int* stack = Stack.data();
+  int top = 0;
+  stack[top++] = Root;
+  while (top > 0)
   {
-    const Node& n = Nodes[Stack.back()];
-    Stack.pop_back();
+    const Node& n = Nodes[stack[--top]];
     if (n.isLeaf())
     {
       out.push_back(n.right);
       continue;
     }
-    if (Nodes[n.left].box.overlaps(box))
-      Stack.push_back(n.left);
-    if (Nodes[n.right].box.overlaps(box))
-      Stack.push_back(n.right);
+    assert(top + 2 <= static_cast<int>(Stack.size()));
+    if (query.overlaps(Nodes[n.left].box))
+      stack[top++] = n.left;
+    if (query.overlaps(Nodes[n.right].box))
+      stack[top++] = n.right;
   }
 }
 
