@@ -22,7 +22,17 @@ double tetRadiusRatio(const Eigen::Vector3d& p0,
                       const Eigen::Vector3d& p2,
                       const Eigen::Vector3d& p3)
 {
-  return TetRadiusRatioOnFace(p0, p1, p2)(p3);
+  const Eigen::Vector3d a = p1 - p0, b = p2 - p0, c = p3 - p0;
+  const double volume = a.dot(b.cross(c)) / 6.0;
+  if (!(volume > 0))
+    return 0.0;
+  const double area = 0.5 * ((p2 - p1).cross(p3 - p1).norm() + b.cross(c).norm() +
+                             a.cross(c).norm() + a.cross(b).norm());
+  const double inradius = 3.0 * volume / area;
+  const Eigen::Vector3d numerator =
+    a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b);
+  const double circumradius = numerator.norm() / (12.0 * volume);
+  return std::min(1.0, 3.0 * inradius / circumradius);
 }
 
 TetRadiusRatioOnFace::TetRadiusRatioOnFace(const Eigen::Vector3d& p0,
@@ -40,6 +50,8 @@ TetRadiusRatioOnFace::TetRadiusRatioOnFace(const Eigen::Vector3d& p0,
 {
 }
 
+// tetRadiusRatio's operations in its order, the face's terms taken from the members (the test
+// TetRadiusRatioOnFaceIsBitwiseTetRadiusRatio holds them together).
 double TetRadiusRatioOnFace::operator()(const Eigen::Vector3d& p3) const
 {
   const Eigen::Vector3d c = p3 - P0;

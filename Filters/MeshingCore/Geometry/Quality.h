@@ -23,6 +23,8 @@ double tetRadiusRatio(const Eigen::Vector3d& p0,
 
 /// tetRadiusRatio(p0, p1, p2, p3) for one face (p0, p1, p2) and many apexes p3 (digging tries
 /// some 30 per step): the face's terms are computed once, the result is the same bit for bit.
+/// (tetRadiusRatio itself stays separate: it returns before the face's terms for inverted tets,
+/// and the optimizer calls it for every trial position.)
 class TetRadiusRatioOnFace
 {
 public:

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 using Eigen::Vector3d;
 
@@ -38,6 +40,28 @@ TEST(Quality, RightCornerAndSliver)
   EXPECT_GT(sliver, 0.0);
   EXPECT_LT(sliver, 0.01);
   EXPECT_EQ(afm::tetRadiusRatio(o, x, y, Vector3d(1, 1, 0)), 0.0); // flat
+}
+
+TEST(Quality, TetRadiusRatioOnFaceIsBitwiseTetRadiusRatio)
+{
+  // Digging ranks its candidates by these values: they must be tetRadiusRatio's, bit for bit,
+  // for good, flat, inverted and badly scaled tetrahedra.
+  std::mt19937_64 random(20021);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int i = 0; i < 200000; ++i)
+  {
+    const double scale = std::pow(10.0, 6 * unit(random));
+    const Vector3d offset(1e3 * unit(random), 0, 0);
+    Vector3d p[4];
+    for (Vector3d& q : p)
+      q = scale * Vector3d(unit(random), unit(random), unit(random)) + offset;
+    if (i % 3 == 0)
+      p[3] = p[0] + 1e-9 * (p[1] - p[0]) + 0.5 * (p[2] - p[0]);
+    const double expected = afm::tetRadiusRatio(p[0], p[1], p[2], p[3]);
+    const double actual = afm::TetRadiusRatioOnFace(p[0], p[1], p[2])(p[3]);
+    ASSERT_EQ(std::memcmp(&expected, &actual, sizeof(double)), 0)
+      << i << ": " << expected << " vs " << actual;
+  }
 }
 
 TEST(Quality, QuadraticScaledJacobian)
