@@ -16,7 +16,19 @@ struct Box
 
   bool overlaps(const Box& other) const
   {
-    return (min.array() <= other.max.array()).all() && (other.min.array() <= max.array()).all();
+    // Scalar and without early exits: the tree query runs this for every node it visits.
+    return (min.x() <= other.max.x()) & (min.y() <= other.max.y()) & (min.z() <= other.max.z()) &
+           (other.min.x() <= max.x()) & (other.min.y() <= max.y()) & (other.min.z() <= max.z());
+  }
+  bool contains(const Box& other) const
+  {
+    return (min.x() <= other.min.x()) & (min.y() <= other.min.y()) & (min.z() <= other.min.z()) &
+           (other.max.x() <= max.x()) & (other.max.y() <= max.y()) & (other.max.z() <= max.z());
+  }
+  bool contains(const Eigen::Vector3d& p) const
+  {
+    return (min.x() <= p.x()) & (min.y() <= p.y()) & (min.z() <= p.z()) & (p.x() <= max.x()) &
+           (p.y() <= max.y()) & (p.z() <= max.z());
   }
   Box merged(const Box& other) const
   {
@@ -38,19 +50,21 @@ public:
   void remove(int handle);
   /// Appends the payload of every stored box that overlaps `box` (closed boxes) to `out`.
   void query(const Box& box, std::vector<int>& out) const;
+  /// The box stored under a handle from insert().
+  const Box& box(int handle) const { return Nodes[handle].box; }
   int size() const { return Count; }
   /// Height of the tree (0 when empty); for tests of the balancing.
   int height() const;
 
 private:
-  struct Node
+  // One cache line per node, the box first: the query reads little else.
+  struct alignas(64) Node
   {
     Box box;
+    int left = -1;  // -1 for a leaf
+    int right = -1; // a leaf's payload
     int parent = -1;
-    int left = -1;
-    int right = -1;
     int height = 0; // leaf = 0, free = -1
-    int payload = -1;
     bool isLeaf() const { return left < 0; }
   };
   int allocateNode();

@@ -1,4 +1,5 @@
 #include "Operators.h"
+#include "Quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,22 +8,31 @@ namespace afm
 {
 namespace
 {
-Move diggingMoveAround(const FrontEdge& edge, int keyNode, const Eigen::Vector3d& position)
+Move diggingMoveAround(const FrontEdge& edge,
+                       int keyNode,
+                       const Eigen::Vector3d& position,
+                       double quality)
 {
   Move move;
   move.op = Operator::Digging;
   move.tets = { Tet{ edge.b, edge.a, edge.c, keyNode }, Tet{ edge.a, edge.b, edge.d, keyNode } };
   move.hasNewNode = keyNode == newNodePlaceholder;
   move.newNode = position;
+  move.quality = quality;
   return move;
 }
 } // namespace
 
-std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, double targetSize)
+void diggingMoves(const MeshState& state,
+                  const FrontEdge& edge,
+                  double targetSize,
+                  std::vector<Move>& out)
 {
-  std::vector<Move> moves;
   if (edge.c == edge.d)
-    return moves;
+    return;
+  // Reused buffers: this runs at almost every step of the front.
+  thread_local std::vector<Move> moves;
+  moves.clear();
   const auto& P = state.points;
   const Eigen::Vector3d& pa = P[edge.a];
   const Eigen::Vector3d& pb = P[edge.b];
@@ -38,33 +48,40 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
   const double size = std::max(targetSize, 1.05 * halfEdge);
   const double height = std::sqrt(size * size - halfEdge * halfEdge);
   const double half = 0.5 * edge.angle;
+  // moveQuality() of the two tetrahedra (b,a,c,k), (a,b,d,k), their fixed faces computed once.
+  const TetRadiusRatioOnFace left(pb, pa, P[edge.c]), right(pa, pb, P[edge.d]);
+  auto quality = [&](const Eigen::Vector3d& k)
+  { return std::min(std::min(1.0, left(k)), right(k)); };
   Eigen::Vector3d ideal = mid;
   for (double turn : { 0.0, -0.15, 0.15, -0.3, 0.3 })
+  {
+    const double phi = half * (1.0 + turn);
+    const Eigen::Vector3d direction = std::cos(phi) * u1 + std::sin(phi) * inward;
     for (double scale : { 1.0, 0.9, 1.1, 0.8, 1.2 })
     {
-      const double phi = half * (1.0 + turn);
-      const Eigen::Vector3d direction = std::cos(phi) * u1 + std::sin(phi) * inward;
       const Eigen::Vector3d p = mid + scale * height * direction;
       if (turn == 0.0 && scale == 1.0)
         ideal = p;
-      Move move = diggingMoveAround(edge, newNodePlaceholder, p);
-      move.quality = moveQuality(P, move);
+      const double q = quality(p);
+      if (!(q > 0))
+        continue;
+      Move& move = moves.emplace_back(diggingMoveAround(edge, newNodePlaceholder, p, q));
       // A key node off the size field would shrink (or coarsen) the front layer by layer:
       // rank by quality times the (square root of the) fit of its mean edge length to the
       // target size. Weaker weights refine the mesh, stronger ones cost quality.
       const double meanLength =
         ((p - pa).norm() + (p - pb).norm() + (p - P[edge.c]).norm() + (p - P[edge.d]).norm()) / 4.0;
-      move.score = move.quality * std::exp(-0.5 * std::abs(std::log(meanLength / size)));
-      if (move.quality > 0)
-        moves.push_back(std::move(move));
+      move.score = q * std::exp(-0.5 * std::abs(std::log(meanLength / size)));
     }
+  }
 
   // Existing front nodes near the ideal key node.
   thread_local std::vector<int> nearby;
   nearby.clear();
   const double radius = 0.6 * size;
   state.front.queryFaces(Box{ ideal, ideal }.inflated(radius), nearby);
-  std::vector<int> candidates;
+  thread_local std::vector<int> candidates;
+  candidates.clear();
   for (int f : nearby)
     for (int n : state.front.face(f))
       if (n != edge.a && n != edge.b && n != edge.c && n != edge.d &&
@@ -73,23 +90,17 @@ std::vector<Move> diggingMoves(const MeshState& state, const FrontEdge& edge, do
         candidates.push_back(n);
   for (int n : candidates)
   {
-    Move move = diggingMoveAround(edge, n, P[n]);
-    move.quality = moveQuality(P, move);
-    move.score = move.quality;
-    if (move.quality > 0)
-      moves.push_back(std::move(move));
+    const double q = quality(P[n]);
+    if (q > 0)
+      moves.emplace_back(diggingMoveAround(edge, n, P[n], q)).score = q;
   }
-  std::stable_sort(moves.begin(),
-                   moves.end(),
-                   [](const Move& x, const Move& y)
-                   {
-                     // An existing node closes the front where a new one would crowd it: prefer it
-                     // when the quality is comparable.
-                     const double wx = x.hasNewNode ? x.quality : 1.1 * x.quality;
-                     const double wy = y.hasNewNode ? y.quality : 1.1 * y.quality;
-                     return wx > wy;
-                   });
-  return moves;
+  // An existing node closes the front where a new one would crowd it: prefer it when the
+  // quality is comparable.
+  thread_local std::vector<int> order;
+  rankMoves(
+    moves, [](const Move& m) { return m.hasNewNode ? m.quality : 1.1 * m.quality; }, order);
+  for (int i : order)
+    out.push_back(moves[i]);
 }
 
 } // namespace afm

@@ -1,6 +1,7 @@
 #include "Front.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <unordered_set>
 
@@ -114,7 +115,8 @@ bool Front::hasEdge(int a, int b) const
 
 int Front::nodeDegree(int node) const
 {
-  std::vector<int> neighbours;
+  thread_local std::vector<int> neighbours; // reused: the octahedral operator asks at every step
+  neighbours.clear();
   for (int f : facesAt(node))
     for (int n : Faces[f].nodes)
       if (n != node && std::find(neighbours.begin(), neighbours.end(), n) == neighbours.end())
@@ -148,7 +150,7 @@ double Front::interiorAngle(int a, int b, int c, int d) const
   return angle;
 }
 
-int Front::partnerFace(int faceId, int a, int b) const
+int Front::partnerFace(int faceId, int a, int b, double* angle) const
 {
   const Face& f = Faces[faceId].nodes;
   const int c = thirdNode(f, a, b);
@@ -161,17 +163,26 @@ int Front::partnerFace(int faceId, int a, int b) const
       continue;
     const int d = thirdNode(face, a, b);
     // The same triangle with the opposite orientation closes a zero-volume pocket: angle 0.
-    const double angle = d == c ? 0.0 : interiorAngle(a, b, c, d);
-    if (angle < bestAngle)
+    const double gAngle = d == c ? 0.0 : interiorAngle(a, b, c, d);
+    if (gAngle < bestAngle)
     {
-      bestAngle = angle;
+      bestAngle = gAngle;
       best = g;
     }
   }
+  if (angle && best >= 0)
+    *angle = bestAngle;
   return best;
 }
 
 FrontEdge Front::edge(int leftFace, int a, int b, int rightFace) const
+{
+  const int c = thirdNode(Faces[leftFace].nodes, a, b);
+  const int d = thirdNode(Faces[rightFace].nodes, a, b);
+  return edge(leftFace, a, b, rightFace, c == d ? 0.0 : interiorAngle(a, b, c, d));
+}
+
+FrontEdge Front::edge(int leftFace, int a, int b, int rightFace, double angle) const
 {
   FrontEdge e;
   e.a = a;
@@ -184,8 +195,42 @@ FrontEdge Front::edge(int leftFace, int a, int b, int rightFace) const
   e.el2 = { e.c, a };
   e.er1 = { a, e.d };
   e.er2 = { e.d, b };
-  e.angle = e.c == e.d ? 0.0 : interiorAngle(a, b, e.c, e.d);
+  e.angle = angle;
   return e;
+}
+
+void Front::queryFacesAnyOrder(const Box& box, std::vector<int>& out) const
+{
+  if (!Nearby.open || !Nearby.box.contains(box))
+  {
+    Tree.query(box, out);
+    return;
+  }
+  auto take = [&](int g)
+  {
+    if (Faces[g].alive && Tree.box(Faces[g].treeHandle).overlaps(box))
+      out.push_back(g);
+  };
+  for (int g : Nearby.faces)
+    take(g);
+  for (int g = Nearby.idBound; g < faceIdBound(); ++g)
+    take(g);
+}
+
+Front::NearbyFaces::NearbyFaces(const Front& front, const Box& box)
+  : Owner(front)
+{
+  assert(!Owner.Nearby.open);
+  Owner.Nearby.open = true;
+  Owner.Nearby.box = box;
+  Owner.Nearby.faces.clear();
+  Owner.Tree.query(box, Owner.Nearby.faces);
+  Owner.Nearby.idBound = Owner.faceIdBound();
+}
+
+Front::NearbyFaces::~NearbyFaces()
+{
+  Owner.Nearby.open = false;
 }
 
 std::vector<int> Front::liveFaces() const
