@@ -21,11 +21,15 @@ afm_add_gtest(afm_volume_parallel_tests SOURCES TestParallelFront.cxx LIBS afm_v
 afm_add_gtest(afm_volume_property_tests SOURCES TestProperty.cxx RandomSurfaces.cxx
   LIBS afm_volume_testing)
 # The first 30 cases of each family again, meshed in boxes of about 300 elements on two threads
-# (ParallelFront), as large solids are.
-add_test(NAME core.volume.property.boxes
-  COMMAND afm_volume_property_tests --gtest_filter=RandomSurfaces/RandomSurfaceFamily.*)
-set_tests_properties(core.volume.property.boxes PROPERTIES LABELS "core" TIMEOUT 900
-  ENVIRONMENT "AFM_PROPERTY_TETS_PER_BOX=300;AFM_PROPERTY_CASES=30")
+# (ParallelFront), as large solids are. Not in the sanitizer build (Testing/Sanitizers): there
+# the cases' budget of 20 s of CPU, summed over both threads, does not hold (uneven:7 takes 5 s
+# in boxes in a normal build); the boxes' own tests (TestParallelFront) run there.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME core.volume.property.boxes
+    COMMAND afm_volume_property_tests --gtest_filter=RandomSurfaces/RandomSurfaceFamily.*)
+  set_tests_properties(core.volume.property.boxes PROPERTIES LABELS "core" TIMEOUT 900
+    ENVIRONMENT "AFM_PROPERTY_TETS_PER_BOX=300;AFM_PROPERTY_CASES=30")
+endif()
 
 # Independent check of written meshes with the project's meshcheck.py (needs VTK's Python
 # modules; the tests are not added when the checker or the modules are missing).
