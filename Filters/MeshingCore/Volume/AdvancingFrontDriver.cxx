@@ -233,13 +233,13 @@ TetrahedralizeResult::Status AdvancingFrontDriver::run()
     {
       if (successesSinceFill > 0)
         level = std::max(0, level - 1);
-      else if (!Confine && level + 1 < checkLevelCount)
-        ++level;
       else if (Confine)
       {
         reason = "no front edge in the box can advance";
         break;
       }
+      else if (level + 1 < checkLevelCount)
+        ++level;
       else
       {
         // Stuck at the most relaxed checks: recover, unless recovery stopped making progress.
