@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -67,13 +68,11 @@ double TetRadiusRatioOnFace::operator()(const Eigen::Vector3d& p3) const
   return std::min(1.0, 3.0 * inradius / circumradius);
 }
 
-DihedralRange dihedralAngles(const Eigen::Vector3d& p0,
-                             const Eigen::Vector3d& p1,
-                             const Eigen::Vector3d& p2,
-                             const Eigen::Vector3d& p3)
+namespace
 {
-  const std::array<Eigen::Vector3d, 4> p{ p0, p1, p2, p3 };
-  // Outward unit normal of the face opposite vertex k.
+// Outward unit normal of the face opposite each vertex (zero for a degenerate face).
+std::array<Eigen::Vector3d, 4> outwardFaceNormals(const std::array<Eigen::Vector3d, 4>& p)
+{
   std::array<Eigen::Vector3d, 4> normal;
   for (int k = 0; k < 4; ++k)
   {
@@ -86,16 +85,63 @@ DihedralRange dihedralAngles(const Eigen::Vector3d& p0,
     const double len = n.norm();
     normal[k] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
   }
+  return normal;
+}
+} // namespace
+
+double degreesFromCosine(double cosine)
+{
+  return std::acos(cosine) * 180.0 / M_PI;
+}
+
+DihedralRange dihedralAngles(const Eigen::Vector3d& p0,
+                             const Eigen::Vector3d& p1,
+                             const Eigen::Vector3d& p2,
+                             const Eigen::Vector3d& p3)
+{
+  const std::array<Eigen::Vector3d, 4> normal = outwardFaceNormals({ p0, p1, p2, p3 });
   DihedralRange range{ 180.0, 0.0 };
   for (int k = 0; k < 4; ++k)
     for (int l = k + 1; l < 4; ++l)
     {
-      const double cosine = std::clamp(-normal[k].dot(normal[l]), -1.0, 1.0);
-      const double angle = std::acos(cosine) * 180.0 / M_PI;
+      const double angle = degreesFromCosine(std::clamp(-normal[k].dot(normal[l]), -1.0, 1.0));
       range.minDegrees = std::min(range.minDegrees, angle);
       range.maxDegrees = std::max(range.maxDegrees, angle);
     }
   return range;
+}
+
+double maxDihedralCosine(const Eigen::Vector3d& p0,
+                         const Eigen::Vector3d& p1,
+                         const Eigen::Vector3d& p2,
+                         const Eigen::Vector3d& p3)
+{
+  const std::array<Eigen::Vector3d, 4> normal = outwardFaceNormals({ p0, p1, p2, p3 });
+  double worst = -1;
+  for (int k = 0; k < 4; ++k)
+    for (int l = k + 1; l < 4; ++l)
+      worst = std::max(worst, std::clamp(-normal[k].dot(normal[l]), -1.0, 1.0));
+  return worst;
+}
+
+double minDihedralAngle(const Eigen::Vector3d& p0,
+                        const Eigen::Vector3d& p1,
+                        const Eigen::Vector3d& p2,
+                        const Eigen::Vector3d& p3)
+{
+  return std::min(180.0, degreesFromCosine(maxDihedralCosine(p0, p1, p2, p3)));
+}
+
+double dihedralAngleAtEdge(const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c,
+                           const Eigen::Vector3d& d)
+{
+  // The angle between c and d seen around the axis ab: both projected onto its normal plane.
+  const Eigen::Vector3d axis = (b - a).normalized();
+  const Eigen::Vector3d u = (c - a) - axis.dot(c - a) * axis;
+  const Eigen::Vector3d v = (d - a) - axis.dot(d - a) * axis;
+  return std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / M_PI;
 }
 
 double quadraticTetScaledJacobian(const std::array<Eigen::Vector3d, 10>& x)

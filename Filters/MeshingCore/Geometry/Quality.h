@@ -50,6 +50,25 @@ DihedralRange dihedralAngles(const Eigen::Vector3d& p0,
                              const Eigen::Vector3d& p1,
                              const Eigen::Vector3d& p2,
                              const Eigen::Vector3d& p3);
+/// The smallest of them alone, equal to dihedralAngles(...).minDegrees bit for bit (acos is
+/// monotone, so one acos of the largest cosine is enough).
+double minDihedralAngle(const Eigen::Vector3d& p0,
+                        const Eigen::Vector3d& p1,
+                        const Eigen::Vector3d& p2,
+                        const Eigen::Vector3d& p3);
+/// acos in degrees, as the dihedral angle functions convert.
+double degreesFromCosine(double cosine);
+/// Largest cosine of the six dihedral angles (the smallest angle's), for callers that take the
+/// minimum over many tets before the one acos.
+double maxDihedralCosine(const Eigen::Vector3d& p0,
+                         const Eigen::Vector3d& p1,
+                         const Eigen::Vector3d& p2,
+                         const Eigen::Vector3d& p3);
+/// The dihedral angle at edge (a, b) of the tet (a, b, c, d), in degrees.
+double dihedralAngleAtEdge(const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c,
+                           const Eigen::Vector3d& d);
 
 /// Scaled Jacobian of a 10-node tetrahedron (VTK node order: corners 0..3, mid-nodes on edges
 /// (0,1),(1,2),(2,0),(0,3),(1,3),(2,3)): the minimum over the nodes and the centroid of

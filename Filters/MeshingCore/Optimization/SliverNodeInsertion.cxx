@@ -5,6 +5,7 @@
 #include "TetAdjacency.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace afm
@@ -17,11 +18,10 @@ constexpr double kInfeasible = -std::numeric_limits<double>::infinity();
 
 double minDihedral(const std::vector<Eigen::Vector3d>& points, const Tet& t)
 {
-  return dihedralAngles(points[static_cast<std::size_t>(t[0])],
-                        points[static_cast<std::size_t>(t[1])],
-                        points[static_cast<std::size_t>(t[2])],
-                        points[static_cast<std::size_t>(t[3])])
-    .minDegrees;
+  return minDihedralAngle(points[static_cast<std::size_t>(t[0])],
+                          points[static_cast<std::size_t>(t[1])],
+                          points[static_cast<std::size_t>(t[2])],
+                          points[static_cast<std::size_t>(t[3])]);
 }
 
 // An outer face of the cavity as the tet it forms with the new node: the face's tet with the
@@ -123,11 +123,62 @@ bool buildCavity(const std::vector<Eigen::Vector3d>& points,
   return nodes == faceNodes;
 }
 
+// An upper bound of the cone's smallest dihedral angle, whatever the apex. Around an edge of the
+// cavity's boundary, the cone tets through it (one per outer face through it, at least two) tile
+// the cavity's interior angle there, which is the sum of the cavity tets' dihedral angles at that
+// edge: no apex does better than half the smallest such angle (thin walls: a few degrees).
+double coneDihedralBound(const std::vector<Eigen::Vector3d>& points,
+                         const std::vector<Tet>& tets,
+                         const Cavity& c)
+{
+  std::vector<std::pair<int, int>> edges;
+  for (std::size_t i = 0; i < c.cone.size(); ++i)
+  {
+    const Tet& t = c.cone[i];
+    const int k = c.apexSlot[i];
+    for (int m = 1; m <= 3; ++m)
+    {
+      const int a = t[static_cast<std::size_t>((k + m) % 4)];
+      const int b = t[static_cast<std::size_t>((k + m % 3 + 1) % 4)];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  double bound = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : edges)
+  {
+    double interior = 0;
+    for (int t : c.tets)
+    {
+      const Tet& tt = tets[static_cast<std::size_t>(t)];
+      int others[2], n = 0;
+      bool hasA = false, hasB = false;
+      for (int v : tt)
+      {
+        hasA = hasA || v == a;
+        hasB = hasB || v == b;
+        if (v != a && v != b && n < 2)
+          others[n++] = v;
+      }
+      if (hasA && hasB)
+        interior += dihedralAngleAtEdge(points[static_cast<std::size_t>(a)],
+                                        points[static_cast<std::size_t>(b)],
+                                        points[static_cast<std::size_t>(others[0])],
+                                        points[static_cast<std::size_t>(others[1])]);
+    }
+    bound = std::min(bound, 0.5 * interior);
+  }
+  return bound;
+}
+
 // Smallest over the cone faces of the signed distance of x from the face plane (positive on the
 // cavity side), relative to the face's longest edge: concave in x, positive inside the kernel.
+// Exact when above `beat`; otherwise some value not above it (a search only asks "better?").
 double clearance(const std::vector<Eigen::Vector3d>& points,
                  const Cavity& c,
-                 const Eigen::Vector3d& x)
+                 const Eigen::Vector3d& x,
+                 double beat)
 {
   double worst = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < c.cone.size(); ++i)
@@ -151,21 +202,29 @@ double clearance(const std::vector<Eigen::Vector3d>& points,
     if (n.dot(inside - a) < 0)
       n = -n;
     worst = std::min(worst, n.dot(x - a) / scale);
+    if (worst <= beat)
+      return worst;
   }
   return worst;
 }
 
 // The cone from x: its smallest dihedral angle; kInfeasible when a tet is not positive (exact);
 // below its S floor, a negative value that rises with the cone's smallest S (the search climbs
-// to the floor first).
+// to the floor first). Exact when above `beat`; otherwise some value not above it: once beat is
+// a feasible angle, a tet below the S floor or one with a smaller angle ends the evaluation
+// (most of a search's trial points are worse, and most of their cone need not be looked at).
 double coneQuality(std::vector<Eigen::Vector3d>& points,
                    const Cavity& c,
                    int apex,
                    const Eigen::Vector3d& x,
-                   double minRadiusRatio)
+                   double minRadiusRatio,
+                   double beat)
 {
   points[static_cast<std::size_t>(apex)] = x;
-  double worst = std::numeric_limits<double>::infinity(), worstS = 1;
+  const bool angleToBeat = beat >= 0;
+  // Cosines above this surely give an angle below beat (the margin dwarfs rounding).
+  const double beatCosine = angleToBeat ? std::cos(beat * M_PI / 180.0) + 1e-9 : 2.0;
+  double worstCosine = -1, worstS = 1;
   for (std::size_t i = 0; i < c.cone.size(); ++i)
   {
     Tet t = c.cone[i];
@@ -174,18 +233,24 @@ double coneQuality(std::vector<Eigen::Vector3d>& points,
     const Eigen::Vector3d& p1 = points[static_cast<std::size_t>(t[1])];
     const Eigen::Vector3d& p2 = points[static_cast<std::size_t>(t[2])];
     const Eigen::Vector3d& p3 = points[static_cast<std::size_t>(t[3])];
+    const double cosine = maxDihedralCosine(p0, p1, p2, p3);
+    if (cosine > beatCosine)
+      return kInfeasible;
     const double s = tetRadiusRatio(p0, p1, p2, p3);
-    if (!(s > 0) || !(orient3d(p0, p1, p2, p3) > 0))
+    if (!(s > 0) || !(orient3d(p0, p1, p2, p3) > 0) || (angleToBeat && s < minRadiusRatio))
       return kInfeasible;
     worstS = std::min(worstS, s);
-    worst = std::min(worst, dihedralAngles(p0, p1, p2, p3).minDegrees);
+    worstCosine = std::max(worstCosine, cosine);
   }
   if (worstS < minRadiusRatio)
     return -1 - (minRadiusRatio - worstS) / minRadiusRatio;
-  return worst;
+  // One acos for the whole cone: the smallest angle is that of the largest cosine.
+  return c.cone.empty() ? std::numeric_limits<double>::infinity()
+                        : std::min(180.0, degreesFromCosine(worstCosine));
 }
 
-// Compass search on f from x with initial step h: the best point found.
+// Compass search on f from x with initial step h: the best point found. f(y, beat) need be exact
+// only when above beat.
 template<class F>
 Eigen::Vector3d compassSearch(const F& f, Eigen::Vector3d x, double h, int maxEvaluations)
 {
@@ -194,7 +259,7 @@ Eigen::Vector3d compassSearch(const F& f, Eigen::Vector3d x, double h, int maxEv
                                                  { 1, 1, 1 },   { -1, -1, -1 }, { 1, -1, 1 },
                                                  { -1, 1, -1 }, { 1, 1, -1 },   { -1, -1, 1 },
                                                  { -1, 1, 1 },  { 1, -1, -1 } };
-  double fx = f(x);
+  double fx = f(x, kInfeasible);
   int evaluations = 1;
   const double hMin = h * 1e-4;
   while (h > hMin && evaluations < maxEvaluations)
@@ -203,7 +268,7 @@ Eigen::Vector3d compassSearch(const F& f, Eigen::Vector3d x, double h, int maxEv
     for (const Eigen::Vector3d& d : kDirections)
     {
       const Eigen::Vector3d y = x + h * d.normalized();
-      const double fy = f(y);
+      const double fy = f(y, fx);
       ++evaluations;
       if (fy > fx)
       {
@@ -255,6 +320,9 @@ int insertNodesAtSlivers(std::vector<Eigen::Vector3d>& points,
       cavityTets(tets, adj, entry.second, kind, members);
       if (!buildCavity(points, tets, touched, members, cavity))
         continue;
+      // Skip the searches where no apex can gain enough (the margin covers rounding).
+      if (coneDihedralBound(points, tets, cavity) + 1e-6 <= cavity.minDihedral + options.minGain)
+        continue;
       // Start at the most interior point (from the centroid of the outer faces' nodes), then
       // maximize the cone's smallest dihedral angle.
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -266,14 +334,15 @@ int insertNodesAtSlivers(std::vector<Eigen::Vector3d>& points,
       for (const Tet& t : cavity.cone)
         for (int v : t)
           size = std::max(size, (points[static_cast<std::size_t>(v)] - centre).norm());
-      const auto inner = [&](const Eigen::Vector3d& y) { return clearance(points, cavity, y); };
+      const auto inner = [&](const Eigen::Vector3d& y, double beat)
+      { return clearance(points, cavity, y, beat); };
       Eigen::Vector3d x = compassSearch(inner, centre, 0.25 * size, 400);
-      if (!(inner(x) > 0))
+      if (!(inner(x, 0) > 0))
         continue;
-      const auto quality = [&](const Eigen::Vector3d& y)
-      { return coneQuality(points, cavity, apex, y, options.minRadiusRatio); };
+      const auto quality = [&](const Eigen::Vector3d& y, double beat)
+      { return coneQuality(points, cavity, apex, y, options.minRadiusRatio, beat); };
       x = compassSearch(quality, x, 0.1 * size, 600);
-      double q = quality(x);
+      double q = quality(x, kInfeasible);
       // The cone's S floor can be met only in a small region away from the most interior point
       // (beside a needle surface triangle at a convex edge, only close to the needle's short
       // edge), where the search from there stalls below the floor on a kink of the max-min:
@@ -287,7 +356,7 @@ int insertNodesAtSlivers(std::vector<Eigen::Vector3d>& points,
         for (int v : t)
           y += 0.25 * points[static_cast<std::size_t>(v)];
         y = compassSearch(quality, y, 0.1 * size, 150);
-        const double qy = quality(y);
+        const double qy = quality(y, q);
         if (qy > q)
         {
           q = qy;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -62,6 +63,60 @@ TEST(Quality, TetRadiusRatioOnFaceIsBitwiseTetRadiusRatio)
     ASSERT_EQ(std::memcmp(&expected, &actual, sizeof(double)), 0)
       << i << ": " << expected << " vs " << actual;
   }
+}
+
+TEST(Quality, MinDihedralAngleIsBitwiseDihedralAnglesMin)
+{
+  // The sliver insertion's searches take one acos of the largest cosine instead of six: the same
+  // angle bit for bit, for good, flat, inverted and badly scaled tetrahedra.
+  std::mt19937_64 random(20022);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int i = 0; i < 200000; ++i)
+  {
+    const double scale = std::pow(10.0, 6 * unit(random));
+    Vector3d p[4];
+    for (Vector3d& q : p)
+      q = scale * Vector3d(unit(random), unit(random), unit(random));
+    if (i % 3 == 0)
+      p[3] = p[0] + 1e-9 * (p[1] - p[0]) + 0.5 * (p[2] - p[0]);
+    if (i % 7 == 0)
+      p[3] = p[2]; // a degenerate face
+    const double expected = afm::dihedralAngles(p[0], p[1], p[2], p[3]).minDegrees;
+    const double actual = afm::minDihedralAngle(p[0], p[1], p[2], p[3]);
+    ASSERT_EQ(std::memcmp(&expected, &actual, sizeof(double)), 0)
+      << i << ": " << expected << " vs " << actual;
+    ASSERT_EQ(afm::degreesFromCosine(afm::maxDihedralCosine(p[0], p[1], p[2], p[3])),
+              std::min(180.0, actual));
+  }
+}
+
+TEST(Quality, DihedralAngleAtEdge)
+{
+  const Vector3d o(0, 0, 0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  EXPECT_NEAR(afm::dihedralAngleAtEdge(o, z, x, y), 90.0, 1e-12);
+  EXPECT_NEAR(afm::dihedralAngleAtEdge(o, x, y, z), 90.0, 1e-12);
+  // The corner tet's angle at edge xy: between faces (x, y, o) and (x, y, z).
+  EXPECT_NEAR(
+    afm::dihedralAngleAtEdge(x, y, o, z), std::acos(1.0 / std::sqrt(3.0)) * 180 / M_PI, 1e-12);
+  // Eight tets around an axis sum to a full turn; the function ignores which side is which.
+  double sum = 0;
+  for (int k = 0; k < 8; ++k)
+  {
+    const double a = k * M_PI / 4, b = (k + 1) * M_PI / 4;
+    sum += afm::dihedralAngleAtEdge(
+      o, z, Vector3d(std::cos(a), std::sin(a), 0.3), Vector3d(std::cos(b), std::sin(b), -0.2));
+  }
+  EXPECT_NEAR(sum, 360.0, 1e-9);
+  // Agrees with the six angles of a general tet.
+  const Vector3d p(0.1, 0.2, 0.05), q(1.3, -0.1, 0.2), r(0.4, 0.9, -0.1), s(0.5, 0.4, 0.8);
+  const auto range = afm::dihedralAngles(p, q, r, s);
+  const double six[6] = {
+    afm::dihedralAngleAtEdge(p, q, r, s), afm::dihedralAngleAtEdge(p, r, q, s),
+    afm::dihedralAngleAtEdge(p, s, q, r), afm::dihedralAngleAtEdge(q, r, p, s),
+    afm::dihedralAngleAtEdge(q, s, p, r), afm::dihedralAngleAtEdge(r, s, p, q)
+  };
+  EXPECT_NEAR(*std::min_element(six, six + 6), range.minDegrees, 1e-9);
+  EXPECT_NEAR(*std::max_element(six, six + 6), range.maxDegrees, 1e-9);
 }
 
 TEST(Quality, QuadraticScaledJacobian)
