@@ -37,7 +37,7 @@ target_link_libraries(TestReaderMutations PRIVATE afm_occt_brep GTest::gtest_mai
 target_compile_options(TestReaderMutations PRIVATE ${AFM_WARNING_FLAGS})
 target_compile_definitions(TestReaderMutations PRIVATE AFM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 add_test(NAME reader.mutations COMMAND TestReaderMutations)
-set_tests_properties(reader.mutations PROPERTIES LABELS "reader" TIMEOUT 900)
+set_tests_properties(reader.mutations PROPERTIES LABELS "reader" TIMEOUT 900 COST 170)
 
 # Where the worker process may be forked: not in a multi-process MPI rank, never while another
 # thread runs OCCT in this process.

@@ -73,6 +73,6 @@ else()
       --build-options -DCMAKE_CXX_COMPILER=${AFM_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DOpenCASCADE_DIR=${OpenCASCADE_DIR}
       --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
-    set_tests_properties(reader.fuzz_build PROPERTIES LABELS "reader;fuzz" TIMEOUT 1200)
+    set_tests_properties(reader.fuzz_build PROPERTIES LABELS "reader;fuzz" TIMEOUT 1200 COST 300)
   endif()
 endif()

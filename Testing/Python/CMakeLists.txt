@@ -7,14 +7,19 @@ set(AFM_TEST_ENV
   "AFM_MESH_EXE=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/afm-mesh"
   "AFM_GENERATE_MODELS=$<TARGET_FILE:afm_generate_models>")
 
+# COST: about its seconds, for the long ones, so that ctest -j starts them first on a fresh
+# build, which has no timings of its own yet (otherwise one long test can run alone at the end).
 function(afm_add_python_test name)
-  cmake_parse_arguments(T "" "TIMEOUT;LABEL" "COMMAND" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;LABEL;COST" "COMMAND" ${ARGN})
   add_test(NAME ${name} COMMAND ${T_COMMAND})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${AFM_TEST_ENV}" TIMEOUT ${T_TIMEOUT}
     LABELS "${T_LABEL}" SKIP_RETURN_CODE 77)
+  if(T_COST)
+    set_tests_properties(${name} PROPERTIES COST ${T_COST})
+  endif()
 endfunction()
 
 set(here "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -30,7 +35,7 @@ afm_add_python_test(tetrahedralize.determinism LABEL tetrahedralize
   COMMAND ${AFM_PVPYTHON} ${here}/test_determinism.py)
 afm_add_python_test(pipeline.abort LABEL pipeline
   COMMAND ${AFM_PVPYTHON} ${here}/test_abort.py)
-afm_add_python_test(tetrahedralize.memory LABEL tetrahedralize
+afm_add_python_test(tetrahedralize.memory LABEL tetrahedralize COST 70
   COMMAND ${AFM_PYTHON} ${here}/test_memory_limit.py ${AFM_PVPYTHON})
 afm_add_python_test(example.mesh_part LABEL pipeline
   COMMAND ${AFM_PYTHON} ${here}/test_example.py ${AFM_PVPYTHON})
@@ -104,7 +109,7 @@ foreach(dir IN ITEMS "${AFM_CORPUS_DIR}" "${AFM_CORPUS2_DIR}")
       if(row MATCHES "^\\| `[^`]+` \\| solid \\| [0-9]+ \\| [0-9]+ \\| ([0-9.e+-]+) \\|")
         set(reference --reference-volume ${CMAKE_MATCH_1})
       endif()
-      afm_add_python_test(corpus.pipeline.${n} LABEL corpus TIMEOUT 900
+      afm_add_python_test(corpus.pipeline.${n} LABEL corpus TIMEOUT 900 COST 60
         COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${n} --corpus ${dir} ${reference}
           --min-dihedral 10 --min-good-angle-fraction 0 --min-mean-radius-ratio 0
           --max-volume-error 0.05 --no-optimization-check)

@@ -11,5 +11,6 @@ add_test(NAME core.sanitizers
     -DBINARY_DIR=${sanitizer_dir}
     -DFLAGS=${AFM_SANITIZER_FLAGS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSanitizedTests.cmake)
-set_tests_properties(core.sanitizers PROPERTIES LABELS "sanitize" TIMEOUT 2400
+# Its own build makes it the longest test: COST starts it first under ctest -j.
+set_tests_properties(core.sanitizers PROPERTIES LABELS "sanitize" TIMEOUT 2400 COST 1200
   ENVIRONMENT "AFM_PROPERTY_CASES=10;ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
