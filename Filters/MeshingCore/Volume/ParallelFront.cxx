@@ -252,14 +252,17 @@ ParallelFrontReport advanceInBoxes(MeshState& state,
     return stop.load();
   };
 
-  for (int pass = 0; pass < 2 && !stop; ++pass)
+  for (int pass = 0; pass < 3 && !stop; ++pass)
   {
-    // The second pass's walls run through the middle of the first pass's boxes.
-    const double shift = pass == 0 ? 0.0 : 0.5;
+    // The second pass's walls run through the middle of the first pass's boxes; what is left
+    // after it lies along lines where the walls of both passes cross, which the third pass's
+    // walls, a quarter box further, do not follow (970k-tet sphere: 11% of the elements left
+    // for the single front after two passes, 2.5% after three).
+    const double shift = pass == 0 ? 0.0 : pass == 1 ? 0.5 : 0.25;
     std::vector<Box> cells;
     std::array<int, 3> count;
     for (int k = 0; k < 3; ++k)
-      count[k] = grid.count[k] + (pass == 1 && grid.count[k] > 1 ? 1 : 0);
+      count[k] = grid.count[k] + (pass > 0 && grid.count[k] > 1 ? 1 : 0);
     for (int i = 0; i < count[0]; ++i)
       for (int j = 0; j < count[1]; ++j)
         for (int k = 0; k < count[2]; ++k)
