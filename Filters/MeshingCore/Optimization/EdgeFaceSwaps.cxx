@@ -1,5 +1,6 @@
 #include "EdgeFaceSwaps.h"
 
+#include "ParallelFor.h"
 #include "Predicates.h"
 #include "Quality.h"
 #include "TetAdjacency.h"
@@ -13,6 +14,23 @@ namespace
 
 using Tet = std::array<int, 4>;
 
+constexpr int kEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
+// What a tet's candidates give: the best swap (kind -1: none), its removed and new tets.
+struct SwapPlan
+{
+  int kind = -1; // 0: 3-2, 1: edge removal, 2: 2-3
+  std::vector<Tet> created;
+  std::vector<int> removed;
+};
+
+// One thread's buffers, reused from candidate to candidate.
+struct SwapScratch
+{
+  std::vector<int> edge, around;
+  std::vector<Tet> fan, trial;
+};
+
 struct Swapper
 {
   const std::vector<Eigen::Vector3d>& points;
@@ -21,8 +39,6 @@ struct Swapper
   std::vector<char> touched;
   std::vector<double> tetS; // S of every input tet, asked for once per edge and face
   std::vector<Tet> created;
-  mutable std::vector<int> edgeBuffer; // reused: the sweep asks for every edge of every tet
-  std::vector<Tet> fanBuffer;
 
   const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
   const Tet& tet(int t) const { return tets[static_cast<std::size_t>(t)]; }
@@ -32,9 +48,8 @@ struct Swapper
   static bool has(const Tet& t, int v) { return std::find(t.begin(), t.end(), v) != t.end(); }
 
   // Tets containing both a and b: the intersection of two ascending lists.
-  const std::vector<int>& edgeTets(int a, int b) const
+  const std::vector<int>& edgeTets(int a, int b, std::vector<int>& out) const
   {
-    std::vector<int>& out = edgeBuffer;
     out.clear();
     const int* ia = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a)];
     const int* ea = adj.ids.data() + adj.offsets[static_cast<std::size_t>(a) + 1];
@@ -57,7 +72,8 @@ struct Swapper
                      int a,
                      int b,
                      double bound,
-                     std::vector<Tet>& out)
+                     std::vector<Tet>& out,
+                     std::vector<Tet>& fan) const
   {
     const std::size_t n = around.size();
     // Each tet gives the ordered pair (x,y) with (a,b,x,y) positive; chained, the pairs give the
@@ -98,7 +114,6 @@ struct Swapper
     // tets (y,x,z,a) and (x,y,z,b) must all be positive (exact), which makes them a valid
     // triangulation of the same cavity. With three ring nodes there is one fan (the 3-2 swap).
     double bestMin = bound;
-    std::vector<Tet>& fan = fanBuffer;
     for (std::size_t apex = 0; apex < (n == 3 ? 1 : n); ++apex)
     {
       fan.clear();
@@ -129,8 +144,14 @@ struct Swapper
 
   // 2-3 on the face of tet t opposite its local node k, when t is the worse of the two tets
   // sharing the face: the three new tets go to `out`, their worst S is returned (`bound` when
-  // not better). `neighbor` gets the other tet.
-  double twoThree(int t, int k, double bound, std::vector<Tet>& out, int& neighbor) const
+  // not better). `neighbor` gets the other tet. Tets marked in `busy` (when given) take no part.
+  double twoThree(int t,
+                  int k,
+                  double bound,
+                  const std::vector<char>* busy,
+                  std::vector<Tet>& out,
+                  int& neighbor,
+                  std::vector<int>& edge) const
   {
     const Tet& t1 = tet(t);
     int d = t1[static_cast<std::size_t>(k)];
@@ -144,14 +165,15 @@ struct Swapper
     const int a = f[0], b = f[1], c = f[2];
 
     neighbor = -1;
-    for (int r : edgeTets(a, b))
+    for (int r : edgeTets(a, b, edge))
       if (r != t && has(tet(r), c))
       {
         if (neighbor >= 0)
           return bound; // non-manifold face
         neighbor = r;
       }
-    if (neighbor < 0 || touched[static_cast<std::size_t>(neighbor)] || !worse(t, neighbor))
+    if (neighbor < 0 || (busy && (*busy)[static_cast<std::size_t>(neighbor)]) ||
+        !worse(t, neighbor))
       return bound; // boundary face, busy this sweep, or tried from the neighbour
     int e = -1;
     for (int v : tet(neighbor))
@@ -169,9 +191,72 @@ struct Swapper
     out.assign(fresh.begin(), fresh.end());
     return newMin;
   }
+
+  // The best swap of tet t's candidates; with `busy`, tets marked there take no part. A plan
+  // made without `busy` is the plan with it as long as no tet sharing an edge with t is busy.
+  void plan(int t,
+            bool allowTwoThree,
+            bool allowThreeTwo,
+            bool allowEdgeRemoval,
+            const std::vector<char>* busy,
+            SwapScratch& scratch,
+            SwapPlan& out) const
+  {
+    out.kind = -1;
+    const Tet tt = tets[static_cast<std::size_t>(t)];
+    double bestMin = oldS(t);
+    for (int e = 0; (allowThreeTwo || allowEdgeRemoval) && e < 6; ++e)
+    {
+      const int a = tt[static_cast<std::size_t>(kEdges[e][0])];
+      const int b = tt[static_cast<std::size_t>(kEdges[e][1])];
+      const std::vector<int>& ring = edgeTets(a, b, scratch.around);
+      const std::size_t n = ring.size();
+      if (n < 3 || n > kMaxRing || (n == 3 && !allowThreeTwo) || (n > 3 && !allowEdgeRemoval))
+        continue;
+      bool ok = true;
+      for (int r : ring)
+        if ((busy && (*busy)[static_cast<std::size_t>(r)]) || (r != t && !worse(t, r)))
+          ok = false;
+      if (!ok)
+        continue;
+      const double m = edgeRemoval(ring, a, b, bestMin, scratch.trial, scratch.fan);
+      if (m > bestMin)
+      {
+        bestMin = m;
+        out.kind = n == 3 ? 0 : 1;
+        out.created.swap(scratch.trial);
+        out.removed = ring;
+      }
+    }
+    for (int k = 0; allowTwoThree && k < 4; ++k)
+    {
+      int neighbor = -1;
+      const double m = twoThree(t, k, bestMin, busy, scratch.trial, neighbor, scratch.edge);
+      if (m > bestMin)
+      {
+        bestMin = m;
+        out.kind = 2;
+        out.created.swap(scratch.trial);
+        out.removed = { t, neighbor };
+      }
+    }
+  }
+
+  // Whether a tet sharing an edge with t is touched this sweep.
+  bool edgeNeighbourTouched(int t, std::vector<int>& edge) const
+  {
+    const Tet& tt = tets[static_cast<std::size_t>(t)];
+    for (const auto& e : kEdges)
+      for (int r :
+           edgeTets(tt[static_cast<std::size_t>(e[0])], tt[static_cast<std::size_t>(e[1])], edge))
+        if (touched[static_cast<std::size_t>(r)])
+          return true;
+    return false;
+  }
 };
 
-constexpr int kEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+// Candidates planned at once: bounds the plans' memory.
+constexpr std::size_t kPlanBlock = std::size_t(1) << 15;
 
 } // namespace
 
@@ -182,19 +267,24 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             bool allowThreeTwo,
                             bool allowEdgeRemoval,
                             std::vector<char>* activeNodes,
-                            double qualityCutoff)
+                            double qualityCutoff,
+                            int threads)
 {
   Swapper s{ points,
              tets,
              buildNodeTets(static_cast<int>(points.size()), tets),
              std::vector<char>(tets.size(), 0),
              {},
-             {},
-             {},
              {} };
-  s.tetS.reserve(tets.size());
-  for (const Tet& t : tets)
-    s.tetS.push_back(s.quality(t));
+  s.tetS.resize(tets.size());
+  parallelFor(tets.size(),
+              threads,
+              4096,
+              [&](std::size_t first, std::size_t last)
+              {
+                for (std::size_t i = first; i < last; ++i)
+                  s.tetS[i] = s.quality(tets[i]);
+              });
   // Worst tets first: each tries every edge and face it is the worst tet of and takes the
   // candidate whose new worst S is highest, when that beats its own S.
   std::vector<int> order;
@@ -213,59 +303,53 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
     order.push_back(t);
   }
   std::sort(order.begin(), order.end(), [&](int x, int y) { return s.worse(x, y); });
+  // Each candidate's plan is made on all threads as if nothing were touched yet (its inputs do
+  // not change during the sweep); taken in order, a plan is redone only when a tet sharing an
+  // edge with it was touched since. A plan without a swap needs no redo (touched tets only take
+  // candidates away). So the result is the one-thread order's, bit for bit.
   SwapCounts counts;
-  std::vector<Tet> best, trial;
-  std::vector<int> bestRemoved;
-  for (int t : order)
+  std::vector<SwapPlan> plans;
+  SwapPlan redone;
+  SwapScratch scratch;
+  for (std::size_t blockStart = 0; blockStart < order.size(); blockStart += kPlanBlock)
   {
-    if (s.touched[static_cast<std::size_t>(t)])
-      continue;
-    const Tet tt = tets[static_cast<std::size_t>(t)];
-    double bestMin = s.oldS(t);
-    int bestKind = -1; // 0: 3-2, 1: edge removal, 2: 2-3
-    for (int e = 0; (allowThreeTwo || allowEdgeRemoval) && e < 6; ++e)
+    const std::size_t blockSize = std::min(kPlanBlock, order.size() - blockStart);
+    plans.assign(blockSize, SwapPlan());
+    parallelFor(blockSize,
+                threads,
+                256,
+                [&](std::size_t first, std::size_t last)
+                {
+                  SwapScratch own;
+                  for (std::size_t i = first; i < last; ++i)
+                    s.plan(order[blockStart + i],
+                           allowTwoThree,
+                           allowThreeTwo,
+                           allowEdgeRemoval,
+                           nullptr,
+                           own,
+                           plans[i]);
+                });
+    for (std::size_t i = 0; i < blockSize; ++i)
     {
-      const int a = tt[static_cast<std::size_t>(kEdges[e][0])];
-      const int b = tt[static_cast<std::size_t>(kEdges[e][1])];
-      const std::vector<int>& ring = s.edgeTets(a, b);
-      const std::size_t n = ring.size();
-      if (n < 3 || n > Swapper::kMaxRing || (n == 3 && !allowThreeTwo) ||
-          (n > 3 && !allowEdgeRemoval))
+      const int t = order[blockStart + i];
+      if (s.touched[static_cast<std::size_t>(t)] || plans[i].kind < 0)
         continue;
-      bool ok = true;
-      for (int r : ring)
-        if (s.touched[static_cast<std::size_t>(r)] || (r != t && !s.worse(t, r)))
-          ok = false;
-      if (!ok)
+      const SwapPlan* chosen = &plans[i];
+      if (s.edgeNeighbourTouched(t, scratch.edge))
+      {
+        s.plan(t, allowTwoThree, allowThreeTwo, allowEdgeRemoval, &s.touched, scratch, redone);
+        chosen = &redone;
+      }
+      if (chosen->kind < 0)
         continue;
-      const std::vector<int> around = ring; // edgeTets' buffer is reused below
-      double m = s.edgeRemoval(around, a, b, bestMin, trial);
-      if (m > bestMin)
-      {
-        bestMin = m;
-        bestKind = n == 3 ? 0 : 1;
-        best.swap(trial);
-        bestRemoved = around;
-      }
+      (chosen->kind == 0   ? counts.threeTwo
+       : chosen->kind == 1 ? counts.edgeRemoval
+                           : counts.twoThree)++;
+      for (int r : chosen->removed)
+        s.touched[static_cast<std::size_t>(r)] = 1;
+      s.created.insert(s.created.end(), chosen->created.begin(), chosen->created.end());
     }
-    for (int k = 0; allowTwoThree && k < 4; ++k)
-    {
-      int neighbor = -1;
-      double m = s.twoThree(t, k, bestMin, trial, neighbor);
-      if (m > bestMin)
-      {
-        bestMin = m;
-        bestKind = 2;
-        best.swap(trial);
-        bestRemoved = { t, neighbor };
-      }
-    }
-    if (bestKind < 0)
-      continue;
-    (bestKind == 0 ? counts.threeTwo : bestKind == 1 ? counts.edgeRemoval : counts.twoThree)++;
-    for (int r : bestRemoved)
-      s.touched[static_cast<std::size_t>(r)] = 1;
-    s.created.insert(s.created.end(), best.begin(), best.end());
   }
   if (activeNodes)
   {

@@ -26,7 +26,8 @@ struct SwapCounts
 /// closed by a ring of 3..6 tets are swapped. With `activeNodes` (one flag per point), only tets
 /// with an active node are tried, and on return the flags mark the nodes of the new tets: with
 /// the points unchanged, those are the only places where the next sweep can find a swap. Tets
-/// with S >= `qualityCutoff` try nothing (a swap from them could only trade good tets).
+/// with S >= `qualityCutoff` try nothing (a swap from them could only trade good tets). The
+/// candidates are evaluated on `threads` threads; the result does not depend on their number.
 SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             std::vector<std::array<int, 4>>& tets,
                             std::vector<int>& origin,
@@ -34,6 +35,7 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
                             bool allowThreeTwo = true,
                             bool allowEdgeRemoval = true,
                             std::vector<char>* activeNodes = nullptr,
-                            double qualityCutoff = 1.0);
+                            double qualityCutoff = 1.0,
+                            int threads = 1);
 
 } // namespace afm

@@ -1,5 +1,6 @@
 #include "NodeCollapse.h"
 
+#include "ParallelFor.h"
 #include "Predicates.h"
 #include "Quality.h"
 #include "TetAdjacency.h"
@@ -17,6 +18,14 @@ using Tet = std::array<int, 4>;
 // The quality the optimizer's targets count tets above (S >= 0.8).
 constexpr double kGood = 0.8;
 
+// One thread's buffers, reused from candidate to candidate.
+struct CollapseScratch
+{
+  std::vector<int> neighbours;
+  std::vector<std::array<int, 2>> faces;
+  std::vector<Tet> trial;
+};
+
 struct Collapser
 {
   const std::vector<Eigen::Vector3d>& points;
@@ -24,10 +33,7 @@ struct Collapser
   NodeTets adj;
   std::vector<double> tetS;
   std::vector<char> touched;
-  std::vector<int> neighbours;                // reused per candidate
-  std::vector<std::array<int, 2>> faceBuffer; // reused per candidate
-  std::vector<Tet> trial;                     // reused per neighbour
-  double meshMean = 1, meshFraction = 1;      // the reference mean S and fraction >= kGood
+  double meshMean = 1, meshFraction = 1; // the reference mean S and fraction >= kGood
 
   const Eigen::Vector3d& p(int v) const { return points[static_cast<std::size_t>(v)]; }
   const int* begin(int v) const
@@ -43,9 +49,8 @@ struct Collapser
 
   // True when every face of a's star through a is shared by two tets of the star: a is on no
   // boundary face (and its link is closed).
-  bool interior(int a)
+  bool interior(int a, std::vector<std::array<int, 2>>& faces) const
   {
-    std::vector<std::array<int, 2>>& faces = faceBuffer;
     faces.clear();
     for (const int* it = begin(a); it != end(a); ++it)
     {
@@ -74,8 +79,10 @@ struct Collapser
   // a replaced by b) are all positive, have the highest worst S above `bound`, and do not lower
   // the mesh's mean S or fraction >= kGood (to first order). Returns that worst S (`bound` when
   // none beats it); the new tets go to `out`.
-  double bestCollapse(int a, double bound, std::vector<Tet>& out)
+  double bestCollapse(int a, double bound, std::vector<Tet>& out, CollapseScratch& scratch) const
   {
+    std::vector<int>& neighbours = scratch.neighbours;
+    std::vector<Tet>& trial = scratch.trial;
     neighbours.clear();
     for (const int* it = begin(a); it != end(a); ++it)
       for (int v : tets[static_cast<std::size_t>(*it)])
@@ -139,13 +146,19 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
                        std::vector<char>* activeNodes,
                        double qualityCutoff,
                        double referenceMeanS,
-                       double referenceFraction)
+                       double referenceFraction,
+                       int threads)
 {
-  Collapser c{ points, tets, buildNodeTets(static_cast<int>(points.size()), tets), {}, {}, {},
-               {},     {} };
-  c.tetS.reserve(tets.size());
-  for (const Tet& t : tets)
-    c.tetS.push_back(c.quality(t));
+  Collapser c{ points, tets, buildNodeTets(static_cast<int>(points.size()), tets), {}, {} };
+  c.tetS.resize(tets.size());
+  parallelFor(tets.size(),
+              threads,
+              4096,
+              [&](std::size_t first, std::size_t last)
+              {
+                for (std::size_t i = first; i < last; ++i)
+                  c.tetS[i] = c.quality(tets[i]);
+              });
   c.touched.assign(tets.size(), 0);
   c.meshMean = referenceMeanS;
   c.meshFraction = referenceFraction;
@@ -165,28 +178,52 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
   }
   std::sort(order.begin(), order.end());
 
-  std::vector<Tet> created, best;
+  // A candidate's collapse depends only on its star, which stays as it was for as long as the
+  // candidate can be taken (a taken star marks its tets): so all candidates are evaluated at
+  // once on all threads, then taken in order, the one-thread result bit for bit.
+  constexpr std::size_t kBlock = std::size_t(1) << 15; // bounds the evaluations' memory
+  std::vector<std::vector<Tet>> collapses;             // a candidate's new tets; empty: no collapse
+  std::vector<Tet> created;
   // Nodes of the new tets, and candidates skipped because a collapse this sweep took a tet of
   // their star (those are nodes of new tets too: every node of a's link is).
   std::vector<int> retry;
   int count = 0;
-  for (const auto& [worst, a] : order)
+  for (std::size_t blockStart = 0; blockStart < order.size(); blockStart += kBlock)
   {
-    if (std::any_of(
-          c.begin(a), c.end(a), [&](int t) { return c.touched[static_cast<std::size_t>(t)] != 0; }))
+    const std::size_t blockSize = std::min(kBlock, order.size() - blockStart);
+    collapses.assign(blockSize, {});
+    parallelFor(blockSize,
+                threads,
+                256,
+                [&](std::size_t first, std::size_t last)
+                {
+                  CollapseScratch scratch;
+                  for (std::size_t i = first; i < last; ++i)
+                  {
+                    const auto& [worst, a] = order[blockStart + i];
+                    if (c.interior(a, scratch.faces) &&
+                        !(c.bestCollapse(a, worst, collapses[i], scratch) > worst))
+                      collapses[i].clear();
+                  }
+                });
+    for (std::size_t i = 0; i < blockSize; ++i)
     {
-      retry.push_back(a);
-      continue;
+      const int a = order[blockStart + i].second;
+      if (std::any_of(c.begin(a),
+                      c.end(a),
+                      [&](int t) { return c.touched[static_cast<std::size_t>(t)] != 0; }))
+      {
+        retry.push_back(a);
+        continue;
+      }
+      if (collapses[i].empty())
+        continue;
+      for (const int* it = c.begin(a); it != c.end(a); ++it)
+        c.touched[static_cast<std::size_t>(*it)] = 1;
+      removed[static_cast<std::size_t>(a)] = 1;
+      created.insert(created.end(), collapses[i].begin(), collapses[i].end());
+      ++count;
     }
-    if (!c.interior(a))
-      continue;
-    if (!(c.bestCollapse(a, worst, best) > worst))
-      continue;
-    for (const int* it = c.begin(a); it != c.end(a); ++it)
-      c.touched[static_cast<std::size_t>(*it)] = 1;
-    removed[static_cast<std::size_t>(a)] = 1;
-    created.insert(created.end(), best.begin(), best.end());
-    ++count;
   }
   if (activeNodes)
   {

@@ -27,7 +27,8 @@ namespace afm
 /// touched: a removed node is simply no longer used, see compactNodes). With `activeNodes` (one
 /// flag per point), only flagged nodes are tried, and on return the flags mark the nodes of the
 /// new tets: with the points unchanged, only those can have become collapsible. Returns the
-/// number of nodes removed.
+/// number of nodes removed. The candidates are evaluated on `threads` threads; the result does
+/// not depend on their number.
 int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
                        std::vector<std::array<int, 4>>& tets,
                        std::vector<int>& origin,
@@ -36,7 +37,8 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
                        std::vector<char>* activeNodes = nullptr,
                        double qualityCutoff = 1.0,
                        double referenceMeanS = 1.0,
-                       double referenceFraction = 1.0);
+                       double referenceFraction = 1.0,
+                       int threads = 1);
 
 /// Drops the points with removed[i] != 0 (surviving points keep their relative order, so points
 /// before the first removed one keep their indices) and renumbers `tets`. Returns, for each

@@ -167,7 +167,8 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
                                                &collapseActive,
                                                options.collapseQualityCutoff,
                                                report.meanSBefore,
-                                               fractionBefore);
+                                               fractionBefore,
+                                               smoothing.threads);
       report.collapses += collapsed;
       changes += collapsed;
       // collapseActive now holds the nodes of the new tets: their stars changed.
@@ -183,8 +184,15 @@ TetOptimizationReport optimizeTetMesh(std::vector<Eigen::Vector3d>& points,
     start = std::chrono::steady_clock::now();
     for (int sweep = 0; options.swaps && sweep < kMaxSwapSweeps && !aborted(); ++sweep)
     {
-      SwapCounts c = swapTetMeshSweep(
-        points, tets, origin, true, true, true, &swapActive, options.swapQualityCutoff);
+      SwapCounts c = swapTetMeshSweep(points,
+                                      tets,
+                                      origin,
+                                      true,
+                                      true,
+                                      true,
+                                      &swapActive,
+                                      options.swapQualityCutoff,
+                                      smoothing.threads);
       int swaps = c.twoThree + c.threeTwo + c.edgeRemoval;
       report.swaps += swaps;
       changes += swaps;
