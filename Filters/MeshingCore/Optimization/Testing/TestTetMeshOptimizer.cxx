@@ -888,7 +888,8 @@ TEST(NodeCollapse, SameSweepsForAnyThreadCount)
   // Candidates are evaluated on all threads, then taken in order: 1, 2 and 3 threads give the
   // same collapses. A mesh with more candidates than one block of evaluations (32768), so that
   // stars taken in one block make later blocks' candidates retry.
-  const Mesh before = jitteredBcc(18, 0.35, 61);
+  const Mesh before = jitteredBcc(18, 0.25, 61);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
   std::vector<Mesh> runs;
   std::vector<int> counts;
   for (int threads : { 1, 2, 3 })
@@ -921,7 +922,8 @@ TEST(EdgeFaceSwaps, SameSweepsForAnyThreadCount)
   // Each tet's best swap is planned on all threads as if nothing were taken yet and redone in
   // order where a neighbour was taken: 1, 2 and 3 threads give the same swaps, over more than
   // one block of plans (32768 candidates).
-  const Mesh before = jitteredBcc(18, 0.35, 67);
+  const Mesh before = jitteredBcc(18, 0.25, 67);
+  ASSERT_TRUE(allPositive(before.points, before.tets));
   ASSERT_GT(before.tets.size(), 40000u);
   std::vector<Mesh> runs;
   std::vector<int> counts;
