@@ -838,47 +838,32 @@ bool SurfaceMesher::meshEdgesAndFaces(double progressStart, double progressEnd)
     face.firstOwnNode = firstOwnNode;
   }
 
-  std::atomic<int> next{ 0 }, finished{ 0 };
+  std::atomic<int> finished{ 0 };
   std::atomic<bool> stop{ false };
   const std::thread::id caller = std::this_thread::get_id();
-  auto work = [&]()
+  // Abort is asked, and progress told, on the calling thread only.
+  const auto stopRequested = [&]()
   {
-    const bool onCaller = std::this_thread::get_id() == caller;
-    for (;;)
+    if (std::this_thread::get_id() == caller && !stop && aborted())
     {
-      if (onCaller && !stop && aborted())
-      {
-        stop = true;
-      }
-      if (stop)
-      {
-        return;
-      }
-      const int f = next++;
-      if (f >= faceCount)
-      {
-        return;
-      }
-      outcomes[f] = meshOneFace(f + 1, faces[f]);
-      const int done = ++finished;
-      if (onCaller && Options.progress)
-      {
-        Options.progress(progressStart +
-                         (progressEnd - progressStart) * static_cast<double>(done) / faceCount);
-      }
+      stop = true;
+    }
+    return stop.load();
+  };
+  const auto meshFace = [&](std::size_t f)
+  {
+    outcomes[f] = meshOneFace(static_cast<int>(f) + 1, faces[f]);
+    const int done = ++finished;
+    if (std::this_thread::get_id() == caller && Options.progress)
+    {
+      Options.progress(progressStart +
+                       (progressEnd - progressStart) * static_cast<double>(done) / faceCount);
     }
   };
-  const int threads = std::max(1, std::min(resolveThreadCount(Options.threads), faceCount));
-  parallelFor(static_cast<std::size_t>(threads),
-              threads,
-              1,
-              [&](std::size_t begin, std::size_t end)
-              {
-                for (std::size_t k = begin; k < end; ++k)
-                {
-                  work();
-                }
-              });
+  parallelForEachItem(static_cast<std::size_t>(faceCount),
+                      resolveThreadCount(Options.threads),
+                      meshFace,
+                      stopRequested);
   // A backend may run no worker on the calling thread: ask once more.
   if (stop || aborted())
   {

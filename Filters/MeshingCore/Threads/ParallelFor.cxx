@@ -1,6 +1,7 @@
 #include "ParallelFor.h"
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -47,6 +48,25 @@ void parallelFor(std::size_t n, int threads, std::size_t minItemsPerThread, cons
     backend()(n, use, body);
   else
     stdThreads(n, use, body);
+}
+
+void parallelForEachItem(std::size_t n,
+                         int threads,
+                         const std::function<void(std::size_t)>& item,
+                         const std::function<bool()>& stop)
+{
+  std::atomic<std::size_t> next{ 0 };
+  const std::size_t workers =
+    std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), n);
+  parallelFor(workers,
+              static_cast<int>(workers),
+              1,
+              [&](std::size_t begin, std::size_t end)
+              {
+                for (std::size_t k = begin; k < end; ++k)
+                  for (std::size_t i = next++; i < n && !(stop && stop()); i = next++)
+                    item(i);
+              });
 }
 
 void setParallelBackend(ParallelBackend b)

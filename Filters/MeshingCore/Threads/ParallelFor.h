@@ -22,6 +22,15 @@ int resolveThreadCount(int requested);
 // `minItemsPerThread` items per thread (starting threads costs more than small chunks gain).
 void parallelFor(std::size_t n, int threads, std::size_t minItemsPerThread, const RangeBody& body);
 
+// Runs item(i) for every i in [0, n) on up to `threads` threads, each taking the next item when
+// done with its last: for a few items of very unequal cost (faces, boxes). Items run in no fixed
+// order, so item(i) writes only what belongs to i. Once `stop` (when given; asked before each
+// item) returns true, no further item starts.
+void parallelForEachItem(std::size_t n,
+                         int threads,
+                         const std::function<void(std::size_t)>& item,
+                         const std::function<bool()>& stop = {});
+
 // Replaces the default backend (an empty function restores it). Not thread-safe: set it before
 // meshing starts.
 void setParallelBackend(ParallelBackend backend);

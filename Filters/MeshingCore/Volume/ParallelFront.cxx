@@ -287,26 +287,21 @@ ParallelFrontReport advanceInBoxes(MeshState& state,
       faceBoxes[i] = state.front.faceBox(liveFaces[i]);
 
     std::vector<BoxResult> results(cells.size());
-    std::atomic<std::size_t> next{ 0 };
     std::atomic<double> meshed{ state.meshedVolume() };
-    parallelFor(static_cast<std::size_t>(threads),
-                threads,
-                1,
-                [&](std::size_t, std::size_t)
-                {
-                  for (std::size_t c = next++; c < cells.size() && !stop; c = next++)
-                  {
-                    results[c] =
-                      meshBox(state, liveFaces, faceBoxes, cells[c], sizes, options, stopRequested);
-                    double before = meshed.load();
-                    while (!meshed.compare_exchange_weak(before, before + results[c].volume))
-                    {
-                    }
-                    if (std::this_thread::get_id() == caller && options.progress &&
-                        enclosedVolume > 0)
-                      options.progress(std::clamp(meshed.load() / enclosedVolume, 0.0, 1.0));
-                  }
-                });
+    parallelForEachItem(
+      cells.size(),
+      threads,
+      [&](std::size_t c)
+      {
+        results[c] = meshBox(state, liveFaces, faceBoxes, cells[c], sizes, options, stopRequested);
+        double before = meshed.load();
+        while (!meshed.compare_exchange_weak(before, before + results[c].volume))
+        {
+        }
+        if (std::this_thread::get_id() == caller && options.progress && enclosedVolume > 0)
+          options.progress(std::clamp(meshed.load() / enclosedVolume, 0.0, 1.0));
+      },
+      stopRequested);
     for (const BoxResult& result : results)
     {
       merge(state, result);

@@ -1,10 +1,11 @@
 // parallelFor: every item exactly once for any thread count; small ranges stay on the calling
-// thread; an installed backend is the one used.
+// thread; an installed backend is the one used; items on demand and their stop.
 #include "ParallelFor.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <thread>
 #include <vector>
 
@@ -66,4 +67,57 @@ TEST(ParallelFor, ThreadCountZeroMeansOnePerCore)
 {
   EXPECT_EQ(resolveThreadCount(3), 3);
   EXPECT_GE(resolveThreadCount(0), 1);
+}
+
+TEST(ParallelFor, EachItemExactlyOnceOnDemand)
+{
+  for (const std::size_t n : { 0u, 1u, 7u, 300u })
+    for (const int threads : { 1, 2, 3, 8 })
+    {
+      std::vector<std::atomic<int>> seen(n);
+      std::atomic<int> onOthers{ 0 };
+      const std::thread::id caller = std::this_thread::get_id();
+      parallelForEachItem(n,
+                          threads,
+                          [&](std::size_t i)
+                          {
+                            ++seen[i];
+                            if (std::this_thread::get_id() != caller)
+                              ++onOthers;
+                            // Unequal costs: the first items are slow.
+                            if (i < 2)
+                              std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                          });
+      for (std::size_t i = 0; i < n; ++i)
+        EXPECT_EQ(seen[i].load(), 1) << "n " << n << " threads " << threads << " item " << i;
+      if (threads == 1 || n < 2)
+      {
+        EXPECT_EQ(onOthers.load(), 0);
+      }
+      else if (n == 300)
+      {
+        EXPECT_GT(onOthers.load(), 0); // the others took items while the first slept
+      }
+    }
+}
+
+TEST(ParallelFor, NoItemStartsOnceStopped)
+{
+  for (const int threads : { 1, 2, 3 })
+  {
+    std::atomic<int> started{ 0 };
+    std::atomic<bool> stop{ false };
+    parallelForEachItem(
+      1000,
+      threads,
+      [&](std::size_t)
+      {
+        if (++started >= 10)
+          stop = true;
+      },
+      [&]() { return stop.load(); });
+    // Each thread may have asked just before another stopped it.
+    EXPECT_GE(started.load(), 10);
+    EXPECT_LE(started.load(), 10 + threads - 1) << threads;
+  }
 }
