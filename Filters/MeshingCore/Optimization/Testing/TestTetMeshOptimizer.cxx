@@ -883,25 +883,20 @@ TEST(NodeCollapse, ActiveSweepsMatchFullSweeps)
   EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(partial.tets));
 }
 
-TEST(NodeCollapse, SameSweepsForAnyThreadCount)
+// Runs `sweeps` (Mesh&, threads) -> changes made on 1, 2 and 3 threads from `before`: the same
+// changes and tets each time, and every one replaced exactly the tets it was planned on (none
+// taken twice: the volume, the orientation and the boundary stay).
+template<class Sweeps>
+void expectSameOnAnyThreadCount(const Mesh& before, const Sweeps& sweeps)
 {
-  // Candidates are evaluated on all threads, then taken in order: 1, 2 and 3 threads give the
-  // same collapses. A mesh with more candidates than one block of evaluations (32768), so that
-  // stars taken in one block make later blocks' candidates retry.
-  const Mesh before = jitteredBcc(18, 0.25, 61);
   ASSERT_TRUE(allPositive(before.points, before.tets));
   std::vector<Mesh> runs;
   std::vector<int> counts;
   for (int threads : { 1, 2, 3 })
   {
     Mesh m = before;
-    std::vector<char> removed(m.points.size(), 0), active(m.points.size(), 1);
-    int total = 0;
-    for (int sweep = 0; sweep < 3; ++sweep)
-      total += collapseNodesSweep(
-        m.points, m.tets, m.origin, m.fixed, removed, &active, 1.0, 1.0, 1.0, threads);
+    counts.push_back(sweeps(m, threads));
     runs.push_back(m);
-    counts.push_back(total);
   }
   EXPECT_GT(counts[0], 100);
   for (std::size_t k = 1; k < runs.size(); ++k)
@@ -910,47 +905,49 @@ TEST(NodeCollapse, SameSweepsForAnyThreadCount)
     EXPECT_EQ(runs[0].tets, runs[k].tets);
     EXPECT_EQ(runs[0].origin, runs[k].origin);
   }
-  // Every swap or collapse replaced exactly the tets it was planned on (none taken twice).
   EXPECT_TRUE(allPositive(runs[2].points, runs[2].tets));
-  EXPECT_NEAR(totalVolume(runs[2].points, runs[2].tets), totalVolume(before.points, before.tets),
+  EXPECT_NEAR(totalVolume(runs[2].points, runs[2].tets),
+              totalVolume(before.points, before.tets),
               1e-9 * totalVolume(before.points, before.tets));
   EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(runs[2].tets));
+}
+
+TEST(NodeCollapse, SameSweepsForAnyThreadCount)
+{
+  // Candidates are evaluated on all threads, then taken in order. A mesh with more candidates
+  // than one block of evaluations (32768), so that stars taken in one block make later blocks'
+  // candidates retry.
+  expectSameOnAnyThreadCount(
+    jitteredBcc(18, 0.25, 61),
+    [](Mesh& m, int threads)
+    {
+      std::vector<char> removed(m.points.size(), 0), active(m.points.size(), 1);
+      int total = 0;
+      for (int sweep = 0; sweep < 3; ++sweep)
+        total += collapseNodesSweep(
+          m.points, m.tets, m.origin, m.fixed, removed, &active, 1.0, 1.0, 1.0, threads);
+      return total;
+    });
 }
 
 TEST(EdgeFaceSwaps, SameSweepsForAnyThreadCount)
 {
   // Each tet's best swap is planned on all threads as if nothing were taken yet and redone in
-  // order where a neighbour was taken: 1, 2 and 3 threads give the same swaps, over more than
-  // one block of plans (32768 candidates).
+  // order where a neighbour was taken, over more than one block of plans (32768 candidates).
   const Mesh before = jitteredBcc(18, 0.25, 67);
-  ASSERT_TRUE(allPositive(before.points, before.tets));
   ASSERT_GT(before.tets.size(), 40000u);
-  std::vector<Mesh> runs;
-  std::vector<int> counts;
-  for (int threads : { 1, 2, 3 })
-  {
-    Mesh m = before;
-    std::vector<char> active(m.points.size(), 1);
-    int total = 0;
-    for (int sweep = 0; sweep < 3; ++sweep)
+  expectSameOnAnyThreadCount(
+    before,
+    [](Mesh& m, int threads)
     {
-      const SwapCounts c =
-        swapTetMeshSweep(m.points, m.tets, m.origin, true, true, true, &active, 1.0, threads);
-      total += c.twoThree + c.threeTwo + c.edgeRemoval;
-    }
-    runs.push_back(m);
-    counts.push_back(total);
-  }
-  EXPECT_GT(counts[0], 100);
-  for (std::size_t k = 1; k < runs.size(); ++k)
-  {
-    EXPECT_EQ(counts[0], counts[k]);
-    EXPECT_EQ(runs[0].tets, runs[k].tets);
-    EXPECT_EQ(runs[0].origin, runs[k].origin);
-  }
-  // Every swap or collapse replaced exactly the tets it was planned on (none taken twice).
-  EXPECT_TRUE(allPositive(runs[2].points, runs[2].tets));
-  EXPECT_NEAR(totalVolume(runs[2].points, runs[2].tets), totalVolume(before.points, before.tets),
-              1e-9 * totalVolume(before.points, before.tets));
-  EXPECT_EQ(boundaryFaces(before.tets), boundaryFaces(runs[2].tets));
+      std::vector<char> active(m.points.size(), 1);
+      int total = 0;
+      for (int sweep = 0; sweep < 3; ++sweep)
+      {
+        const SwapCounts c =
+          swapTetMeshSweep(m.points, m.tets, m.origin, true, true, true, &active, 1.0, threads);
+        total += c.twoThree + c.threeTwo + c.edgeRemoval;
+      }
+      return total;
+    });
 }
