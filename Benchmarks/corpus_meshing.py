@@ -4,6 +4,9 @@ the same size, in one run: how many files each tool meshes validly.
 
     /usr/bin/python3 Benchmarks/corpus_meshing.py [--files a.igs,b.stp] [--timeout 600] [--no-gmsh]
         [--update]   (--update: measure --files again, keep the other rows of the last run)
+    /usr/bin/python3 Benchmarks/corpus_meshing.py --data connecting_rod,forging_die --out data_pipeline
+        the same on Data models (Data/NAME.igs) instead of the corpora: the whole pipeline
+        (IGES -> 10-node tets) beside gmsh's (OCC import, 2D, 3D, second order), issue 12
 
 Ours: `afm_steps.py cad` (reader without display tessellation -> BRepSurfaceMesh ->
 AdvancingFrontTetrahedralize), seconds per stage. gmsh: `gmsh FILE -3 -order 2 -nt 1` with OCC
@@ -57,7 +60,9 @@ def gmsh(path, h, unit, workdir, timeout):
     for option in ("OCCFixDegenerated", "OCCFixSmallEdges", "OCCFixSmallFaces", "OCCSewFaces",
                    "OCCMakeSolids"):
         cmd += ["-setnumber", "Geometry." + option, "1"]
-    if unit in OCCT_UNITS:
+    # OCCT already works in millimetres by default; and gmsh 4.8.4 fails on IGES files when asked
+    # for MM explicitly ("Could not set OpenCASCADE target unit 'MM'", exit 1).
+    if unit in OCCT_UNITS and unit != "MM":
         cmd += ["-setstring", "Geometry.OCCTargetUnit", OCCT_UNITS[unit]]
     if h:
         # Our default size is 1/20 of the diagonal; our sewing tolerance 1e-3 of it.
@@ -123,6 +128,8 @@ def main():
     parser.add_argument("--render", action="store_true",
                         help="measure nothing: write the table again from OUT.json")
     parser.add_argument("--out", default="corpus_meshing")
+    parser.add_argument("--data", default="",
+                        help="comma-separated Data model names, measured instead of the corpora")
     args = parser.parse_args()
     wanted = set(filter(None, args.files.split(",")))
     workdir = tempfile.mkdtemp(prefix="afm_corpus_bench_")
@@ -132,7 +139,9 @@ def main():
         rows = json.load(open(rows_file))
     os.makedirs(bl.RESULTS, exist_ok=True)
     order = []
-    for folder, name, expect, ref_volume, ref_solids in bl.corpus_rows():
+    sources = ([(bl.DATA, m + ".igs", "solid", None, None) for m in args.data.split(",")]
+               if args.data else bl.corpus_rows())
+    for folder, name, expect, ref_volume, ref_solids in sources:
         order.append(name)
         if args.render or (wanted and name not in wanted):
             continue
@@ -166,7 +175,9 @@ def main():
         tables.append(("Open and none files: what ours says",
                        bl.markdown_table(["corpus", "file", "expect", "ours", "seconds"],
                                          other_rows)))
-    bl.write_results(args.out, "Real CAD files: ours vs gmsh", notes, tables)
+    title = ("Data models, whole pipeline: ours vs gmsh" if args.data else
+             "Real CAD files: ours vs gmsh")
+    bl.write_results(args.out, title, notes, tables)
     print(summary)
 
 
