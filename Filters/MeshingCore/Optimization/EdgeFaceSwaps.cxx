@@ -274,17 +274,8 @@ SwapCounts swapTetMeshSweep(const std::vector<Eigen::Vector3d>& points,
              tets,
              buildNodeTets(static_cast<int>(points.size()), tets),
              std::vector<char>(tets.size(), 0),
-             {},
+             tetRadiusRatios(points, tets, threads),
              {} };
-  s.tetS.resize(tets.size());
-  parallelFor(tets.size(),
-              threads,
-              4096,
-              [&](std::size_t first, std::size_t last)
-              {
-                for (std::size_t i = first; i < last; ++i)
-                  s.tetS[i] = s.quality(tets[i]);
-              });
   // Worst tets first: each tries every edge and face it is the worst tet of and takes the
   // candidate whose new worst S is highest, when that beats its own S.
   std::vector<int> order;

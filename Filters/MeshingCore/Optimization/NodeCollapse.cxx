@@ -149,16 +149,11 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
                        double referenceFraction,
                        int threads)
 {
-  Collapser c{ points, tets, buildNodeTets(static_cast<int>(points.size()), tets), {}, {} };
-  c.tetS.resize(tets.size());
-  parallelFor(tets.size(),
-              threads,
-              4096,
-              [&](std::size_t first, std::size_t last)
-              {
-                for (std::size_t i = first; i < last; ++i)
-                  c.tetS[i] = c.quality(tets[i]);
-              });
+  Collapser c{ points,
+               tets,
+               buildNodeTets(static_cast<int>(points.size()), tets),
+               tetRadiusRatios(points, tets, threads),
+               {} };
   c.touched.assign(tets.size(), 0);
   c.meshMean = referenceMeanS;
   c.meshFraction = referenceFraction;
@@ -201,9 +196,9 @@ int collapseNodesSweep(const std::vector<Eigen::Vector3d>& points,
                   for (std::size_t i = first; i < last; ++i)
                   {
                     const auto& [worst, a] = order[blockStart + i];
-                    if (c.interior(a, scratch.faces) &&
-                        !(c.bestCollapse(a, worst, collapses[i], scratch) > worst))
-                      collapses[i].clear();
+                    // bestCollapse writes collapses[i] only when a collapse beats `worst`.
+                    if (c.interior(a, scratch.faces))
+                      c.bestCollapse(a, worst, collapses[i], scratch);
                   }
                 });
     for (std::size_t i = 0; i < blockSize; ++i)

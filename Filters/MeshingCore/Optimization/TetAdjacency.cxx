@@ -1,5 +1,8 @@
 #include "TetAdjacency.h"
 
+#include "ParallelFor.h"
+#include "Quality.h"
+
 namespace afm
 {
 
@@ -19,6 +22,25 @@ NodeTets buildNodeTets(int numNodes, const std::vector<std::array<int, 4>>& tets
     for (int v : tets[t])
       a.ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(t);
   return a;
+}
+
+std::vector<double> tetRadiusRatios(const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<std::array<int, 4>>& tets,
+                                    int threads)
+{
+  std::vector<double> s(tets.size());
+  parallelFor(tets.size(),
+              threads,
+              4096,
+              [&](std::size_t first, std::size_t last)
+              {
+                for (std::size_t i = first; i < last; ++i)
+                  s[i] = tetRadiusRatio(points[static_cast<std::size_t>(tets[i][0])],
+                                        points[static_cast<std::size_t>(tets[i][1])],
+                                        points[static_cast<std::size_t>(tets[i][2])],
+                                        points[static_cast<std::size_t>(tets[i][3])]);
+              });
+  return s;
 }
 
 void replaceTouchedTets(std::vector<std::array<int, 4>>& tets,
