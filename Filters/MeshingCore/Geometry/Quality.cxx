@@ -68,6 +68,22 @@ double TetRadiusRatioOnFace::operator()(const Eigen::Vector3d& p3) const
   return std::min(1.0, 3.0 * inradius / circumradius);
 }
 
+TetRadiusRatioOfMovingVertex::TetRadiusRatioOfMovingVertex(
+  const std::array<Eigen::Vector3d, 4>& tet,
+  int moving)
+{
+  // The fixed vertices in an order that makes (a, b, c, q) an even permutation of the tet.
+  static constexpr int kOrder[4][3] = { { 2, 1, 3 }, { 0, 2, 3 }, { 1, 0, 3 }, { 0, 1, 2 } };
+  const int* order = kOrder[moving];
+  A = tet[static_cast<std::size_t>(order[0])];
+  U = tet[static_cast<std::size_t>(order[1])] - A;
+  V = tet[static_cast<std::size_t>(order[2])] - A;
+  E = V - U;
+  N = U.cross(V);
+  M = U.squaredNorm() * V - V.squaredNorm() * U;
+  NNorm = N.norm();
+}
+
 namespace
 {
 // Outward unit normal of the face opposite each vertex (zero for a degenerate face).

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 
 namespace afm
@@ -38,6 +39,36 @@ private:
   Eigen::Vector3d A, B, Opposite; // p1 - p0, p2 - p0, p2 - p1
   Eigen::Vector3d AxB;
   double AxBNorm, A2, B2;
+};
+
+/// S of the tet `tet` as its vertex number `moving` goes to q, the other three fixed: for the
+/// smoother, which scores each trial position on every tet of the node's star. The fixed face's
+/// terms are computed once, with one division and four square roots per position (S =
+/// 6 (6V)^2 / (sum of twice the face areas * |circumcentre numerator|)). Equal to
+/// tetRadiusRatio up to rounding (not bit for bit); 0 for degenerate or inverted positions.
+class TetRadiusRatioOfMovingVertex
+{
+public:
+  TetRadiusRatioOfMovingVertex(const std::array<Eigen::Vector3d, 4>& tet, int moving);
+
+  double operator()(const Eigen::Vector3d& q) const
+  {
+    const Eigen::Vector3d w = q - A;
+    const double volume6 = w.dot(N);
+    if (!(volume6 > 0))
+      return 0.0;
+    const double areas2 = NNorm + U.cross(w).norm() + V.cross(w).norm() + (E.cross(w) + N).norm();
+    const double numerator = (M.cross(w) + w.squaredNorm() * N).norm();
+    return std::min(1.0, 6.0 * volume6 * volume6 / (areas2 * numerator));
+  }
+
+private:
+  // With the fixed vertices a, b, c ordered so that (a, b, c, q) has the tet's orientation:
+  Eigen::Vector3d A;       // a
+  Eigen::Vector3d U, V, E; // b - a, c - a, c - b
+  Eigen::Vector3d N;       // U x V: 6V = (q - a) . N
+  Eigen::Vector3d M;       // |U|^2 V - |V|^2 U: the circumcentre numerator is M x w + |w|^2 N
+  double NNorm;            // twice the fixed face's area
 };
 
 struct DihedralRange

@@ -23,12 +23,13 @@ struct StarValue
 {
   double worst = 0;
   double logSum = -std::numeric_limits<double>::infinity();
-  double sum = 0; ///< sum of S
-  int good = 0;   ///< tets with S >= 0.8
-  int worstTet = -1;
+  double sum = 0;    ///< sum of S
+  int good = 0;      ///< tets with S >= 0.8
+  int worstTet = -1; ///< index in the star
 };
 
-// The incident tets of one node, so candidates are cheap to score.
+// The incident tets of one node, with each tet's fixed face prepared, so candidates are cheap
+// to score.
 struct Star
 {
   const std::vector<Eigen::Vector3d>& points;
@@ -36,17 +37,36 @@ struct Star
   const int* begin;
   const int* end;
   int node;
+  std::vector<TetRadiusRatioOfMovingVertex> quality;
+
+  Star(const std::vector<Eigen::Vector3d>& points_,
+       const std::vector<std::array<int, 4>>& tets_,
+       const int* begin_,
+       const int* end_,
+       int node_)
+    : points(points_)
+    , tets(tets_)
+    , begin(begin_)
+    , end(end_)
+    , node(node_)
+  {
+    quality.reserve(static_cast<std::size_t>(end - begin));
+    for (const int* it = begin; it != end; ++it)
+    {
+      const std::array<int, 4>& t = tets[static_cast<std::size_t>(*it)];
+      const std::array<Eigen::Vector3d, 4> p = { points[static_cast<std::size_t>(t[0])],
+                                                 points[static_cast<std::size_t>(t[1])],
+                                                 points[static_cast<std::size_t>(t[2])],
+                                                 points[static_cast<std::size_t>(t[3])] };
+      const int moving = static_cast<int>(std::find(t.begin(), t.end(), node) - t.begin());
+      quality.emplace_back(p, moving);
+    }
+  }
 
   Eigen::Vector3d corner(int t, int k, const Eigen::Vector3d& q) const
   {
     int v = tets[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
     return v == node ? q : points[static_cast<std::size_t>(v)];
-  }
-
-  // The tet's nodes in their stored order (so S is bitwise what a mesh-wide evaluation gives).
-  double quality(int t, const Eigen::Vector3d& q) const
-  {
-    return tetRadiusRatio(corner(t, 0, q), corner(t, 1, q), corner(t, 2, q), corner(t, 3, q));
   }
 
   StarValue value(const Eigen::Vector3d& q) const
@@ -56,13 +76,13 @@ struct Star
     // sum(log S) as the log of the product: one log per star instead of one per tet, the
     // product rescaled before it could underflow.
     double logSum = 0, product = 1;
-    for (const int* it = begin; it != end; ++it)
+    for (std::size_t i = 0; i < quality.size(); ++i)
     {
-      double s = quality(*it, q);
+      double s = quality[i](q);
       if (s < r.worst)
       {
         r.worst = s;
-        r.worstTet = *it;
+        r.worstTet = static_cast<int>(i);
       }
       r.sum += s;
       r.good += s >= 0.8 ? 1 : 0;
@@ -97,9 +117,8 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
                            double meshMin)
 {
   const std::size_t sv = static_cast<std::size_t>(v);
-  Star star{
-    points, tets, adj.ids.data() + adj.offsets[sv], adj.ids.data() + adj.offsets[sv + 1], v
-  };
+  const Star star(
+    points, tets, adj.ids.data() + adj.offsets[sv], adj.ids.data() + adj.offsets[sv + 1], v);
   const Eigen::Vector3d start = points[sv];
 
   // Centroid of the neighbours (with multiplicity) and a local length scale.
@@ -180,7 +199,8 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
     {
       Eigen::Vector3d e = Eigen::Vector3d::Zero();
       e[d] = h;
-      grad[d] = (star.quality(worstTet, best + e) - star.quality(worstTet, best - e)) / (2 * h);
+      const TetRadiusRatioOfMovingVertex& worst = star.quality[static_cast<std::size_t>(worstTet)];
+      grad[d] = (worst(best + e) - worst(best - e)) / (2 * h);
     }
     double norm = grad.norm();
     if (!(norm > 0))

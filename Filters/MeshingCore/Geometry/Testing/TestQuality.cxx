@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -63,6 +64,42 @@ TEST(Quality, TetRadiusRatioOnFaceIsBitwiseTetRadiusRatio)
     ASSERT_EQ(std::memcmp(&expected, &actual, sizeof(double)), 0)
       << i << ": " << expected << " vs " << actual;
   }
+}
+
+TEST(Quality, TetRadiusRatioOfMovingVertexIsTetRadiusRatio)
+{
+  // The smoother scores trial positions with it: the same S up to rounding, whichever vertex
+  // moves, 0 where the moved tet is inverted, for good, poor and badly scaled tetrahedra.
+  std::mt19937_64 random(20023);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int inverted = 0;
+  for (int i = 0; i < 100000; ++i)
+  {
+    const double scale = std::pow(10.0, 6 * unit(random));
+    const Vector3d offset(1e3 * unit(random), 0, 0);
+    std::array<Vector3d, 4> p;
+    for (Vector3d& q : p)
+      q = scale * Vector3d(unit(random), unit(random), unit(random)) + offset;
+    const int k = i % 4;
+    const Vector3d q = scale * Vector3d(unit(random), unit(random), unit(random)) + offset;
+    const afm::TetRadiusRatioOfMovingVertex s(p, k);
+    std::array<Vector3d, 4> moved = p;
+    moved[static_cast<std::size_t>(k)] = q;
+    const double expected = afm::tetRadiusRatio(moved[0], moved[1], moved[2], moved[3]);
+    const double actual = s(q);
+    if (expected == 0)
+    {
+      ++inverted;
+      // A nearly flat tet may round to either side; a clearly inverted one is 0.
+      if (afm::tetVolume(moved[0], moved[1], moved[2], moved[3]) < -1e-6 * std::pow(scale, 3))
+      {
+        ASSERT_EQ(actual, 0.0) << i;
+      }
+    }
+    else
+      ASSERT_NEAR(actual, expected, 1e-9 + 1e-9 * expected) << i << " k " << k;
+  }
+  EXPECT_GT(inverted, 30000); // both sides covered
 }
 
 TEST(Quality, MinDihedralAngleIsBitwiseDihedralAnglesMin)
