@@ -930,7 +930,8 @@ bool SurfaceMesher::refineCrossings(bool lastChance)
   {
     std::vector<int> index;
     const std::vector<std::array<int, 3>> triangles = solidTriangles(s, &index);
-    const auto pairs = intersectingTriangles(Result.points, triangles, 200);
+    const auto pairs =
+      intersectingTriangles(Result.points, triangles, 200, resolveThreadCount(Options.threads));
     if (pairs.empty())
     {
       continue;

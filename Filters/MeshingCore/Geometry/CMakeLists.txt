@@ -1,4 +1,4 @@
-# afm_geometry: exact predicates, intersection tests, tetrahedron quality, spatial index.
+# afm_geometry: exact predicates, intersection tests, tetrahedron quality, spatial indices.
 add_library(afm_geometry
   ExactArithmetic.cxx
   Predicates.cxx
@@ -6,9 +6,10 @@ add_library(afm_geometry
   Distance.cxx
   Quality.cxx
   AabbTree.cxx
+  StaticBoxTree.cxx
   SurfaceIntersections.cxx)
 target_include_directories(afm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(afm_geometry PUBLIC Eigen3::Eigen)
+target_link_libraries(afm_geometry PUBLIC Eigen3::Eigen PRIVATE afm_threads)
 target_compile_options(afm_geometry PRIVATE ${AFM_WARNING_FLAGS})
 
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
