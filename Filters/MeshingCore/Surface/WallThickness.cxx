@@ -1,6 +1,6 @@
 #include "WallThickness.h"
 
-#include "AabbTree.h"
+#include "StaticBoxTree.h"
 
 #include <Eigen/Geometry>
 
@@ -45,7 +45,7 @@ std::vector<double> wallThicknessAtNodes(const std::vector<Vector3d>& points,
 {
   std::vector<Vector3d> normal(points.size(), Vector3d::Zero());
   std::vector<Vector3d> triangleNormal(triangles.size());
-  AabbTree tree;
+  std::vector<Box> boxes(triangles.size());
   for (size_t t = 0; t < triangles.size(); ++t)
   {
     const auto& tri = triangles[t];
@@ -53,10 +53,11 @@ std::vector<double> wallThicknessAtNodes(const std::vector<Vector3d>& points,
     triangleNormal[t] = (b - a).cross(c - a); // twice the area, outward
     for (const int n : tri)
       normal[n] += triangleNormal[t];
-    tree.insert(boxOf(a, b).merged(boxOf(c, c)), static_cast<int>(t));
+    boxes[t] = boxOf(a, b).merged(boxOf(c, c));
   }
+  const StaticBoxTree tree(boxes);
   std::vector<double> thickness(points.size(), NoWall);
-  std::vector<int> candidates;
+  std::vector<int> candidates, stack;
   for (size_t n = 0; n < points.size(); ++n)
   {
     const double length = normal[n].norm();
@@ -68,7 +69,7 @@ std::vector<double> wallThicknessAtNodes(const std::vector<Vector3d>& points,
     const Vector3d inward = -normal[n] / length;
     const Vector3d& origin = points[n];
     candidates.clear();
-    tree.query(boxOf(origin, origin + reach * inward), candidates);
+    tree.query(boxOf(origin, origin + reach * inward), candidates, stack);
     for (const int t : candidates)
     {
       const auto& tri = triangles[t];
