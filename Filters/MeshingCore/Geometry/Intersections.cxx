@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace afm
 {
@@ -66,6 +67,80 @@ bool coplanarSegmentIntersectsTriangle(const Eigen::Vector3d& p,
     return true;
   return segmentsIntersect2d(p2, q2, a, b) || segmentsIntersect2d(p2, q2, b, c) ||
          segmentsIntersect2d(p2, q2, c, a);
+}
+
+// A cheap proof, with exact 2D orientations, that two triangles meet at most in the simplex of
+// their shared vertices: their projections along the dominant axis of t1's normal are kept apart
+// by a line (a triangle of the other face across a wall, or a neighbour in the same smooth
+// surface: nearly coplanar pairs, whose 3D orientations would all need the exact fallback).
+// False proves nothing. Sound because the projection is one-to-one on t1 when t1's projection
+// has area, and the projection of their intersection lies in both projections.
+bool projectionsSeparated(const Triangle& t1,
+                          const Triangle& t2,
+                          int shared,
+                          const int* shared1,
+                          const int* shared2)
+{
+  const int axis = dominantAxis(t1);
+  const Eigen::Vector2d p1[3] = { project(t1[0], axis),
+                                  project(t1[1], axis),
+                                  project(t1[2], axis) };
+  const Eigen::Vector2d p2[3] = { project(t2[0], axis),
+                                  project(t2[1], axis),
+                                  project(t2[2], axis) };
+  if (orient2d(p1[0], p1[1], p1[2]) == 0)
+    return false;
+  // Is every point of `near` on the side `side` of line ab (or on it, when `closed`), every
+  // point of `far` strictly on the other?
+  auto apart = [](const Eigen::Vector2d& a,
+                  const Eigen::Vector2d& b,
+                  std::initializer_list<const Eigen::Vector2d*> near,
+                  std::initializer_list<const Eigen::Vector2d*> far)
+  {
+    int side = 0;
+    for (const Eigen::Vector2d* q : near)
+    {
+      const int o = orient2d(a, b, *q);
+      if (o != 0 && side != 0 && o != side)
+        return false;
+      if (o != 0)
+        side = o;
+    }
+    if (side == 0)
+      return false;
+    for (const Eigen::Vector2d* q : far)
+      if (orient2d(a, b, *q) != -side)
+        return false;
+    return true;
+  };
+  if (shared == 2)
+  {
+    // Edge (u, v) shared: the apexes on opposite sides of it.
+    const int apex1 = 3 - shared1[0] - shared1[1], apex2 = 3 - shared2[0] - shared2[1];
+    return apart(p1[shared1[0]], p1[shared1[1]], { &p1[apex1] }, { &p2[apex2] });
+  }
+  if (shared == 1)
+  {
+    // Vertex v shared: a line through v and another corner with one triangle's other corners on
+    // one side (or on the line) and the other's strictly on the other side.
+    const int i = shared1[0], j = shared2[0];
+    const Eigen::Vector2d &a1 = p1[(i + 1) % 3], &b1 = p1[(i + 2) % 3];
+    const Eigen::Vector2d &a2 = p2[(j + 1) % 3], &b2 = p2[(j + 2) % 3];
+    const Eigen::Vector2d& v = p1[i];
+    for (const Eigen::Vector2d* x : { &a1, &b1, &a2, &b2 })
+      if (apart(v, *x, { &a1, &b1 }, { &a2, &b2 }) || apart(v, *x, { &a2, &b2 }, { &a1, &b1 }))
+        return true;
+    return false;
+  }
+  // Nothing shared: a line through an edge of one with the other strictly on its far side.
+  for (int k = 0; k < 3; ++k)
+  {
+    const int l = (k + 1) % 3, m = (k + 2) % 3;
+    if (apart(p1[k], p1[l], { &p1[m] }, { &p2[0], &p2[1], &p2[2] }) ||
+        apart(p2[k], p2[l], { &p2[m] }, { &p1[0], &p1[1], &p1[2] }))
+      return true;
+  }
+  return false;
 }
 } // namespace
 
@@ -152,10 +227,18 @@ bool trianglesConflict(const Triangle& t1,
         shared2[shared] = j;
         ++shared;
       }
-  if (shared == 0)
-    return trianglesIntersect(t1, t2);
   if (shared == 3)
     return true;
+  // Coplanar pairs up to rounding (normals within 1e-8 rad in floating point: only the choice
+  // of path, both exact) go to the projection first: their 3D orientations would all need the
+  // exact fallback, where the others' are decided by the floating-point filter.
+  const Eigen::Vector3d n1 = (t1[1] - t1[0]).cross(t1[2] - t1[0]);
+  const Eigen::Vector3d n2 = (t2[1] - t2[0]).cross(t2[2] - t2[0]);
+  if (n1.cross(n2).squaredNorm() <= 1e-16 * n1.squaredNorm() * n2.squaredNorm() &&
+      projectionsSeparated(t1, t2, shared, shared1, shared2))
+    return false;
+  if (shared == 0)
+    return trianglesIntersect(t1, t2);
   if (shared == 1)
   {
     // Sharing vertex v: the intersection is more than v iff the edge opposite v in one triangle

@@ -1,8 +1,12 @@
 #include "Intersections.h"
+#include "Predicates.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <random>
 
 using afm::segmentIntersectsTriangle;
 using afm::Triangle;
@@ -94,6 +98,91 @@ TEST(TriangleConflict, SharedVertex)
   // Coplanar, sharing vertex 0, collinear along an edge (overlap on a segment).
   const Triangle alongEdge{ Vector3d(0, 0, 0), Vector3d(0.5, 0, 0), Vector3d(0.5, -1, 0) };
   EXPECT_TRUE(trianglesConflict(unitTriangle, ids1, alongEdge, { 0, 3, 4 }));
+}
+
+namespace
+{
+// trianglesConflict from the 3D tests alone (what it does when the projections cannot prove
+// the pair apart): the reference for its 2D shortcut.
+bool conflictIn3d(const Triangle& t1,
+                  const std::array<int, 3>& ids1,
+                  const Triangle& t2,
+                  const std::array<int, 3>& ids2)
+{
+  int shared = 0, s1[3], s2[3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (ids1[i] == ids2[j])
+      {
+        s1[shared] = i;
+        s2[shared++] = j;
+      }
+  if (shared == 0)
+    return trianglesIntersect(t1, t2);
+  if (shared == 3)
+    return true;
+  if (shared == 1)
+    return segmentIntersectsTriangle(t1[(s1[0] + 1) % 3], t1[(s1[0] + 2) % 3], t2) ||
+           segmentIntersectsTriangle(t2[(s2[0] + 1) % 3], t2[(s2[0] + 2) % 3], t1);
+  const int apex1 = 3 - s1[0] - s1[1], apex2 = 3 - s2[0] - s2[1];
+  const Vector3d &u = t1[s1[0]], &v = t1[s1[1]];
+  if (afm::orient3d(u, v, t1[apex1], t2[apex2]) != 0)
+    return false;
+  const int axis = afm::dominantAxis(t1);
+  return afm::orient2dProjected(u, v, t1[apex1], axis) *
+           afm::orient2dProjected(u, v, t2[apex2], axis) >=
+         0;
+}
+} // namespace
+
+TEST(TriangleConflict, ProjectionShortcutAgreesWith3dTests)
+{
+  // Pairs from a small grid of points (many coplanar, collinear and touching configurations, in
+  // an axis plane and in a tilted plane, exactly and up to rounding) and in general position,
+  // sharing 0, 1 or 2 vertices.
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coordinate(0, 4), share(0, 2), kind(0, 2);
+  std::uniform_real_distribution<double> noise(-1, 1);
+  int conflicts = 0, checked = 0;
+  for (int trial = 0; trial < 300000; ++trial)
+  {
+    const int k = kind(rng);
+    auto point = [&]()
+    {
+      const double x = coordinate(rng), y = coordinate(rng);
+      if (k == 0)
+        return Vector3d(x, y, 0);
+      if (k == 1)
+        return Vector3d(x, y, 0.3 * x + 0.7 * y); // tilted plane, rounded
+      return Vector3d(x, y, coordinate(rng) + 0.1 * noise(rng));
+    };
+    std::array<Vector3d, 6> p;
+    for (Vector3d& q : p)
+      q = point();
+    std::array<int, 3> ids1{ 0, 1, 2 }, ids2{ 3, 4, 5 };
+    const int shared = share(rng);
+    for (int i = 0; i < shared; ++i)
+    {
+      ids2[static_cast<std::size_t>(i)] = ids1[static_cast<std::size_t>(i)];
+      p[static_cast<std::size_t>(3 + i)] = p[static_cast<std::size_t>(i)];
+    }
+    std::shuffle(ids2.begin(), ids2.end(), rng);
+    const Triangle t1{ p[0], p[1], p[2] };
+    const Triangle t2{ p[static_cast<std::size_t>(ids2[0])],
+                       p[static_cast<std::size_t>(ids2[1])],
+                       p[static_cast<std::size_t>(ids2[2])] };
+    // Degenerate triangles are outside the contract.
+    if (afm::orient3d(t1[0], t1[1], t1[2], t1[0] + (t1[1] - t1[0]).cross(t1[2] - t1[0])) == 0 ||
+        afm::orient3d(t2[0], t2[1], t2[2], t2[0] + (t2[1] - t2[0]).cross(t2[2] - t2[0])) == 0)
+      continue;
+    const bool expected = conflictIn3d(t1, ids1, t2, ids2);
+    ASSERT_EQ(trianglesConflict(t1, ids1, t2, ids2), expected) << "trial " << trial;
+    conflicts += expected ? 1 : 0;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100000);
+  EXPECT_GT(conflicts, 10000);
+  EXPECT_GT(checked - conflicts, 10000);
 }
 
 TEST(PointInTetrahedron, InsideOnBoundaryOutside)
