@@ -1,5 +1,6 @@
 #include "TetMeshOutput.h"
 
+#include "ParallelFor.h"
 #include "Quality.h"
 
 #include "vtkCellArray.h"
@@ -88,7 +89,8 @@ void writeBoundary(const TetMeshAssembly& mesh,
 
 MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
                                 vtkUnstructuredGrid* output,
-                                vtkUnstructuredGrid* boundary)
+                                vtkUnstructuredGrid* boundary,
+                                int threads)
 {
   const bool quadratic = mesh.quadratic();
   vtkNew<vtkPoints> points;
@@ -136,35 +138,46 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
   auto solid = intArray("SolidId", nCells);
   auto optimized = intArray("Optimized", nCells);
 
+  // The per-tet measures on `threads` threads (each tet's own entries), the summary after them
+  // in tet order: the same for any thread count.
+  parallelFor(
+    static_cast<std::size_t>(nTets),
+    threads,
+    4096,
+    [&](std::size_t first, std::size_t last)
+    {
+      for (vtkIdType c = static_cast<vtkIdType>(first); c < static_cast<vtkIdType>(last); ++c)
+      {
+        const auto& cell = mesh.tets[c];
+        const Eigen::Vector3d &p0 = mesh.points[cell[0]], &p1 = mesh.points[cell[1]],
+                              &p2 = mesh.points[cell[2]], &p3 = mesh.points[cell[3]];
+        const DihedralRange d = dihedralAngles(p0, p1, p2, p3);
+        s->SetValue(c, tetRadiusRatio(p0, p1, p2, p3));
+        minDihedral->SetValue(c, d.minDegrees);
+        maxDihedral->SetValue(c, d.maxDegrees);
+        volume->SetValue(c, tetVolume(p0, p1, p2, p3));
+        // Reported for 4-node tets too (straight mid-nodes), so every order and every
+        // MPI rank has the same arrays.
+        std::array<Eigen::Vector3d, 10> nodes10;
+        for (int k = 0; k < 4; ++k)
+        {
+          nodes10[k] = mesh.points[cell[k]];
+        }
+        for (int e = 0; e < 6; ++e)
+        {
+          nodes10[4 + e] = quadratic ? mesh.points[cell[4 + e]]
+                                     : 0.5 * (nodes10[TetEdges[e][0]] + nodes10[TetEdges[e][1]]);
+        }
+        jacobian->SetValue(c, quadraticTetScaledJacobian(nodes10));
+        op->SetValue(c, mesh.tetOperator[c]);
+        optimized->SetValue(c, mesh.tetOptimized[c]);
+        solid->SetValue(c, mesh.tetSolid[c]);
+      }
+    });
   MeshQualitySummary summary;
   for (vtkIdType c = 0; c < nTets; ++c)
   {
-    const auto& cell = mesh.tets[c];
-    const Eigen::Vector3d &p0 = mesh.points[cell[0]], &p1 = mesh.points[cell[1]],
-                          &p2 = mesh.points[cell[2]], &p3 = mesh.points[cell[3]];
-    const double q = tetRadiusRatio(p0, p1, p2, p3);
-    const DihedralRange d = dihedralAngles(p0, p1, p2, p3);
-    s->SetValue(c, q);
-    minDihedral->SetValue(c, d.minDegrees);
-    maxDihedral->SetValue(c, d.maxDegrees);
-    volume->SetValue(c, tetVolume(p0, p1, p2, p3));
-    // Reported for 4-node tets too (straight mid-nodes), so every order and every MPI rank
-    // has the same arrays.
-    std::array<Eigen::Vector3d, 10> nodes10;
-    for (int k = 0; k < 4; ++k)
-    {
-      nodes10[k] = mesh.points[cell[k]];
-    }
-    for (int e = 0; e < 6; ++e)
-    {
-      nodes10[4 + e] = quadratic ? mesh.points[cell[4 + e]]
-                                 : 0.5 * (nodes10[TetEdges[e][0]] + nodes10[TetEdges[e][1]]);
-    }
-    jacobian->SetValue(c, quadraticTetScaledJacobian(nodes10));
-    op->SetValue(c, mesh.tetOperator[c]);
-    optimized->SetValue(c, mesh.tetOptimized[c]);
-    solid->SetValue(c, mesh.tetSolid[c]);
-    summary.addElement(q, d.minDegrees);
+    summary.addElement(s->GetValue(c), minDihedral->GetValue(c));
     summary.elementsPerOperator[static_cast<size_t>(mesh.tetOperator[c])] += 1;
   }
   for (vtkIdType f = 0; f < nFront; ++f)

@@ -16,10 +16,12 @@ namespace afm
 // point array InputPointId; field data OperatorNames. A failed solid's remaining front follows
 // the tets as triangles (Operator -1). `boundary` gets the boundary triangles (3- or 6-node) on
 // the same points with cell arrays FaceId, SolidId, ElementId (the tet's cell in `output`) and
-// ElementFace (its local face). Returns the quality summary of the tetrahedra.
+// ElementFace (its local face). Returns the quality summary of the tetrahedra. The per-cell
+// measures are computed on `threads` threads; the result does not depend on it.
 MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
                                 vtkUnstructuredGrid* output,
-                                vtkUnstructuredGrid* boundary);
+                                vtkUnstructuredGrid* boundary,
+                                int threads = 1);
 }
 
 #endif

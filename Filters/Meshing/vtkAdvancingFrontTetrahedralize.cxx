@@ -1,6 +1,7 @@
 #include "vtkAdvancingFrontTetrahedralize.h"
 
 #include "DataSetSizeField.h"
+#include "ParallelFor.h"
 #include "SolidDistribution.h"
 #include "SystemMemory.h"
 #include "TetMeshOutput.h"
@@ -112,7 +113,8 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
   {
     vtkWarningWithObjectMacro(self, << warning);
   }
-  local.summary = afm::writeTetMesh(*run.mesh, output, boundary);
+  local.summary =
+    afm::writeTetMesh(*run.mesh, output, boundary, afm::resolveThreadCount(options.threads));
   local.summary.frontSeconds = run.frontSeconds;
   local.summary.optimizationSeconds = run.optimizationSeconds;
   local.summary.addStatistics(run.statistics);

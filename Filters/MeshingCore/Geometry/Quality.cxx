@@ -115,16 +115,17 @@ DihedralRange dihedralAngles(const Eigen::Vector3d& p0,
                              const Eigen::Vector3d& p2,
                              const Eigen::Vector3d& p3)
 {
+  // acos is monotone: the extreme angles are the acos of the extreme cosines, two acos for six.
   const std::array<Eigen::Vector3d, 4> normal = outwardFaceNormals({ p0, p1, p2, p3 });
-  DihedralRange range{ 180.0, 0.0 };
+  double lowest = 2, highest = -2;
   for (int k = 0; k < 4; ++k)
     for (int l = k + 1; l < 4; ++l)
     {
-      const double angle = degreesFromCosine(std::clamp(-normal[k].dot(normal[l]), -1.0, 1.0));
-      range.minDegrees = std::min(range.minDegrees, angle);
-      range.maxDegrees = std::max(range.maxDegrees, angle);
+      const double cosine = std::clamp(-normal[k].dot(normal[l]), -1.0, 1.0);
+      lowest = std::min(lowest, cosine);
+      highest = std::max(highest, cosine);
     }
-  return range;
+  return { std::min(180.0, degreesFromCosine(highest)), std::max(0.0, degreesFromCosine(lowest)) };
 }
 
 double maxDihedralCosine(const Eigen::Vector3d& p0,

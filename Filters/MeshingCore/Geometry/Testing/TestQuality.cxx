@@ -102,10 +102,38 @@ TEST(Quality, TetRadiusRatioOfMovingVertexIsTetRadiusRatio)
   EXPECT_GT(inverted, 30000); // both sides covered
 }
 
+namespace
+{
+// The six dihedral angles each through acos (as dihedralAngles once took them), their extremes.
+afm::DihedralRange sixAcosDihedralRange(const Vector3d (&p)[4])
+{
+  Vector3d normal[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    const Vector3d &u = p[(k + 1) % 4], &v = p[(k + 2) % 4], &w = p[(k + 3) % 4];
+    Vector3d n = (v - u).cross(w - u);
+    if (n.dot(u - p[k]) < 0)
+      n = -n;
+    const double len = n.norm();
+    normal[k] = len > 0 ? Vector3d(n / len) : Vector3d::Zero();
+  }
+  afm::DihedralRange range{ 180.0, 0.0 };
+  for (int k = 0; k < 4; ++k)
+    for (int l = k + 1; l < 4; ++l)
+    {
+      const double angle = afm::degreesFromCosine(std::clamp(-normal[k].dot(normal[l]), -1.0, 1.0));
+      range.minDegrees = std::min(range.minDegrees, angle);
+      range.maxDegrees = std::max(range.maxDegrees, angle);
+    }
+  return range;
+}
+} // namespace
+
 TEST(Quality, MinDihedralAngleIsBitwiseDihedralAnglesMin)
 {
-  // The sliver insertion's searches take one acos of the largest cosine instead of six: the same
-  // angle bit for bit, for good, flat, inverted and badly scaled tetrahedra.
+  // The sliver insertion's searches take one acos of the largest cosine, dihedralAngles two of
+  // the extreme cosines, instead of six: the same angles bit for bit, for good, flat, inverted
+  // and badly scaled tetrahedra.
   std::mt19937_64 random(20022);
   std::uniform_real_distribution<double> unit(-1, 1);
   for (int i = 0; i < 200000; ++i)
@@ -118,7 +146,11 @@ TEST(Quality, MinDihedralAngleIsBitwiseDihedralAnglesMin)
       p[3] = p[0] + 1e-9 * (p[1] - p[0]) + 0.5 * (p[2] - p[0]);
     if (i % 7 == 0)
       p[3] = p[2]; // a degenerate face
-    const double expected = afm::dihedralAngles(p[0], p[1], p[2], p[3]).minDegrees;
+    const afm::DihedralRange reference = sixAcosDihedralRange(p);
+    const afm::DihedralRange range = afm::dihedralAngles(p[0], p[1], p[2], p[3]);
+    ASSERT_EQ(std::memcmp(&reference.minDegrees, &range.minDegrees, sizeof(double)), 0) << i;
+    ASSERT_EQ(std::memcmp(&reference.maxDegrees, &range.maxDegrees, sizeof(double)), 0) << i;
+    const double expected = reference.minDegrees;
     const double actual = afm::minDihedralAngle(p[0], p[1], p[2], p[3]);
     ASSERT_EQ(std::memcmp(&expected, &actual, sizeof(double)), 0)
       << i << ": " << expected << " vs " << actual;
