@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
+
 namespace afm
 {
 
@@ -11,18 +13,42 @@ MidsideNode surfaceMidsideNode(const ParametricSurface& surface,
 {
   const Eigen::Vector3d pa = surface.point(a.x(), a.y());
   const Eigen::Vector3d pb = surface.point(b.x(), b.y());
-  // f(s) = |S(s) - S(a)| - |S(s) - S(b)| goes from -|ab| to +|ab|; bisect its sign change.
-  double lo = 0.0, hi = 1.0;
-  MidsideNode node{ 0.5 * (a + b), surface.point(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y())) };
+  // f(s) = |S(s) - S(a)| - |S(s) - S(b)| goes from -|ab| to +|ab|: its sign change is bracketed
+  // and found by false position with the Illinois correction (a few surface evaluations where
+  // bisection took some fifty), starting at the uv midpoint, where f is nearly 0 on most edges.
+  const double length = (pb - pa).norm();
+  // Equal to 1e-12 of the edge, or to the rounding of the points' coordinates.
+  const double tolerance = 1e-12 * length + 1e-15 * (pa.norm() + pb.norm());
+  double lo = 0.0, hi = 1.0, fLo = -length, fHi = length;
+  double s = 0.5;
+  MidsideNode node;
+  int keptSide = 0; // the side kept by the last two steps: +1 lo, -1 hi
   for (int iteration = 0; iteration < 60; ++iteration)
   {
-    const double s = 0.5 * (lo + hi);
     node.uv = a + s * (b - a);
     node.point = surface.point(node.uv.x(), node.uv.y());
     const double f = (node.point - pa).norm() - (node.point - pb).norm();
-    if (f == 0 || hi - lo < 1e-15)
+    if (!(std::abs(f) > tolerance) || hi - lo < 1e-15)
       break;
-    (f < 0 ? lo : hi) = s;
+    if (f < 0)
+    {
+      lo = s;
+      fLo = f;
+      if (keptSide < 0)
+        fHi *= 0.5; // hi kept twice: halve its value so the next point moves towards it
+      keptSide = -1;
+    }
+    else
+    {
+      hi = s;
+      fHi = f;
+      if (keptSide > 0)
+        fLo *= 0.5;
+      keptSide = 1;
+    }
+    s = (lo * fHi - hi * fLo) / (fHi - fLo);
+    if (!(s > lo && s < hi))
+      s = 0.5 * (lo + hi);
   }
   return node;
 }

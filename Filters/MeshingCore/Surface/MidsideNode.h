@@ -14,8 +14,8 @@ struct MidsideNode
 };
 
 /// The point S(uv) on the uv segment from a to b whose 3D distances to S(a) and S(b) are equal
-/// (bisection on the segment parameter). For face-interior edges; boundary edges take their
-/// mid-side node on the 3D curve instead.
+/// (false position on the segment parameter, to 1e-12 of the edge). For face-interior edges;
+/// boundary edges take their mid-side node on the 3D curve instead.
 MidsideNode surfaceMidsideNode(const ParametricSurface& surface,
                                const Eigen::Vector2d& a,
                                const Eigen::Vector2d& b);

@@ -272,5 +272,32 @@ TEST(MidsideNode, EquidistantPointOnTheSurface)
   EXPECT_NEAR(c.uv.x(), 0.6, 1e-9);
 }
 
+TEST(MidsideNode, FewSurfaceEvaluations)
+{
+  // Every face-interior edge gets one: the root finding must not cost the fifty-odd evaluations
+  // of a bisection to the last bit, on strongly and mildly non-uniform parametrizations alike.
+  struct Counted : test::WarpedPatch
+  {
+    mutable int points = 0;
+    Eigen::Vector3d point(double u, double v) const override
+    {
+      ++points;
+      return test::WarpedPatch::point(u, v);
+    }
+  } patch;
+  for (const auto& [a, b] :
+       { std::pair<Eigen::Vector2d, Eigen::Vector2d>{ { 0.3, 0.2 }, { 0.9, 0.5 } },
+         { { 0.1, 0.1 }, { 1.2, 0.9 } },
+         { { 0.7, 0.3 }, { 0.71, 0.31 } } })
+  {
+    patch.points = 0;
+    const MidsideNode m = surfaceMidsideNode(patch, a, b);
+    const Eigen::Vector3d pa = patch.WarpedPatch::point(a.x(), a.y());
+    const Eigen::Vector3d pb = patch.WarpedPatch::point(b.x(), b.y());
+    EXPECT_NEAR((m.point - pa).norm(), (m.point - pb).norm(), 1e-11 * (pa - pb).norm());
+    EXPECT_LE(patch.points, 14);
+  }
+}
+
 } // namespace
 } // namespace afm
