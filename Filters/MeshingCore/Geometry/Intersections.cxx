@@ -90,8 +90,8 @@ bool projectionsSeparated(const Triangle& t1,
                                   project(t2[2], axis) };
   if (orient2d(p1[0], p1[1], p1[2]) == 0)
     return false;
-  // Is every point of `near` on the side `side` of line ab (or on it, when `closed`), every
-  // point of `far` strictly on the other?
+  // Are the points of `near` on one side of line ab or on it (not all on it), and every point
+  // of `far` strictly on the other side?
   auto apart = [](const Eigen::Vector2d& a,
                   const Eigen::Vector2d& b,
                   std::initializer_list<const Eigen::Vector2d*> near,

@@ -28,7 +28,7 @@ MidsideNode surfaceMidsideNode(const ParametricSurface& surface,
     node.uv = a + s * (b - a);
     node.point = surface.point(node.uv.x(), node.uv.y());
     const double f = (node.point - pa).norm() - (node.point - pb).norm();
-    if (!(std::abs(f) > tolerance) || hi - lo < 1e-15)
+    if (std::abs(f) <= tolerance || hi - lo < 1e-15)
       break;
     if (f < 0)
     {
