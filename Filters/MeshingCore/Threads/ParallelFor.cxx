@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -9,15 +11,45 @@ namespace afm
 {
 namespace
 {
+// An exception in a worker (std::bad_alloc when memory runs out) would end the process: it is
+// kept, the others finish, and the first one is rethrown on the calling thread. A thread that
+// cannot be started (no memory for its stack) leaves its range to the calling thread.
 void stdThreads(std::size_t n, int threads, const RangeBody& body)
 {
   const std::size_t t = static_cast<std::size_t>(threads);
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto guarded = [&](std::size_t begin, std::size_t end)
+  {
+    try
+    {
+      body(begin, end);
+    }
+    catch (...)
+    {
+      const std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure)
+        failure = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
-  for (std::size_t k = 1; k < t; ++k)
-    pool.emplace_back(body, n * k / t, n * (k + 1) / t);
-  body(0, n / t);
+  std::size_t started = 1;
+  try
+  {
+    pool.reserve(t - 1);
+    for (; started < t; ++started)
+      pool.emplace_back(guarded, n * started / t, n * (started + 1) / t);
+  }
+  catch (...)
+  {
+  }
+  guarded(0, n / t);
+  for (std::size_t k = started; k < t; ++k)
+    guarded(n * k / t, n * (k + 1) / t);
   for (std::thread& thread : pool)
     thread.join();
+  if (failure)
+    std::rethrow_exception(failure);
 }
 
 ParallelBackend& backend()

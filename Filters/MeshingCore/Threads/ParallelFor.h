@@ -20,6 +20,8 @@ int resolveThreadCount(int requested);
 
 // Runs body over [0, n) on up to `threads` threads, fewer when there are fewer than
 // `minItemsPerThread` items per thread (starting threads costs more than small chunks gain).
+// An exception thrown by body on any thread (std::bad_alloc) is rethrown here once every range
+// is done; a thread that cannot be started leaves its range to the calling thread.
 void parallelFor(std::size_t n, int threads, std::size_t minItemsPerThread, const RangeBody& body);
 
 // Runs item(i) for every i in [0, n) on up to `threads` threads, each taking the next item when

@@ -1,11 +1,13 @@
 // parallelFor: every item exactly once for any thread count; small ranges stay on the calling
-// thread; an installed backend is the one used; items on demand and their stop.
+// thread; an installed backend is the one used; items on demand and their stop; an exception
+// on a worker thread reaches the caller.
 #include "ParallelFor.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <new>
 #include <thread>
 #include <vector>
 
@@ -29,6 +31,37 @@ TEST(ParallelFor, EveryItemExactlyOnceForAnyThreadCount)
       for (std::size_t i = 0; i < n; ++i)
         EXPECT_EQ(seen[i].load(), 1) << "n " << n << " threads " << threads << " item " << i;
     }
+  }
+}
+
+TEST(ParallelFor, AnExceptionOnAWorkerReachesTheCaller)
+{
+  // std::bad_alloc where memory runs out on a worker must not end the process: the caller gets
+  // it (the filters turn it into their out-of-memory error) once every other range has run.
+  for (const int threads : { 2, 3 })
+  {
+    std::vector<std::atomic<int>> seen(300);
+    bool thrown = false;
+    try
+    {
+      parallelFor(seen.size(),
+                  threads,
+                  1,
+                  [&](std::size_t begin, std::size_t end)
+                  {
+                    for (std::size_t i = begin; i < end; ++i)
+                      ++seen[i];
+                    if (begin > 0 && end == seen.size())
+                      throw std::bad_alloc();
+                  });
+    }
+    catch (const std::bad_alloc&)
+    {
+      thrown = true;
+    }
+    EXPECT_TRUE(thrown) << threads;
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      EXPECT_EQ(seen[i].load(), 1) << "threads " << threads << " item " << i;
   }
 }
 
