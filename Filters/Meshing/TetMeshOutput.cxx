@@ -20,27 +20,73 @@
 
 #include <algorithm>
 #include <limits>
+#include <new>
 
 namespace afm
 {
 namespace
 {
+// Every array is sized once, and a failed allocation throws std::bad_alloc (which the filter
+// reports as running out of memory): VTK's own growth on insertion cannot fail cleanly.
+void resize(vtkAbstractArray* a, vtkIdType tuples)
+{
+  if (!a->SetNumberOfValues(tuples * a->GetNumberOfComponents()))
+  {
+    throw std::bad_alloc();
+  }
+}
+
+template<typename Array>
+vtkSmartPointer<Array> sizedArray(const char* name, vtkIdType n, int components = 1)
+{
+  auto a = vtkSmartPointer<Array>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  resize(a, n);
+  return a;
+}
+
 vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, vtkIdType n)
 {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->SetNumberOfTuples(n);
-  return a;
+  return sizedArray<vtkDoubleArray>(name, n);
 }
 
 vtkSmartPointer<vtkIntArray> intArray(const char* name, vtkIdType n, int components = 1)
 {
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(n);
-  return a;
+  return sizedArray<vtkIntArray>(name, n, components);
 }
+
+// A grid's cells in VTK's own arrays, each allocated once, filled cell by cell in order.
+struct CellArrays
+{
+  vtkSmartPointer<vtkUnsignedCharArray> types;
+  vtkSmartPointer<vtkIdTypeArray> offsets, connectivity;
+
+  CellArrays(vtkIdType cells, vtkIdType connectivitySize)
+    : types(sizedArray<vtkUnsignedCharArray>(nullptr, cells))
+    , offsets(sizedArray<vtkIdTypeArray>(nullptr, cells + 1))
+    , connectivity(sizedArray<vtkIdTypeArray>(nullptr, connectivitySize))
+  {
+    offsets->SetValue(0, 0);
+  }
+
+  // Cell `c` of `type` with `n` nodes, written by `fill(ids)`.
+  template<typename Fill>
+  void set(vtkIdType c, unsigned char type, int n, Fill fill)
+  {
+    types->SetValue(c, type);
+    const vtkIdType begin = offsets->GetValue(c);
+    fill(connectivity->GetPointer(begin));
+    offsets->SetValue(c + 1, begin + n);
+  }
+
+  void setOn(vtkUnstructuredGrid* grid) const
+  {
+    vtkNew<vtkCellArray> cells;
+    cells->SetData(offsets, connectivity);
+    grid->SetCells(types, cells);
+  }
+};
 
 // The boundary triangles on the points of the volume mesh, and per tet the face id of each of
 // its local faces (-1 inside) on `tetCells`.
@@ -53,7 +99,8 @@ void writeBoundary(const TetMeshAssembly& mesh,
   auto faceOfTet = intArray("BoundaryFaceId", nCells, 4);
   faceOfTet->Fill(-1);
   const vtkIdType n = static_cast<vtkIdType>(mesh.boundaryFaces.size());
-  boundary->Allocate(n);
+  const int nodes = quadratic ? 6 : 3;
+  CellArrays cells(n, n * nodes);
   auto faceId = intArray("FaceId", n);
   auto solidId = intArray("SolidId", n);
   auto elementId = vtkSmartPointer<vtkIdTypeArray>::New();
@@ -64,20 +111,27 @@ void writeBoundary(const TetMeshAssembly& mesh,
   {
     const BoundaryFace& b = mesh.boundaryFaces[i];
     const auto& cell = mesh.tets[b.tet];
-    vtkIdType ids[6];
-    for (int k = 0; k < 3; ++k)
-    {
-      ids[k] = cell[TetFaces[b.face][k]];
-      ids[3 + k] = cell[TetFaceMidNodes[b.face][k]];
-    }
-    boundary->InsertNextCell(
-      quadratic ? VTK_QUADRATIC_TRIANGLE : VTK_TRIANGLE, quadratic ? 6 : 3, ids);
+    cells.set(i,
+              quadratic ? VTK_QUADRATIC_TRIANGLE : VTK_TRIANGLE,
+              nodes,
+              [&](vtkIdType* ids)
+              {
+                for (int k = 0; k < 3; ++k)
+                {
+                  ids[k] = cell[TetFaces[b.face][k]];
+                  if (quadratic)
+                  {
+                    ids[3 + k] = cell[TetFaceMidNodes[b.face][k]];
+                  }
+                }
+              });
     faceId->SetValue(i, b.faceId);
     solidId->SetValue(i, mesh.tetSolid[b.tet]);
     elementId->SetValue(i, b.tet);
     elementFace->SetValue(i, b.face);
     faceOfTet->SetTypedComponent(b.tet, b.face, b.faceId);
   }
+  cells.setOn(boundary);
   vtkCellData* cd = boundary->GetCellData();
   cd->AddArray(faceId);
   cd->AddArray(solidId);
@@ -95,16 +149,15 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
   const bool quadratic = mesh.quadratic();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
+  resize(points->GetData(), static_cast<vtkIdType>(mesh.points.size()));
   for (size_t i = 0; i < mesh.points.size(); ++i)
   {
     points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
   }
   output->SetPoints(points);
   boundary->SetPoints(points);
-  vtkNew<vtkIdTypeArray> inputIds;
-  inputIds->SetName("InputPointId");
-  inputIds->SetNumberOfTuples(static_cast<vtkIdType>(mesh.inputPointIds.size()));
+  auto inputIds =
+    sizedArray<vtkIdTypeArray>("InputPointId", static_cast<vtkIdType>(mesh.inputPointIds.size()));
   for (size_t i = 0; i < mesh.inputPointIds.size(); ++i)
   {
     inputIds->SetValue(static_cast<vtkIdType>(i), mesh.inputPointIds[i]);
@@ -115,19 +168,23 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
   const vtkIdType nTets = static_cast<vtkIdType>(mesh.tets.size());
   const vtkIdType nFront = static_cast<vtkIdType>(mesh.frontTriangles.size());
   const vtkIdType nCells = nTets + nFront;
-  output->Allocate(nCells);
   const int nodes = quadratic ? 10 : 4;
-  for (const auto& cell : mesh.tets)
+  CellArrays cells(nCells, nTets * nodes + nFront * 3);
+  for (vtkIdType c = 0; c < nTets; ++c)
   {
-    std::array<vtkIdType, 10> ids;
-    std::copy(cell.begin(), cell.end(), ids.begin());
-    output->InsertNextCell(quadratic ? VTK_QUADRATIC_TETRA : VTK_TETRA, nodes, ids.data());
+    cells.set(c,
+              quadratic ? VTK_QUADRATIC_TETRA : VTK_TETRA,
+              nodes,
+              [&](vtkIdType* ids) { std::copy_n(mesh.tets[c].begin(), nodes, ids); });
   }
-  for (const auto& tri : mesh.frontTriangles)
+  for (vtkIdType f = 0; f < nFront; ++f)
   {
-    const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
-    output->InsertNextCell(VTK_TRIANGLE, 3, ids);
+    cells.set(nTets + f,
+              VTK_TRIANGLE,
+              3,
+              [&](vtkIdType* ids) { std::copy_n(mesh.frontTriangles[f].begin(), 3, ids); });
   }
+  cells.setOn(output);
 
   auto s = doubleArray("NormalizedRadiusRatio", nCells);
   auto minDihedral = doubleArray("MinDihedralAngle", nCells);
