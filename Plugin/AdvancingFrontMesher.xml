@@ -146,7 +146,9 @@
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Smallest edge length the curvature refinement may ask for. 0 uses
-          ElementSize / 100.</Documentation>
+          ElementSize / 100, and in a solid whose diagonal is smaller than ElementSize (a small
+          part of a large assembly) 1/100 of that diagonal, so that its curvature and thin walls
+          still size it.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CurvatureElements" command="SetCurvatureElements"
         number_of_elements="1" default_values="12">

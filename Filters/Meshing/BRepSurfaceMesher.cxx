@@ -103,13 +103,14 @@ public:
 
 private:
   void buildSizeField();
+  void computeSizeFloors(double floor);
   std::vector<std::array<int, 3>> solidTriangles(int solidId, std::vector<int>* index) const;
   bool addWallSizes();
   bool refineCrossings(bool lastChance);
   void remesh();
   bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
-  void addFaceSizes(const SizeParameters& p);
+  void addFaceSizes();
   // The face loop: reads the members only (run on several threads at once).
   bool meshFace(int faceIndex, FaceTriangles& out, std::string& error) const;
   FaceOutcome meshOneFace(int faceIndex, FaceTriangles& out) const;
@@ -126,6 +127,9 @@ private:
   const SizeFunction* Sizing = nullptr;               // what the meshing asks: one of the two
   std::vector<double> FaceCaps, EdgeCaps; // Options.faceSizes by face and edge index - 1
   double MinSize = 0;
+  // The smallest size each solid, face and edge may ask for (by index - 1): MinSize, or less for
+  // a solid smaller than ElementSize when MinElementSize is automatic.
+  std::vector<double> SolidFloors, FaceFloors, EdgeFloors;
   std::vector<EdgeMesh> EdgeMeshes;
   BRepSurfaceMeshResult Result;
 };
@@ -143,12 +147,18 @@ void SurfaceMesher::buildSizeField()
   p.growthRate = Options.growthRate;
   Result.elementSize = p.elementSize;
   MinSize = p.minElementSize;
+  computeSizeFloors(Options.minElementSize > 0 ? MinSize : 0);
+  for (const double floor : FaceFloors)
+  {
+    p.minElementSize = std::min(p.minElementSize, floor);
+  }
   Size = std::make_unique<GradedSizeField>(p);
 
   if (p.curvatureElements > 0)
   {
     for (int f = 1; f <= Faces.Extent(); ++f)
     {
+      Size->setSourceFloor(FaceFloors[f - 1]);
       const BRepFaceSurface surface(TopoDS::Face(Faces(f)));
       Size->addSurfaceCurvature(
         surface, surface.uMin(), surface.uMax(), surface.vMin(), surface.vMax());
@@ -167,6 +177,7 @@ void SurfaceMesher::buildSizeField()
     {
       continue;
     }
+    Size->setSourceFloor(FaceFloors[f - 1]);
     for (TopExp_Explorer ex(Faces(f), TopAbs_EDGE); ex.More(); ex.Next())
     {
       const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
@@ -184,10 +195,11 @@ void SurfaceMesher::buildSizeField()
       }
     }
   }
-  addFaceSizes(p);
+  addFaceSizes();
   Sizing = Size.get();
   if (Options.sizeField && Options.sizeFieldSamples)
   {
+    Size->setSourceFloor(MinSize);
     WithSizeField =
       std::make_unique<MinimumSizeFunction>(*Size, *Options.sizeField, p.minElementSize);
     Sizing = WithSizeField.get();
@@ -211,6 +223,7 @@ void SurfaceMesher::buildSizeField()
     {
       continue;
     }
+    Size->setSourceFloor(EdgeFloors[e - 1]);
     BRepAdaptor_Curve curve(edge);
     auto at = [&curve](double t) { return toEigen(curve.Value(t)); };
     if (p.curvatureElements > 0)
@@ -227,9 +240,46 @@ void SurfaceMesher::buildSizeField()
   }
 }
 
+// `floor` > 0 (the user's MinElementSize) holds everywhere. 0 (automatic): MinSize, except that
+// a solid smaller than ElementSize gets 1/100 of its own diagonal, so that a small part of a
+// large model is still sized by its own curvature and walls. A face takes the smallest floor of
+// its solids (MinSize in none), an edge the smallest of its faces.
+void SurfaceMesher::computeSizeFloors(double floor)
+{
+  SolidFloors.assign(Solids.Extent(), floor > 0 ? floor : MinSize);
+  FaceFloors.assign(Faces.Extent(), floor > 0 ? floor : MinSize);
+  EdgeFloors.assign(Edges.Extent(), floor > 0 ? floor : MinSize);
+  if (floor > 0)
+  {
+    return;
+  }
+  for (int s = 1; s <= Solids.Extent(); ++s)
+  {
+    Bnd_Box box;
+    BRepBndLib::AddOptimal(Solids(s), box, Standard_False, Standard_False);
+    if (!box.IsVoid())
+    {
+      SolidFloors[s - 1] = std::min(MinSize, std::sqrt(box.SquareExtent()) / 100.0);
+    }
+    for (TopExp_Explorer ex(Solids(s), TopAbs_FACE); ex.More(); ex.Next())
+    {
+      double& f = FaceFloors[Faces.FindIndex(ex.Current()) - 1];
+      f = std::min(f, SolidFloors[s - 1]);
+    }
+  }
+  for (int f = 1; f <= Faces.Extent(); ++f)
+  {
+    for (TopExp_Explorer ex(Faces(f), TopAbs_EDGE); ex.More(); ex.Next())
+    {
+      double& e = EdgeFloors[Edges.FindIndex(ex.Current()) - 1];
+      e = std::min(e, FaceFloors[f - 1]);
+    }
+  }
+}
+
 // The faces' own sizes (Options.faceSizes): each face and edge remembers its cap, and sources
 // along the edges of the face (every quarter of its size) grade its neighbours from it.
-void SurfaceMesher::addFaceSizes(const SizeParameters& p)
+void SurfaceMesher::addFaceSizes()
 {
   FaceCaps.assign(Faces.Extent(), std::numeric_limits<double>::infinity());
   EdgeCaps.assign(Edges.Extent(), std::numeric_limits<double>::infinity());
@@ -246,7 +296,8 @@ void SurfaceMesher::addFaceSizes(const SizeParameters& p)
                                 "; ignored");
       continue;
     }
-    const double h = std::max(requested, p.minElementSize);
+    const double h = std::max(requested, FaceFloors[faceId]);
+    Size->setSourceFloor(FaceFloors[faceId]);
     FaceCaps[faceId] = std::min(FaceCaps[faceId], h);
     for (TopExp_Explorer ex(Faces(faceId + 1), TopAbs_EDGE); ex.More(); ex.Next())
     {
@@ -709,7 +760,7 @@ bool SurfaceMesher::addWallSizes()
       if (thickness[n] == NoWall)
         continue;
       const double wanted = thickness[n] / layers;
-      if (wanted < MinSize)
+      if (wanted < SolidFloors[s])
       {
         // Elements of the minimum size would still span the wall, in far greater numbers:
         // left as it is, and said.
@@ -721,6 +772,7 @@ bool SurfaceMesher::addWallSizes()
       }
       else if (wanted < Sizing->size(points[n]) / 1.2)
       {
+        Size->setSourceFloor(SolidFloors[s]);
         Size->addSizeSource(points[n], wanted);
         added = true;
       }
@@ -730,7 +782,7 @@ bool SurfaceMesher::addWallSizes()
       std::ostringstream msg;
       msg << "solid " << s << " has a wall about " << thinnest << " thick (near " << where.x()
           << ", " << where.y() << ", " << where.z() << "), thinner than " << layers
-          << " elements of the minimum size " << MinSize
+          << " elements of the minimum size " << SolidFloors[s]
           << ": its elements span the wall there; MinElementSize " << thinnest / layers
           << " (and ElementSize about " << 5 * thinnest / layers << " or less, for a mesh of "
           << "moderate size) would give it " << layers << " elements across";
@@ -952,8 +1004,9 @@ bool SurfaceMesher::refineCrossings(bool lastChance)
         {
           const Eigen::Vector3d& p = Result.points[n];
           const double wanted = 0.5 * std::min(longest, Sizing->size(p));
-          if (!lastChance && wanted >= MinSize && wanted < Sizing->size(p))
+          if (!lastChance && wanted >= SolidFloors[s] && wanted < Sizing->size(p))
           {
+            Size->setSourceFloor(SolidFloors[s]);
             Size->addSizeSource(p, wanted);
             refinedHere = true;
           }

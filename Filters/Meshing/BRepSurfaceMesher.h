@@ -24,7 +24,7 @@ struct BRepSurfaceMeshOptions
 {
   int order = 2;                 // 1: 3-node triangles, 2: 6-node with mid-nodes on the geometry
   double elementSize = 0;        // 0: automatic, 1/20 of the bounding-box diagonal
-  double minElementSize = 0;     // 0: elementSize / 100
+  double minElementSize = 0;     // 0: elementSize / 100, at most 1/100 of a solid's diagonal
   double curvatureElements = 12; // elements per 2*pi radians of curvature; 0 = off
   double growthRate = defaultSurfaceGrowthRate; // largest ratio of neighbouring sizes
   // Proximity sizing: a solid's wall gets at least this many elements across its thickness

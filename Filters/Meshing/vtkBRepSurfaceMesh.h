@@ -39,7 +39,8 @@ public:
   vtkSetClampMacro(ElementSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ElementSize, double);
 
-  /// Smallest edge length curvature refinement may ask for; 0: ElementSize / 100.
+  /// Smallest edge length curvature refinement may ask for; 0: ElementSize / 100, and 1/100
+  /// of a solid's own diagonal in a solid smaller than that (a small part of a large model).
   vtkSetClampMacro(MinElementSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinElementSize, double);
 

@@ -38,7 +38,8 @@ def parse_args(argv):
     p.add_argument("--face-size", action="append", default=[], metavar="ID=SIZE",
                    help="the largest edge length on face ID (the reader's FaceId); repeatable")
     p.add_argument("--min-element-size", type=float, default=0.0,
-                   help="smallest size curvature refinement may ask for; 0 = element size / 100")
+                   help="smallest size curvature refinement may ask for; 0 = element size / 100 "
+                        "(in a solid smaller than that, 1/100 of its diagonal)")
     p.add_argument("--curvature-elements", type=float, default=12.0,
                    help="elements per full turn of curvature (0 = off)")
     p.add_argument("--growth-rate", type=float, default=None,

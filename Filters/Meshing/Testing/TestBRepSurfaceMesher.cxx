@@ -173,6 +173,56 @@ afm::BRepSurfaceMeshResult expectSameOnThreads(const TopoDS_Shape& model,
   return one;
 }
 
+// Triangles of solid `solid`, and whether a warning names a thin wall of it.
+struct SolidMesh
+{
+  int triangles = 0;
+  bool thinWallWarning = false;
+};
+
+SolidMesh solidMesh(const afm::BRepSurfaceMeshResult& result, int solid)
+{
+  SolidMesh m;
+  for (const afm::SurfaceMeshTriangle& t : result.triangles)
+    m.triangles += t.solidId == solid ? 1 : 0;
+  const std::string name = "solid " + std::to_string(solid) + " has a wall";
+  for (const std::string& w : result.warnings)
+    m.thinWallWarning = m.thinWallWarning || w.find(name) != std::string::npos;
+  return m;
+}
+
+// A part smaller than one element of a large model (a 20 x 20 plate 1 thick beside a block of
+// 1000, ElementSize 86.6, so the automatic MinElementSize 0.866 spans its wall) is sized as its
+// own diagonal asks: two elements across its wall, no warning. The block is meshed exactly as
+// it is alone, and a MinElementSize the user sets still holds in the plate.
+TEST(BRepSurfaceMesher, SmallPartOfALargeModelGetsItsOwnMinimumSize)
+{
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 1000, 1000, 1000).Solid();
+  BRep_Builder builder;
+  TopoDS_Compound model;
+  builder.MakeCompound(model);
+  builder.Add(model, block);
+  builder.Add(model, BRepPrimAPI_MakeBox(gp_Pnt(3000, 0, 0), 20, 20, 1).Solid());
+  afm::BRepSurfaceMeshOptions options;
+  options.order = 1;
+  options.elementSize = 1000 * std::sqrt(3.0) / 20;
+
+  const afm::BRepSurfaceMeshResult alone = afm::meshBRepSurface(block, options);
+  const afm::BRepSurfaceMeshResult both = afm::meshBRepSurface(model, options);
+  ASSERT_TRUE(both.errors.empty()) << both.errors.front();
+  EXPECT_EQ(solidMesh(both, 0).triangles, solidMesh(alone, 0).triangles);
+  const SolidMesh plate = solidMesh(both, 1);
+  EXPECT_FALSE(plate.thinWallWarning);
+  // Elements of about 0.5 on 2 x 400 of faces (and finer along the rims): thousands.
+  EXPECT_GT(plate.triangles, 2000);
+
+  options.minElementSize = options.elementSize / 100;
+  const afm::BRepSurfaceMeshResult floored = afm::meshBRepSurface(model, options);
+  const SolidMesh spanned = solidMesh(floored, 1);
+  EXPECT_TRUE(spanned.thinWallWarning);
+  EXPECT_LT(spanned.triangles, plate.triangles / 2) << plate.triangles;
+}
+
 TEST(BRepSurfaceMesher, SameMeshOnAnyNumberOfThreadsMultiFaceModel)
 {
   const TopoDS_Shape model = multiFaceModel();

@@ -17,7 +17,8 @@ GradedSizeField::GradedSizeField(const SizeParameters& parameters)
 
 void GradedSizeField::addSizeSource(const Eigen::Vector3d& x, double h)
 {
-  h = std::clamp(h, parameters_.minElementSize, parameters_.elementSize);
+  h = std::min(std::max(h, std::max(parameters_.minElementSize, sourceFloor_)),
+               parameters_.elementSize);
   if (h >= parameters_.elementSize || size(x) <= h)
     return; // dominated: the field already asks for h or less here
   sources_.push_back({ x, h });

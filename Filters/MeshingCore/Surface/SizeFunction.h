@@ -100,8 +100,11 @@ class GradedSizeField : public SizeFunction
 public:
   explicit GradedSizeField(const SizeParameters& parameters);
 
-  /// A local size request at x (clamped to [minElementSize, elementSize]).
+  /// A local size request at x (clamped to [max(minElementSize, source floor), elementSize]).
   void addSizeSource(const Eigen::Vector3d& x, double h);
+  /// The smallest size the sources added from now on may ask for (never below minElementSize):
+  /// a model's parts may have floors of their own above the smallest.
+  void setSourceFloor(double floor) { sourceFloor_ = floor; }
   /// The curvature size at x for absolute curvature kappa (no-op when curvature is off or kappa=0).
   void addCurvatureSample(const Eigen::Vector3d& x, double kappa);
   /// Samples the surface curvature on an n x n grid of the parameter rectangle, and more densely
@@ -149,6 +152,7 @@ private:
 
   SizeParameters parameters_;
   double slope_;
+  double sourceFloor_ = 0;
   std::vector<Source> sources_;
   std::vector<int> order_; // source indices, grouped by leaf within each block's range
   std::vector<Block> blocks_;
