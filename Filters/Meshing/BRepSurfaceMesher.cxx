@@ -200,8 +200,7 @@ void SurfaceMesher::buildSizeField()
   if (Options.sizeField && Options.sizeFieldSamples)
   {
     Size->setSourceFloor(MinSize);
-    WithSizeField =
-      std::make_unique<MinimumSizeFunction>(*Size, *Options.sizeField, p.minElementSize);
+    WithSizeField = std::make_unique<MinimumSizeFunction>(*Size, *Options.sizeField, MinSize);
     Sizing = WithSizeField.get();
     // Grading from the field's points; one whose cone reaches the shape's box only above
     // elementSize changes nothing.

@@ -103,9 +103,7 @@ void writeBoundary(const TetMeshAssembly& mesh,
   CellArrays cells(n, n * nodes);
   auto faceId = intArray("FaceId", n);
   auto solidId = intArray("SolidId", n);
-  auto elementId = vtkSmartPointer<vtkIdTypeArray>::New();
-  elementId->SetName("ElementId");
-  elementId->SetNumberOfTuples(n);
+  auto elementId = sizedArray<vtkIdTypeArray>("ElementId", n);
   auto elementFace = intArray("ElementFace", n);
   for (vtkIdType i = 0; i < n; ++i)
   {
