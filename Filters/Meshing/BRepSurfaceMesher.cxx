@@ -1,6 +1,7 @@
 #include "BRepSurfaceMesher.h"
 
 #include "BRepFaceSurface.h"
+#include "CreaseSplit.h"
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "MidsideNode.h"
@@ -94,9 +95,12 @@ class SurfaceMesher
 {
 public:
   SurfaceMesher(const TopoDS_Shape& shape, const BRepSurfaceMeshOptions& options)
-    : Shape(shape)
-    , Options(options)
+    : Options(options)
   {
+    CreaseSplit split = splitFacesAtCreases(shape);
+    Shape = split.shape;
+    OriginalFace = std::move(split.originalFace);
+    OriginalFaceCount = split.inputFaces;
   }
 
   BRepSurfaceMeshResult run();
@@ -111,6 +115,7 @@ private:
   bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
   void addFaceSizes();
+  void addFaceSize(int face, double requested);
   // The face loop: reads the members only (run on several threads at once).
   bool meshFace(int faceIndex, FaceTriangles& out, std::string& error) const;
   FaceOutcome meshOneFace(int faceIndex, FaceTriangles& out) const;
@@ -119,7 +124,11 @@ private:
   void checkClosed(int solidId, size_t firstTriangle);
   bool aborted() const { return Options.abortRequested && Options.abortRequested(); }
 
-  const TopoDS_Shape& Shape;
+  // The model with faces divided at their creases (CreaseSplit); every FaceId the mesher reports
+  // or is given is the input's: OriginalFace of a face of Shape (by index - 1).
+  TopoDS_Shape Shape;
+  std::vector<int> OriginalFace;
+  int OriginalFaceCount = 0;
   const BRepSurfaceMeshOptions& Options;
   TopTools_IndexedMapOfShape Faces, Edges, Vertices, Solids, FacesInSolids;
   std::unique_ptr<GradedSizeField> Size;
@@ -284,38 +293,50 @@ void SurfaceMesher::addFaceSizes()
   EdgeCaps.assign(Edges.Extent(), std::numeric_limits<double>::infinity());
   for (const auto& [faceId, requested] : Options.faceSizes)
   {
-    if (faceId < 0 || faceId >= Faces.Extent() || !(requested > 0))
+    if (faceId < 0 || faceId >= OriginalFaceCount || !(requested > 0))
     {
       Result.warnings.push_back("FaceSizes: face " + std::to_string(faceId) +
-                                (faceId < 0 || faceId >= Faces.Extent()
+                                (faceId < 0 || faceId >= OriginalFaceCount
                                    ? " does not exist (the model has " +
-                                       std::to_string(Faces.Extent()) + " faces, 0 to " +
-                                       std::to_string(Faces.Extent() - 1) + ")"
+                                       std::to_string(OriginalFaceCount) + " faces, 0 to " +
+                                       std::to_string(OriginalFaceCount - 1) + ")"
                                    : " needs a positive size") +
                                 "; ignored");
       continue;
     }
-    const double h = std::max(requested, FaceFloors[faceId]);
-    Size->setSourceFloor(FaceFloors[faceId]);
-    FaceCaps[faceId] = std::min(FaceCaps[faceId], h);
-    for (TopExp_Explorer ex(Faces(faceId + 1), TopAbs_EDGE); ex.More(); ex.Next())
+    for (int f = 0; f < Faces.Extent(); ++f)
     {
-      const int e = Edges.FindIndex(ex.Current()) - 1;
-      EdgeCaps[e] = std::min(EdgeCaps[e], h);
-      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
-      if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+      if (OriginalFace[f] == faceId)
       {
-        continue;
+        addFaceSize(f, requested);
       }
-      BRepAdaptor_Curve curve(edge);
-      const double length = GCPnts_AbscissaPoint::Length(curve);
-      const int samples = std::max(1, static_cast<int>(std::ceil(4.0 * length / h)));
-      for (int k = 0; k <= samples; ++k)
-      {
-        const double t =
-          curve.FirstParameter() + (curve.LastParameter() - curve.FirstParameter()) * k / samples;
-        Size->addSizeSource(toEigen(curve.Value(t)), h);
-      }
+    }
+  }
+}
+
+// One face's own size: its cap, its edges' caps, and sources along its edges.
+void SurfaceMesher::addFaceSize(int face, double requested)
+{
+  const double h = std::max(requested, FaceFloors[face]);
+  Size->setSourceFloor(FaceFloors[face]);
+  FaceCaps[face] = std::min(FaceCaps[face], h);
+  for (TopExp_Explorer ex(Faces(face + 1), TopAbs_EDGE); ex.More(); ex.Next())
+  {
+    const int e = Edges.FindIndex(ex.Current()) - 1;
+    EdgeCaps[e] = std::min(EdgeCaps[e], h);
+    const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
+    {
+      continue;
+    }
+    BRepAdaptor_Curve curve(edge);
+    const double length = GCPnts_AbscissaPoint::Length(curve);
+    const int samples = std::max(1, static_cast<int>(std::ceil(4.0 * length / h)));
+    for (int k = 0; k <= samples; ++k)
+    {
+      const double t =
+        curve.FirstParameter() + (curve.LastParameter() - curve.FirstParameter()) * k / samples;
+      Size->addSizeSource(toEigen(curve.Value(t)), h);
     }
   }
 }
@@ -689,7 +710,7 @@ void SurfaceMesher::assembleSolids(const std::vector<FaceTriangles>& faces)
     const bool reversed = (face.Orientation() == TopAbs_REVERSED) != flip;
     for (const auto& t : faces[faceId].triangles)
     {
-      Result.triangles.push_back({ reversed ? flipped(t) : t, faceId, solidId });
+      Result.triangles.push_back({ reversed ? flipped(t) : t, OriginalFace[faceId], solidId });
     }
   };
   for (int s = 1; s <= Solids.Extent(); ++s)
@@ -701,7 +722,7 @@ void SurfaceMesher::assembleSolids(const std::vector<FaceTriangles>& faces)
     bool complete = true;
     for (TopExp_Explorer ex(Solids(s), TopAbs_FACE); ex.More(); ex.Next())
     {
-      const int faceId = Faces.FindIndex(ex.Current()) - 1;
+      const int faceId = OriginalFace[Faces.FindIndex(ex.Current()) - 1];
       complete =
         complete && std::find(Result.failedFaces.begin(), Result.failedFaces.end(), faceId) ==
                       Result.failedFaces.end();
@@ -806,7 +827,7 @@ FaceOutcome SurfaceMesher::meshOneFace(int faceIndex, FaceTriangles& out) const
     if (!gap.empty() && !FacesInSolids.Contains(face))
     {
       // A face of no solid that encloses nothing: skipped, and said.
-      outcome.message = "face " + std::to_string(faceIndex - 1) +
+      outcome.message = "face " + std::to_string(OriginalFace[faceIndex - 1]) +
                         " is not meshed: it belongs to no solid and " + gap +
                         ", so it encloses nothing";
       return outcome;
@@ -856,8 +877,13 @@ void SurfaceMesher::mergeFace(int faceIndex, FaceTriangles& face, const FaceOutc
   NodeList().swap(face.points);
   if (outcome.failed)
   {
-    Result.failedFaces.push_back(faceIndex - 1);
-    Result.errors.push_back("face " + std::to_string(faceIndex - 1) +
+    const int faceId = OriginalFace[faceIndex - 1];
+    if (std::find(Result.failedFaces.begin(), Result.failedFaces.end(), faceId) ==
+        Result.failedFaces.end())
+    {
+      Result.failedFaces.push_back(faceId);
+    }
+    Result.errors.push_back("face " + std::to_string(faceId) +
                             " could not be meshed: " + outcome.message);
   }
   else if (!outcome.message.empty() &&

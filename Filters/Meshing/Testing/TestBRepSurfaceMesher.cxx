@@ -2,12 +2,14 @@
 // faces a file can hold that the mesher must handle without failing the model, and the same
 // mesh for any number of threads.
 #include "BRepSurfaceMesher.h"
+#include "CreaseSplit.h"
 
 #include "OCCT/BRepModel.h"
 #include "ParallelFor.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -16,7 +18,12 @@
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRep_Builder.hxx>
 #include <Geom2d_Line.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_SurfaceOfLinearExtrusion.hxx>
 #include <Geom_ToroidalSurface.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -221,6 +228,78 @@ TEST(BRepSurfaceMesher, SmallPartOfALargeModelGetsItsOwnMinimumSize)
   const SolidMesh spanned = solidMesh(floored, 1);
   EXPECT_TRUE(spanned.thinWallWarning);
   EXPECT_LT(spanned.triangles, plate.triangles / 2) << plate.triangles;
+}
+
+// The side of a tube extruded along z from a closed B-spline curve through `corners` (in the
+// plane z = 0) of degree `degree`, each inner knot of multiplicity `degree` (C0 in its
+// parameter there).
+TopoDS_Face extrudedTube(const std::vector<gp_Pnt>& corners, int degree)
+{
+  const int n = static_cast<int>(corners.size()); // the last equals the first
+  TColgp_Array1OfPnt poles(1, n);
+  for (int i = 0; i < n; ++i)
+    poles(i + 1) = corners[static_cast<size_t>(i)];
+  const int spans = (n - 1) / degree;
+  TColStd_Array1OfReal knots(1, spans + 1);
+  TColStd_Array1OfInteger multiplicities(1, spans + 1);
+  for (int k = 0; k <= spans; ++k)
+  {
+    knots(k + 1) = k;
+    multiplicities(k + 1) = k == 0 || k == spans ? degree + 1 : degree;
+  }
+  Handle(Geom_BSplineCurve) section = new Geom_BSplineCurve(poles, knots, multiplicities, degree);
+  Handle(Geom_SurfaceOfLinearExtrusion) tube =
+    new Geom_SurfaceOfLinearExtrusion(section, gp_Dir(0, 0, 1));
+  return BRepBuilderAPI_MakeFace(tube, 0, spans, 0, 10, 1e-7);
+}
+
+// A tube of section 40 x 1 written as one face whose parameter runs around the rectangle (C0 at
+// its corners, where the surface turns by 90 degrees and its speed jumps 40 times): the face
+// is meshed as its four sides, so that no triangle cuts a corner, and every triangle keeps the
+// face's FaceId 0. A knot of the same multiplicity on a straight section is no crease.
+TEST(BRepSurfaceMesher, CreasedFaceIsMeshedSideBySide)
+{
+  const TopoDS_Face rectangle = extrudedTube(
+    { gp_Pnt(0, 0, 0), gp_Pnt(40, 0, 0), gp_Pnt(40, 1, 0), gp_Pnt(0, 1, 0), gp_Pnt(0, 0, 0) }, 1);
+  const afm::CreaseSplit split = afm::splitFacesAtCreases(rectangle);
+  EXPECT_EQ(split.creasedFaces, 1);
+  EXPECT_EQ(split.inputFaces, 1);
+  EXPECT_EQ(split.originalFace, std::vector<int>(4, 0));
+
+  afm::BRepSurfaceMeshOptions options;
+  options.order = 1;
+  options.elementSize = 4;
+  const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(rectangle, options);
+  ASSERT_TRUE(result.errors.empty()) << result.errors.front();
+  ASSERT_FALSE(result.triangles.empty());
+  for (const afm::SurfaceMeshTriangle& t : result.triangles)
+  {
+    EXPECT_EQ(t.faceId, 0);
+    // On one side: all three corners on x = 0, x = 40, y = 0 or y = 1.
+    bool oneSide = false;
+    for (const auto& [axis, value] : { std::pair{ 0, 0.0 }, { 0, 40.0 }, { 1, 0.0 }, { 1, 1.0 } })
+    {
+      bool all = true;
+      for (int k = 0; k < 3; ++k)
+        all = all && std::abs(result.points[t.nodes[k]][axis] - value) < 1e-6;
+      oneSide = oneSide || all;
+    }
+    EXPECT_TRUE(oneSide) << "a triangle cuts a corner of the section";
+  }
+
+  // Degree 2 with double knots: at (20, 0) between collinear poles (C0 in the parameter, smooth
+  // in space), at (40, 0) a corner. Divided at the corner only: two pieces.
+  const TopoDS_Face smooth = extrudedTube({ gp_Pnt(0, 0, 0),
+                                            gp_Pnt(10, 0, 0),
+                                            gp_Pnt(20, 0, 0),
+                                            gp_Pnt(30, 0, 0),
+                                            gp_Pnt(40, 0, 0),
+                                            gp_Pnt(20, 20, 0),
+                                            gp_Pnt(0, 0, 0) },
+                                          2);
+  const afm::CreaseSplit smoothSplit = afm::splitFacesAtCreases(smooth);
+  EXPECT_EQ(smoothSplit.creasedFaces, 1);
+  EXPECT_EQ(smoothSplit.originalFace, std::vector<int>(2, 0));
 }
 
 TEST(BRepSurfaceMesher, SameMeshOnAnyNumberOfThreadsMultiFaceModel)
