@@ -19,6 +19,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <new>
 
@@ -26,23 +27,26 @@ namespace afm
 {
 namespace
 {
-// Every array is sized once, and a failed allocation throws std::bad_alloc (which the filter
-// reports as running out of memory): VTK's own growth on insertion cannot fail cleanly.
-void resize(vtkAbstractArray* a, vtkIdType tuples)
-{
-  if (!a->SetNumberOfValues(tuples * a->GetNumberOfComponents()))
-  {
-    throw std::bad_alloc();
-  }
-}
-
+// Every array's memory is allocated here, once, and handed to VTK: a failed allocation throws
+// std::bad_alloc, which the filter reports as running out of memory. VTK's own allocation
+// aborts the process when the address space runs out (seen under RLIMIT_AS).
 template<typename Array>
 vtkSmartPointer<Array> sizedArray(const char* name, vtkIdType n, int components = 1)
 {
+  using Value = typename Array::ValueType;
   auto a = vtkSmartPointer<Array>::New();
   a->SetName(name);
   a->SetNumberOfComponents(components);
-  resize(a, n);
+  const vtkIdType values = n * components;
+  if (values > 0)
+  {
+    auto* memory = static_cast<Value*>(std::malloc(sizeof(Value) * static_cast<size_t>(values)));
+    if (!memory)
+    {
+      throw std::bad_alloc();
+    }
+    a->SetArray(memory, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  }
   return a;
 }
 
@@ -146,8 +150,8 @@ MeshQualitySummary writeTetMesh(const TetMeshAssembly& mesh,
 {
   const bool quadratic = mesh.quadratic();
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  resize(points->GetData(), static_cast<vtkIdType>(mesh.points.size()));
+  points->SetData(
+    sizedArray<vtkDoubleArray>("Points", static_cast<vtkIdType>(mesh.points.size()), 3));
   for (size_t i = 0; i < mesh.points.size(); ++i)
   {
     points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
