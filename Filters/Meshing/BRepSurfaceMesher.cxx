@@ -107,7 +107,7 @@ public:
 
 private:
   void buildSizeField();
-  void computeSizeFloors(double floor);
+  void computeSizeFloors(bool automatic);
   std::vector<std::array<int, 3>> solidTriangles(int solidId, std::vector<int>* index) const;
   bool addWallSizes();
   bool refineCrossings(bool lastChance);
@@ -156,7 +156,7 @@ void SurfaceMesher::buildSizeField()
   p.growthRate = Options.growthRate;
   Result.elementSize = p.elementSize;
   MinSize = p.minElementSize;
-  computeSizeFloors(Options.minElementSize > 0 ? MinSize : 0);
+  computeSizeFloors(!(Options.minElementSize > 0));
   for (const double floor : FaceFloors)
   {
     p.minElementSize = std::min(p.minElementSize, floor);
@@ -248,16 +248,16 @@ void SurfaceMesher::buildSizeField()
   }
 }
 
-// `floor` > 0 (the user's MinElementSize) holds everywhere. 0 (automatic): MinSize, except that
-// a solid smaller than ElementSize gets 1/100 of its own diagonal, so that a small part of a
-// large model is still sized by its own curvature and walls. A face takes the smallest floor of
-// its solids (MinSize in none), an edge the smallest of its faces.
-void SurfaceMesher::computeSizeFloors(double floor)
+// MinSize everywhere; when MinElementSize is automatic, a solid smaller than ElementSize gets
+// 1/100 of its own diagonal instead, so that a small part of a large model is still sized by its
+// own curvature and walls. A face takes the smallest floor of its solids (MinSize in none), an
+// edge the smallest of its faces.
+void SurfaceMesher::computeSizeFloors(bool automatic)
 {
-  SolidFloors.assign(Solids.Extent(), floor > 0 ? floor : MinSize);
-  FaceFloors.assign(Faces.Extent(), floor > 0 ? floor : MinSize);
-  EdgeFloors.assign(Edges.Extent(), floor > 0 ? floor : MinSize);
-  if (floor > 0)
+  SolidFloors.assign(Solids.Extent(), MinSize);
+  FaceFloors.assign(Faces.Extent(), MinSize);
+  EdgeFloors.assign(Edges.Extent(), MinSize);
+  if (!automatic)
   {
     return;
   }
