@@ -265,14 +265,20 @@ FrontalMesherReport FrontalMesher2D::splitTrianglesAcrossTurns()
 FrontalMesherReport FrontalMesher2D::advance()
 {
   FrontalMesherReport report;
+  queue_.clear(); // a round that stopped early leaves entries the fresh data_ below would orphan
   data_.assign(static_cast<std::size_t>(mesh_.tri.triangleCount()), TriangleData());
   data_.reserve(4 * data_.size() + 1024);
+  std::size_t unaccepted = 0;
   for (int t = 0; t < mesh_.tri.triangleCount(); ++t)
     if (mesh_.tri.triangle(t).alive)
     {
       computeCircle(t);
       data_[static_cast<std::size_t>(t)].accepted = accepted(t);
+      unaccepted += data_[static_cast<std::size_t>(t)].accepted ? 0 : 1;
     }
+  // A split halves a triangle across a turn; its halves may need a split or two more. The
+  // bound keeps a round short whatever the surface does (a fold makes slivers that all span).
+  const std::size_t splitBudget = 8 * unaccepted + 100;
   for (int t = 0; t < mesh_.tri.triangleCount(); ++t)
     if (mesh_.tri.triangle(t).alive)
       updateQueue(t);
@@ -284,6 +290,8 @@ FrontalMesherReport FrontalMesher2D::advance()
       report.reachedPointLimit = true;
       break;
     }
+    if (splitting_ && report.inserted >= splitBudget)
+      break; // the triangles left unsplit are valid, only coarser across the turn
     const int t = queue_.begin()->second;
     // A triangle across a turn of the surface is split where it strays most from it; its point
     // may come closer to the others (a thin rod: the size is about its half circumference).

@@ -39,7 +39,8 @@ public:
   /// iteration inserts a point (at most maxPoints) or retires a triangle for good.
   FrontalMesherReport run();
   /// Splits the triangles that span a turn of the surface (FaceTriangulation::spansTurn), and
-  /// those the splits make, until none does or each was tried once; nothing else is refined.
+  /// those the splits make, until none does or each was tried once, with at most 8 points per
+  /// triangle that spanned at the start (plus 100); nothing else is refined.
   FrontalMesherReport splitTrianglesAcrossTurns();
 
 private:

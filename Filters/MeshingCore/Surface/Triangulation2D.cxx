@@ -263,6 +263,13 @@ bool Triangulation2D::insert(const Eigen::Vector2d& p,
       return false;
   }
 
+  // A cavity that swallows a vertex would drop it from the mesh (a metric circle test on a fan
+  // of slivers can take every triangle around one): no valid insertion there.
+  for (const int t : cavity)
+    for (const int v : triangle(t).v)
+      if (edgeFrom.count(v) == 0)
+        return false;
+
   if (acceptFan && !acceptFan(boundary))
     return false;
 

@@ -79,7 +79,8 @@ public:
   /// Bowyer-Watson insertion of p, seeded at the triangle `containing`. The cavity grows through
   /// unconstrained edges into triangles accepted by inCavity, then is shrunk until it is
   /// star-shaped from p (every boundary edge strictly visible), which keeps the triangulation valid
-  /// whatever inCavity answers. Returns false, changing nothing, when no valid cavity exists.
+  /// whatever inCavity answers. Returns false, changing nothing, when no valid cavity exists,
+  /// and when the cavity encloses a vertex (which the insertion would drop).
   /// existingVertex >= 0 connects the fan to that (not yet connected) vertex at p instead of a
   /// new one. acceptFan, when given, may veto the final cavity.
   bool insert(const Eigen::Vector2d& p,

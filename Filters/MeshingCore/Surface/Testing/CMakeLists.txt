@@ -8,4 +8,5 @@ afm_add_gtest(afm_surface_tests
     TestFaceMesherRandom.cxx
     TestNodeRemoval2D.cxx
     TestPredicates2D.cxx
+    TestTriangulation2D.cxx
   LIBS afm_surface)
