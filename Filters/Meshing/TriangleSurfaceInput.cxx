@@ -11,6 +11,8 @@
 
 #include <array>
 #include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -67,6 +69,60 @@ void reportContacts(const std::vector<SolidContact>& contacts,
                        "along an edge or at a point: their meshes are not joined at those nodes");
   }
 }
+
+// "faces 2, 5 and 6, open along 16 mesh edges (one near (x, y, z))": the mesh edges that only
+// one of the triangles uses are where the faces stop without a neighbour.
+std::string describeOpenFaces(vtkDataSet* input,
+                              const std::vector<std::array<vtkIdType, 3>>& triangles,
+                              const std::set<int>& faceIds)
+{
+  if (triangles.empty())
+  {
+    return {};
+  }
+  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+  for (const auto& t : triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      ++uses[{ std::min(t[e], t[(e + 1) % 3]), std::max(t[e], t[(e + 1) % 3]) }];
+    }
+  }
+  int free = 0;
+  std::pair<vtkIdType, vtkIdType> first{ -1, -1 };
+  for (const auto& [edge, count] : uses)
+  {
+    if (count == 1 && free++ == 0)
+    {
+      first = edge;
+    }
+  }
+  std::ostringstream text;
+  constexpr size_t listed = 12;
+  text << (faceIds.size() == 1 ? "face " : "faces ");
+  size_t k = 0;
+  for (const int id : faceIds)
+  {
+    if (k == listed)
+    {
+      text << " and " << faceIds.size() - listed << " more";
+      break;
+    }
+    text << (k == 0 ? "" : (k + 1 == faceIds.size() ? " and " : ", ")) << id;
+    ++k;
+  }
+  if (free == 0)
+  {
+    text << " (closed by their mesh edges, but not a solid)";
+    return text.str();
+  }
+  double a[3], b[3];
+  input->GetPoint(first.first, a);
+  input->GetPoint(first.second, b);
+  text << ", open along " << free << " mesh edge" << (free == 1 ? "" : "s") << " (one near ("
+       << 0.5 * (a[0] + b[0]) << ", " << 0.5 * (a[1] + b[1]) << ", " << 0.5 * (a[2] + b[2]) << "))";
+  return text.str();
+}
 }
 
 TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
@@ -96,6 +152,8 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
   std::map<int, std::vector<std::array<vtkIdType, 3>>> trianglesBySolid;
   std::map<int, std::vector<int>> faceIdsBySolid; // beside trianglesBySolid
   int linear = 0, quadratic = 0;
+  std::vector<std::array<vtkIdType, 3>> openTriangles;
+  std::set<int> openFaceIds;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < nCells; ++c)
   {
@@ -114,15 +172,17 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
       return result;
     }
     const int solid = solidIds ? static_cast<int>(solidIds->GetComponent(c, 0)) : 0;
-    if (solid < 0)
-    {
-      ++result.skippedOpenTriangles;
-      continue;
-    }
     input->GetCellPoints(c, ids);
     std::array<vtkIdType, 3> corners = { canonical[ids->GetId(0)],
                                          canonical[ids->GetId(1)],
                                          canonical[ids->GetId(2)] };
+    if (solid < 0)
+    {
+      ++result.skippedOpenTriangles;
+      openTriangles.push_back(corners);
+      openFaceIds.insert(faceIds ? static_cast<int>(faceIds->GetComponent(c, 0)) : 0);
+      continue;
+    }
     if (type == VTK_QUADRATIC_TRIANGLE)
     {
       ++quadratic;
@@ -148,6 +208,7 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
     return result;
   }
   result.quadratic = quadratic > 0;
+  result.openFaces = describeOpenFaces(input, openTriangles, openFaceIds);
 
   std::vector<std::vector<std::array<std::int64_t, 3>>> solidTriangles;
   std::vector<int> solidIdOfIndex;

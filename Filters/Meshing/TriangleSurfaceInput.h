@@ -21,6 +21,9 @@ struct TriangleSurfaceInput
   bool quadratic = false;       // every triangle is VTK_QUADRATIC_TRIANGLE
   VolumeMeshingInput volume;    // one closed surface per solid; curved edge mid-nodes
   int skippedOpenTriangles = 0; // triangles with SolidId < 0: faces that bound no solid
+  // Those faces by FaceId, with the mesh edges along which they are open and where the first
+  // is: "faces 2, 5 and 6, open along 16 mesh edges (one near (x, y, z))"; empty without them.
+  std::string openFaces;
   // Solids meeting at nodes without a face they share there, and solids overlapping (the same
   // boundary triangle on the same side of both): one message each.
   std::vector<std::string> warnings;

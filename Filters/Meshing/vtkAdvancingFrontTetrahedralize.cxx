@@ -32,6 +32,7 @@ struct LocalMesh
   afm::MeshQualitySummary summary;
   bool quadratic = false;
   std::string error;
+  std::string openFaces; // the faces of no solid in this rank's input (TriangleSurfaceInput)
 };
 
 // Meshes the solids of this rank's `input` into `output` and its boundary triangles.
@@ -52,13 +53,7 @@ LocalMesh meshLocalSolids(vtkAdvancingFrontTetrahedralize* self,
     local.error = "Invalid input surface: " + surface.error;
     return local;
   }
-  if (surface.skippedOpenTriangles > 0)
-  {
-    vtkWarningWithObjectMacro(
-      self,
-      << surface.skippedOpenTriangles
-      << " triangles with a negative SolidId (faces that bound no solid) are ignored");
-  }
+  local.openFaces = surface.openFaces;
 
   for (const std::string& warning : surface.warnings)
   {
@@ -237,6 +232,19 @@ int vtkAdvancingFrontTetrahedralize::RequestData(vtkInformation*,
                  "ElementSize or a machine with more memory";
   }
   afm::combineSummary(controller, mesh.summary);
+  // Faces of no solid stay on the first rank: it sees here whether any rank had a solid.
+  if (mesh.error.empty() && !mesh.openFaces.empty() && mesh.summary.elements > 0)
+  {
+    vtkWarningMacro(<< "the triangles of faces that bound no solid (SolidId < 0) are ignored: "
+                    << mesh.openFaces);
+  }
+  else if (mesh.error.empty() && !mesh.openFaces.empty())
+  {
+    mesh.error = "no closed solid to fill with tetrahedra: the input's triangles all bound no "
+                 "solid (SolidId < 0): " +
+                 mesh.openFaces +
+                 ". Close the model (the reader's SewingTolerance), or give a closed surface";
+  }
   mesh.summary.writeFieldData(output->GetFieldData(), mesh.quadratic);
   if (!controller || controller->GetLocalProcessId() == 0)
   {

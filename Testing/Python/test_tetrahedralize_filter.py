@@ -140,15 +140,22 @@ c.check(not msgs2.errors and simple.servermanager.Fetch(bad2).GetNumberOfCells()
 
 # Solids that touch along an edge only, or overlap, are not joined there: the tets' boundary
 # stays edge-manifold (meshcheck) and a warning says so. Cubes with 4 x 4 squares per side.
-def cube_solids(offsets):
+# `solids` gives each cube's SolidId (default its index), FaceId = 6 * index + 2 * axis + side;
+# the faces in `left_out` (FaceIds) are not written.
+def cube_solids(offsets, solids=None, left_out=()):
     from paraview.vtk.vtkCommonCore import vtkIntArray
     from paraview.vtk.vtkCommonDataModel import vtkPolyData, vtkCellArray
-    points, polys, solid_ids = vtkPoints(), vtkCellArray(), vtkIntArray()
+    points, polys, solid_ids, face_ids = vtkPoints(), vtkCellArray(), vtkIntArray(), vtkIntArray()
     solid_ids.SetName("SolidId")
+    face_ids.SetName("FaceId")
     n = 4
-    for solid, (ox, oy, oz) in enumerate(offsets):
+    for index, (ox, oy, oz) in enumerate(offsets):
+        solid = solids[index] if solids else index
         for axis in range(3):
             for side in (0, 1):
+                face = 6 * index + 2 * axis + side
+                if face in left_out:
+                    continue
                 base = points.GetNumberOfPoints()
                 for i in range(n + 1):
                     for j in range(n + 1):
@@ -162,10 +169,12 @@ def cube_solids(offsets):
                         for t in quad:
                             polys.InsertNextCell(3, t if side else (t[0], t[2], t[1]))
                             solid_ids.InsertNextValue(solid)
+                            face_ids.InsertNextValue(face)
     poly = vtkPolyData()
     poly.SetPoints(points)
     poly.SetPolys(polys)
     poly.GetCellData().AddArray(solid_ids)
+    poly.GetCellData().AddArray(face_ids)
     producer = simple.TrivialProducer()
     producer.GetClientSideObject().SetOutput(poly)
     return producer
@@ -184,6 +193,25 @@ for name, offsets, words in (("edge_contact", [(0, 0, 0), (1, 1, 0)], "without a
     if report is not None:
         c.check(report["ok"], "%s: meshcheck failed: %s" % (name, json.dumps(report)[:2000]))
         c.check(abs(report["volume_tets"] - 2) < 1e-9, "%s: volume %s" % (name, report["volume_tets"]))
+
+# Faces of no solid (SolidId < 0): with no solid at all, an error that says so and names the
+# faces and where they are open (a cube without its face 5: the 16 segments around the hole);
+# beside a solid, the solid is meshed and a warning names them.
+for name, solids, left_out in (("open_only", [-1], (5,)), ("open_beside_a_solid", [0, -1], (11,))):
+    faces = cube_solids([(0, 0, 0), (2, 0, 0)][:len(solids)], solids, left_out)
+    tets = AdvancingFrontTetrahedralize(Input=faces)  # noqa: F821
+    msgs5 = T.Messages(tets)
+    tets.UpdatePipeline()
+    messages = msgs5.errors if name == "open_only" else msgs5.warnings
+    expected = ["faces 0, 1, 2, 3 and 4, open along 16 mesh edges (one near ("] \
+        if name == "open_only" else ["faces 6, 7, 8, 9 and 10, open along 16 mesh edges"]
+    if name == "open_only":
+        expected.append("no closed solid to fill")
+    c.check(len(messages) == 1 and all(e in messages[0] for e in expected),
+            "%s: expected %s in one message, got errors %s warnings %s"
+            % (name, expected, msgs5.errors, msgs5.warnings))
+    cells = simple.servermanager.Fetch(tets).GetNumberOfCells()
+    c.check((cells == 0) == (name == "open_only"), "%s: %d tets" % (name, cells))
 
 # Empty input: empty output, no error.
 empty = simple.Clip(Input=sphere, ClipType="Plane", Invert=0)
