@@ -81,7 +81,9 @@ afm_add_python_test(reader.gui LABEL gui COMMAND ${AFM_PVPYTHON} ${here}/test_gu
 # One test per file of each corpus, each in its own process; skipped when the folder is absent.
 # Reader: the file's README row (expect; corpus2 also solids and volume). Files whose expect is
 # "solid" also go through the whole pipeline at default settings (10-node): valid, conforming,
-# the reference volume within 2% where the README gives one, min dihedral >= 10 degrees.
+# the reference volume within 2% where the README gives one, min dihedral >= 10 degrees. Files
+# whose expect is "open" go through it too: every face meshed, the closed solids among them
+# tetrahedralized, and without any an error that says where the faces are open.
 # Known defects (corpus_known_defects.txt) report a skip while they fail and fail once they pass.
 # The optimizer's own check (a second run without it) is left to the Data models, for time.
 set(AFM_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Third-party IGES corpus")
@@ -103,6 +105,10 @@ foreach(dir IN ITEMS "${AFM_CORPUS_DIR}" "${AFM_CORPUS2_DIR}")
     endif()
     afm_add_python_test(corpus.reader.${n} LABEL corpus TIMEOUT 300
       COMMAND ${AFM_PVPYTHON} ${here}/corpus_case.py ${n} --corpus ${dir})
+    if(expect STREQUAL "open")
+      afm_add_python_test(corpus.surface.${n} LABEL corpus TIMEOUT 300
+        COMMAND ${AFM_PVPYTHON} ${here}/open_faces_case.py ${n} --corpus ${dir})
+    endif()
     if(expect STREQUAL "solid")
       set(reference "")
       # corpus2 rows: | file | expect | faces | solids | volume | unit | ...
