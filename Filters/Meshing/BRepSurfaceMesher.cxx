@@ -54,6 +54,7 @@ struct EdgeMesh
   std::vector<double> parameters;
   std::vector<int> nodes;
   std::vector<int> mids;
+  double collapsedTolerance = 0; // an edge collapsed into its vertex: how far apart its points are
 };
 
 using NodeList = std::vector<Eigen::Vector3d>;
@@ -341,8 +342,10 @@ void SurfaceMesher::addFaceSize(int face, double requested)
   }
 }
 
-// An edge whose 3D curve is one point within the tolerance (a pole or apex written without the
-// degenerate flag, or a sliver edge): meshed like a degenerate edge, one node.
+// An edge whose 3D curve is one point within the tolerance, or lies inside its vertex's
+// tolerance (a pole or apex written without the degenerate flag, a sliver edge, a circle or a
+// stub smaller than the sewing tolerance whose ends sewing merged): meshed like a degenerate
+// edge, one node.
 bool collapsedEdge(const TopoDS_Edge& edge, double tolerance)
 {
   if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
@@ -357,15 +360,16 @@ bool collapsedEdge(const TopoDS_Edge& edge, double tolerance)
   }
   BRepAdaptor_Curve curve(edge);
   const double t0 = curve.FirstParameter(), t1 = curve.LastParameter();
-  const gp_Pnt p0 = curve.Value(t0);
-  for (int k = 1; k <= 8; ++k)
+  const gp_Pnt p0 = curve.Value(t0), vertex = BRep_Tool::Pnt(first);
+  const double vertexTolerance = BRep_Tool::Tolerance(first);
+  bool onePoint = true, inVertex = true;
+  for (int k = 0; k <= 16 && (onePoint || inVertex); ++k)
   {
-    if (curve.Value(t0 + (t1 - t0) * k / 8.0).Distance(p0) > tolerance)
-    {
-      return false;
-    }
+    const gp_Pnt p = curve.Value(t0 + (t1 - t0) * k / 16.0);
+    onePoint = onePoint && p.Distance(p0) <= tolerance;
+    inVertex = inVertex && p.Distance(vertex) <= vertexTolerance;
   }
-  return true;
+  return onePoint || inVertex;
 }
 
 // The oriented edges of a wire in loop order. BRepTools_WireExplorer stops early on wires it
@@ -524,6 +528,12 @@ void SurfaceMesher::meshEdges()
       mesh.parameters = { t0, t1 };
       mesh.nodes = { firstNode, firstNode };
       mesh.mids = { firstNode };
+      if (!BRep_Tool::Degenerated(edge) && BRep_Tool::IsGeometric(edge))
+      {
+        // Two points within the vertex's tolerance of it are within twice that of each other.
+        mesh.collapsedTolerance = std::max(
+          { BRep_Tool::Tolerance(edge), 1e-9 * diagonal, 2 * BRep_Tool::Tolerance(first) });
+      }
       continue;
     }
     BRepAdaptor_Curve curve(edge);
@@ -584,7 +594,7 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
       {
         const size_t k = forward ? j : n - 1 - j;
         const gp_Pnt2d uv = pcurve->Value(mesh.parameters[k]);
-        loop.push_back({ Eigen::Vector2d(uv.X(), uv.Y()), mesh.nodes[k] });
+        loop.push_back({ Eigen::Vector2d(uv.X(), uv.Y()), mesh.nodes[k], mesh.collapsedTolerance });
       }
       if (Options.order == 2)
       {

@@ -134,10 +134,11 @@ struct BoundaryPoints
 // to a closed edge discretized with a single segment.
 bool degenerateOnSurface(const SurfaceMetric& metric,
                          const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b)
+                         const Eigen::Vector2d& b,
+                         double nodeTolerance = 0)
 {
   const Eigen::Vector3d pa = metric.point(a);
-  const double tolerance = 1e-6 * metric.size(pa);
+  const double tolerance = std::max(1e-6 * metric.size(pa), nodeTolerance);
   for (double t : { 0.25, 0.5, 0.75, 1.0 })
     if ((metric.point(a + t * (b - a)) - pa).norm() > tolerance)
       return false;
@@ -229,7 +230,7 @@ bool collectBoundary(const std::vector<BoundaryLoop>& loops,
       result.id.push_back(a.id);
       if (a.id != b.id)
         continue;
-      if (!degenerateOnSurface(metric, a.uv, b.uv))
+      if (!degenerateOnSurface(metric, a.uv, b.uv, a.tolerance))
       {
         std::ostringstream out;
         out << "consecutive boundary nodes share id " << a.id << " but the surface between uv ("

@@ -20,6 +20,9 @@ struct BoundaryNode
 {
   Eigen::Vector2d uv;
   int id;
+  /// The 3D distance within which the surface from here to the next node of the same id is
+  /// still this node (a CAD vertex's tolerance, over an edge collapsed into it); 0: exactly.
+  double tolerance = 0;
 };
 
 /// A closed polyline of boundary nodes (the last node connects back to the first).

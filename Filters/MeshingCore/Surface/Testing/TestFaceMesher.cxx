@@ -536,5 +536,39 @@ TEST(FaceMesher, SingleSegmentClosedEdgeIsRejected)
   EXPECT_NE(mesh.message.find("three segments"), std::string::npos) << mesh.message;
 }
 
+// A circle smaller than its vertex's tolerance (sewing merged its ends: occt__bug22566's sphere
+// faces cut 0.011 from the pole, sewn at 0.108) is one node with that tolerance: the face meshes
+// like one with a pole there. Without the tolerance it is a closed edge of one segment.
+TEST(FaceMesher, EdgeWithinItsVertexToleranceIsOneNode)
+{
+  Sphere sphere(1.0);
+  UniformSizeField size(0.15);
+  const double top = M_PI / 2 - 0.001; // a circle of radius 0.001 around the north pole
+  for (const double tolerance : { 0.003, 0.0 })
+  {
+    NodeRegistry ids;
+    BoundaryLoop loop;
+    appendSegment(loop, sphere, size, ids, V2(0, 0), V2(2 * M_PI, 0)); // the equator
+    appendSegment(loop, sphere, size, ids, V2(2 * M_PI, 0), V2(2 * M_PI, top));
+    const std::size_t small = loop.size();
+    appendSegment(loop, sphere, size, ids, V2(2 * M_PI, top), V2(0, top));
+    ASSERT_EQ(loop.size(), small + 1); // one node for the whole small circle
+    loop[small].tolerance = tolerance;
+    appendSegment(loop, sphere, size, ids, V2(0, top), V2(0, 0));
+    const std::vector<BoundaryLoop> loops{ loop };
+    if (tolerance > 0)
+    {
+      const MeshStatistics stats = meshAndCheck("sphere cap within tolerance", sphere, size, loops);
+      EXPECT_NEAR(stats.area, 2 * M_PI, 0.01 * 2 * M_PI);
+    }
+    else
+    {
+      const FaceMesh mesh = meshFace(sphere, size, loops);
+      EXPECT_EQ(mesh.status, FaceMeshStatus::InvalidInput);
+      EXPECT_NE(mesh.message.find("three segments"), std::string::npos) << mesh.message;
+    }
+  }
+}
+
 } // namespace
 } // namespace afm::test
