@@ -1,7 +1,7 @@
 #include "BRepSurfaceMesher.h"
 
 #include "BRepFaceSurface.h"
-#include "CreaseSplit.h"
+#include "OCCT/CreaseSplit.h"
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "MidsideNode.h"

@@ -3,10 +3,9 @@ vtk_module_add_module(AFM::FiltersMeshing
   CLASSES vtkAdvancingFrontTetrahedralize vtkBRepSurfaceMesh
   SOURCES TriangleSurfaceInput.cxx TetMeshOutput.cxx MeshQualitySummary.cxx
     SolidDistribution.cxx SystemMemory.cxx BRepSurfaceMesher.cxx BRepFaceSurface.cxx
-    DataSetSizeField.cxx CreaseSplit.cxx
+    DataSetSizeField.cxx
   PRIVATE_HEADERS TriangleSurfaceInput.h TetMeshOutput.h MeshQualitySummary.h
-    SolidDistribution.h SystemMemory.h BRepSurfaceMesher.h BRepFaceSurface.h DataSetSizeField.h
-    CreaseSplit.h)
+    SolidDistribution.h SystemMemory.h BRepSurfaceMesher.h BRepFaceSurface.h DataSetSizeField.h)
 vtk_module_link(AFM::FiltersMeshing PRIVATE
   afm_pipeline afm_volume afm_optimization afm_geometry afm_surface afm_highorder afm_occt_brep)
 vtk_module_compile_options(AFM::FiltersMeshing PRIVATE ${AFM_VTK_WARNING_FLAGS})

@@ -1,5 +1,7 @@
 #include "AssemblyGlue.h"
 
+#include "CreaseSplit.h"
+
 #include <BOPAlgo_Builder.hxx>
 #include <BOPAlgo_MakerVolume.hxx>
 #include <BRepBndLib.hxx>
@@ -188,9 +190,19 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
   {
     active[p.first] = active[p.second] = true;
   }
+  // A part whose walls and flat ends are one B-spline (creases at C0 knot lines) hides the face
+  // where it meets its neighbour from the General Fuse: divide such faces first.
+  std::vector<TopoDS_Shape> parts = solids;
+  for (size_t i = 0; i < solids.size(); ++i)
+  {
+    if (active[i])
+    {
+      parts[i] = splitFacesAtCreases(solids[i]).shape;
+    }
+  }
   // Each General Fuse below takes a step of its own (a range serves one algorithm only).
   Message_ProgressScope scope(progress, "Gluing", static_cast<double>(3 + pairs.size()));
-  std::vector<TopoDS_Shape> glued = solids;
+  std::vector<TopoDS_Shape> glued = parts;
   std::vector<size_t> failed, overlapping;
   std::string failure;
   for (int round = 0; round < 3; ++round)
@@ -202,7 +214,7 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
       if (active[i])
       {
         members.push_back(i);
-        arguments.push_back(solids[i]);
+        arguments.push_back(parts[i]);
       }
     }
     if (members.size() < 2)
@@ -229,7 +241,7 @@ std::vector<TopoDS_Shape> glueTouchingSolids(const std::vector<TopoDS_Shape>& so
         }
         std::vector<std::vector<TopoDS_Shape>> pairImages;
         std::string pairError;
-        if (!generalFuse({ solids[p.first], solids[p.second] },
+        if (!generalFuse({ parts[p.first], parts[p.second] },
                          { fuzzy.back() },
                          pairImages,
                          pairError,

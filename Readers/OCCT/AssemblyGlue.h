@@ -14,7 +14,8 @@ namespace afm
 {
 // Splits touching solids at their contacts (OCCT's General Fuse) so that a face common to two
 // solids is one face used by both. Returns one solid per input solid, in the same order: the
-// glued one, or the input itself where it does not touch another solid or cannot be glued.
+// glued one, or the input itself where it does not touch another solid or cannot be glued
+// (then with its faces divided at their creases, see CreaseSplit.h, if it touches another).
 // Gluing is tried with the fuzzy value `tolerance`, then ten and a hundred times it, up to
 // `maxTolerance` (the caller makes both relative to the model's size). Solids that overlap
 // others (the General Fuse splits them, or gives two of them a common piece) and solids of

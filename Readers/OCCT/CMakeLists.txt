@@ -2,7 +2,7 @@
 add_library(afm_occt_brep STATIC
   BRepModel.cxx CADFileReaders.cxx SolidBuilder.cxx AssemblyGlue.cxx LengthUnits.cxx
   ShapeSummary.cxx ShapeText.cxx IsolatedLoad.cxx IsolatedWorker.cxx DisplayTessellation.cxx
-  OCCTGuard.cxx OCCTMessages.cxx)
+  OCCTGuard.cxx OCCTMessages.cxx CreaseSplit.cxx)
 set_target_properties(afm_occt_brep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(afm_occt_brep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(afm_occt_brep SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})

@@ -2,7 +2,7 @@
 // faces a file can hold that the mesher must handle without failing the model, and the same
 // mesh for any number of threads.
 #include "BRepSurfaceMesher.h"
-#include "CreaseSplit.h"
+#include "OCCT/CreaseSplit.h"
 
 #include "OCCT/BRepModel.h"
 #include "ParallelFor.h"

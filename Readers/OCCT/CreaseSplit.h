@@ -4,7 +4,9 @@
 // surface metric jumps there, so triangles of the parameter plane that straddle the line get
 // chords that cut across their neighbours. The surface mesher meshes such a face as the pieces
 // between its creases (OCCT's ShapeUpgrade_ShapeDivide), and reports the pieces under the
-// face's own FaceId. Knot lines where the surface stays smooth (C0 in its parameters, but the
+// face's own FaceId. The reader divides the faces of touching solids before gluing them: a flat
+// cap inside one B-spline with the walls hides the face where two parts meet from the General
+// Fuse. Knot lines where the surface stays smooth (C0 in its parameters, but the
 // derivative keeps its direction and nearly its length) are left alone.
 #ifndef afm_CreaseSplit_h
 #define afm_CreaseSplit_h
