@@ -5,6 +5,11 @@
 #include "OCCT/BRepModel.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -12,11 +17,18 @@
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_SurfaceOfLinearExtrusion.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
+#include <ShapeFix_Solid.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <gp_Ax2.hxx>
 
@@ -243,6 +255,72 @@ TEST(AssemblySolids, AnInsideOutFileSolidIsTurnedOutwardsBeforeGluing)
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.summary.solids, 2);
   expectOutwardAndValid(r, 1125.0);
+  EXPECT_EQ(sharedFaces(r.shape), 1) << joined(r.warnings);
+  std::remove(path.c_str());
+}
+
+// A 10 x 10 x 10 block whose four walls are one face: a degree-2 B-spline section around the
+// square (double knots at its corners, C0 there) extruded along z, closed by two flat caps.
+TopoDS_Shape blockWithOneWallFace()
+{
+  const gp_Pnt poles[] = { gp_Pnt(0, 0, 0),  gp_Pnt(5, 0, 0),   gp_Pnt(10, 0, 0),
+                           gp_Pnt(10, 5, 0), gp_Pnt(10, 10, 0), gp_Pnt(5, 10, 0),
+                           gp_Pnt(0, 10, 0), gp_Pnt(0, 5, 0),   gp_Pnt(0, 0, 0) };
+  TColgp_Array1OfPnt polesArray(1, 9);
+  for (int k = 0; k < 9; ++k)
+  {
+    polesArray(k + 1) = poles[k];
+  }
+  TColStd_Array1OfReal knots(1, 5);
+  TColStd_Array1OfInteger multiplicities(1, 5);
+  for (int k = 0; k < 5; ++k)
+  {
+    knots(k + 1) = k;
+    multiplicities(k + 1) = k == 0 || k == 4 ? 3 : 2;
+  }
+  const Handle(Geom_BSplineCurve) section =
+    new Geom_BSplineCurve(polesArray, knots, multiplicities, 2);
+  const Handle(Geom_SurfaceOfLinearExtrusion) walls =
+    new Geom_SurfaceOfLinearExtrusion(section, gp_Dir(0, 0, 1));
+  BRepBuilderAPI_Sewing sewing(1e-6);
+  sewing.Add(BRepBuilderAPI_MakeFace(walls, 0, 4, 0, 10, 1e-7).Face());
+  for (const double z : { 0.0, 10.0 })
+  {
+    BRepBuilderAPI_MakePolygon cap(
+      gp_Pnt(0, 0, z), gp_Pnt(10, 0, z), gp_Pnt(10, 10, z), gp_Pnt(0, 10, z), Standard_True);
+    sewing.Add(BRepBuilderAPI_MakeFace(cap.Wire(), Standard_True).Face());
+  }
+  sewing.Perform();
+  ShapeFix_Solid fix;
+  fix.Init(BRepBuilderAPI_MakeSolid(TopoDS::Shell(sewing.SewedShape())).Solid());
+  fix.Perform();
+  return fix.Solid();
+}
+
+// Two such blocks side by side, each touching the other inside its face of walls (as the
+// quarter tubes of occt__OCC17026-1.igs, whose flat ends are inside the one face of each): the
+// General Fuse alone does not split those faces where they touch (no face shared, and the
+// meshes would not conform); divided at their creases first, the blocks share one face.
+TEST(AssemblySolids, PartsTouchingInsideACreasedFaceAreGlued)
+{
+  gp_Trsf shift;
+  shift.SetTranslation(gp_Vec(10, 0, 0));
+  const TopoDS_Shape parts[] = {
+    blockWithOneWallFace(), BRepBuilderAPI_Transform(blockWithOneWallFace(), shift, true).Shape()
+  };
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const auto& part : parts)
+  {
+    builder.Add(compound, part);
+  }
+  const std::string path = tempPath("creased_block.brep");
+  ASSERT_TRUE(BRepTools::Write(compound, path.c_str()));
+  const auto r = load(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 2);
+  expectOutwardAndValid(r, 2000.0);
   EXPECT_EQ(sharedFaces(r.shape), 1) << joined(r.warnings);
   std::remove(path.c_str());
 }
