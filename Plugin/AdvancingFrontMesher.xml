@@ -207,7 +207,9 @@
         The input is any closed triangle surface (the B-Rep Surface Mesh output, or an STL or
         VTK surface): linear or quadratic triangles in one or more closed shells; a cell array
         SolidId groups shells into solids, each meshed on its own, and a shell inside another is a
-        cavity. The front advances from the surface inwards, sharpest edge first, by the trimming,
+        cavity. Triangles with a negative SolidId (faces of no solid) are left out, with a warning
+        that names their faces and where they are open; an input of nothing else is an error. The
+        front advances from the surface inwards, sharpest edge first, by the trimming,
         wedging, digging, splitting, local finishing and octahedral operators, each element
         passing the overlap, node-face distance and edge distance checks. Output port 0 is the
         tetrahedral mesh (4-node, or 10-node with the input's curved boundary mid-nodes) with the
