@@ -1,10 +1,10 @@
 #include "BRepSurfaceMesher.h"
 
 #include "BRepFaceSurface.h"
-#include "OCCT/CreaseSplit.h"
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "MidsideNode.h"
+#include "OCCT/CreaseSplit.h"
 #include "ParallelFor.h"
 #include "SurfaceIntersections.h"
 #include "WallThickness.h"

@@ -75,6 +75,23 @@ afm::BRepLoadResult load(const std::string& path)
   return afm::loadBRepFile(path, afm::BRepLoadOptions());
 }
 
+// The parts as one compound in a BRep file, read back.
+afm::BRepLoadResult loadAsBRep(const std::vector<TopoDS_Shape>& parts, const std::string& name)
+{
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const auto& part : parts)
+  {
+    builder.Add(compound, part);
+  }
+  const std::string path = tempPath(name);
+  EXPECT_TRUE(BRepTools::Write(compound, path.c_str()));
+  afm::BRepLoadResult result = load(path);
+  std::remove(path.c_str());
+  return result;
+}
+
 std::string joined(const std::vector<std::string>& warnings)
 {
   std::string text;
@@ -238,25 +255,15 @@ TEST(AssemblySolids, OverlappingSolidsAreNamedAndTheOthersGlued)
 // turned outwards before gluing and the two share their contact.
 TEST(AssemblySolids, AnInsideOutFileSolidIsTurnedOutwardsBeforeGluing)
 {
-  const TopoDS_Shape parts[] = {
+  const std::vector<TopoDS_Shape> parts{
     BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(),
     BRepPrimAPI_MakeBox(gp_Pnt(10, 2, 2), 5, 5, 5).Shape().Reversed(),
   };
-  BRep_Builder builder;
-  TopoDS_Compound compound;
-  builder.MakeCompound(compound);
-  for (const auto& part : parts)
-  {
-    builder.Add(compound, part);
-  }
-  const std::string path = tempPath("inside_out.brep");
-  ASSERT_TRUE(BRepTools::Write(compound, path.c_str()));
-  const auto r = load(path);
+  const auto r = loadAsBRep(parts, "inside_out.brep");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.summary.solids, 2);
   expectOutwardAndValid(r, 1125.0);
   EXPECT_EQ(sharedFaces(r.shape), 1) << joined(r.warnings);
-  std::remove(path.c_str());
 }
 
 // A 10 x 10 x 10 block whose four walls are one face: a degree-2 B-spline section around the
@@ -305,22 +312,12 @@ TEST(AssemblySolids, PartsTouchingInsideACreasedFaceAreGlued)
 {
   gp_Trsf shift;
   shift.SetTranslation(gp_Vec(10, 0, 0));
-  const TopoDS_Shape parts[] = {
+  const std::vector<TopoDS_Shape> parts{
     blockWithOneWallFace(), BRepBuilderAPI_Transform(blockWithOneWallFace(), shift, true).Shape()
   };
-  BRep_Builder builder;
-  TopoDS_Compound compound;
-  builder.MakeCompound(compound);
-  for (const auto& part : parts)
-  {
-    builder.Add(compound, part);
-  }
-  const std::string path = tempPath("creased_block.brep");
-  ASSERT_TRUE(BRepTools::Write(compound, path.c_str()));
-  const auto r = load(path);
+  const auto r = loadAsBRep(parts, "creased_block.brep");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.summary.solids, 2);
   expectOutwardAndValid(r, 2000.0);
   EXPECT_EQ(sharedFaces(r.shape), 1) << joined(r.warnings);
-  std::remove(path.c_str());
 }
