@@ -178,7 +178,6 @@ TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input)
                                          canonical[ids->GetId(2)] };
     if (solid < 0)
     {
-      ++result.skippedOpenTriangles;
       openTriangles.push_back(corners);
       openFaceIds.insert(faceIds ? static_cast<int>(faceIds->GetComponent(c, 0)) : 0);
       continue;

@@ -18,11 +18,11 @@ struct TriangleSurfaceInput
 {
   bool ok = false;
   std::string error;
-  bool quadratic = false;       // every triangle is VTK_QUADRATIC_TRIANGLE
-  VolumeMeshingInput volume;    // one closed surface per solid; curved edge mid-nodes
-  int skippedOpenTriangles = 0; // triangles with SolidId < 0: faces that bound no solid
-  // Those faces by FaceId, with the mesh edges along which they are open and where the first
-  // is: "faces 2, 5 and 6, open along 16 mesh edges (one near (x, y, z))"; empty without them.
+  bool quadratic = false;    // every triangle is VTK_QUADRATIC_TRIANGLE
+  VolumeMeshingInput volume; // one closed surface per solid; curved edge mid-nodes
+  // The triangles with SolidId < 0 (faces that bound no solid, left out) by FaceId, with the
+  // mesh edges along which they are open and where the first is: "faces 2, 5 and 6, open along
+  // 16 mesh edges (one near (x, y, z))"; empty without them.
   std::string openFaces;
   // Solids meeting at nodes without a face they share there, and solids overlapping (the same
   // boundary triangle on the same side of both): one message each.
@@ -31,12 +31,12 @@ struct TriangleSurfaceInput
 
 // Reads the triangles of `input`, merging points with identical coordinates, and groups them by
 // the cell array "SolidId" when present (each keeps its cell array "FaceId", else face 0)
-// (triangles with a negative SolidId, faces of no solid, are skipped and counted). Other cell types
-// than (quadratic) triangles, vertices and lines give an error. Two solids share a node only
-// through a face they both bound from opposite sides (a glued interface): solids that touch along
-// an edge or at a point only, or that overlap, get separate copies of the node, so that each
-// solid's tetrahedra have an edge-manifold boundary and no face is used by tets on its same side
-// twice.
+// (triangles with a negative SolidId, faces of no solid, are skipped and described in
+// openFaces). Other cell types than (quadratic) triangles, vertices and lines give an error. Two
+// solids share a node only through a face they both bound from opposite sides (a glued interface):
+// solids that touch along an edge or at a point only, or that overlap, get separate copies of the
+// node, so that each solid's tetrahedra have an edge-manifold boundary and no face is used by tets
+// on its same side twice.
 TriangleSurfaceInput extractTriangleSurface(vtkDataSet* input);
 }
 

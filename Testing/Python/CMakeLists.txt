@@ -164,6 +164,10 @@ endforeach()
 # The solving examples end to end (ccx and xvfb-run; skipped without them).
 afm_add_python_test(example.solver LABEL solver TIMEOUT 900
   COMMAND ${AFM_PVPYTHON} ${here}/test_solver_examples.py ${AFM_PVPYTHON})
+# `xvfb-run -a` picks the first free display number, and two starting at once can pick the same:
+# the tests that start an X server never run together.
+set_tests_properties(reader.gui quality.gui surface.face_sizes.gui example.solver
+  PROPERTIES RESOURCE_LOCK xvfb)
 
 # The solver-format writers end to end (IO/SolverFormats, afm-mesh -o .inp/.msh): ccx runs a
 # deck including the .inp (reaction = pressure x area, no Jacobian complaints), gmsh reads the
