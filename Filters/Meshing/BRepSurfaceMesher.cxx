@@ -345,18 +345,19 @@ void SurfaceMesher::addFaceSize(int face, double requested)
 // An edge whose 3D curve is one point within the tolerance, or lies inside its vertex's
 // tolerance (a pole or apex written without the degenerate flag, a sliver edge, a circle or a
 // stub smaller than the sewing tolerance whose ends sewing merged): meshed like a degenerate
-// edge, one node.
-bool collapsedEdge(const TopoDS_Edge& edge, double tolerance)
+// edge, one node. Returns how far apart the surface points along it may be and still be that
+// node (0 for a degenerate edge), or -1 when the edge is not collapsed.
+double collapsedEdgeTolerance(const TopoDS_Edge& edge, double tolerance)
 {
   if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
   {
-    return true;
+    return 0;
   }
   TopoDS_Vertex first, last;
   TopExp::Vertices(edge, first, last);
   if (first.IsNull() || !first.IsSame(last))
   {
-    return false;
+    return -1;
   }
   BRepAdaptor_Curve curve(edge);
   const double t0 = curve.FirstParameter(), t1 = curve.LastParameter();
@@ -369,7 +370,8 @@ bool collapsedEdge(const TopoDS_Edge& edge, double tolerance)
     onePoint = onePoint && p.Distance(p0) <= tolerance;
     inVertex = inVertex && p.Distance(vertex) <= vertexTolerance;
   }
-  return onePoint || inVertex;
+  // Two points within the vertex's tolerance of it are within twice that of each other.
+  return onePoint || inVertex ? std::max(tolerance, 2 * vertexTolerance) : -1;
 }
 
 // The oriented edges of a wire in loop order. BRepTools_WireExplorer stops early on wires it
@@ -478,14 +480,14 @@ void SurfaceMesher::meshEdges()
   // the edges of a loop that would get fewer than three nodes (minimumEdgeSegments).
   const int edgeCount = Edges.Extent();
   std::vector<EdgeLoopRole> roles(edgeCount);
-  std::vector<char> collapsed(edgeCount, 0);
+  std::vector<double> collapsedTolerance(edgeCount, -1); // collapsedEdgeTolerance
   for (int e = 1; e <= edgeCount; ++e)
   {
     const TopoDS_Edge edge = TopoDS::Edge(Edges(e).Oriented(TopAbs_FORWARD));
     const double tolerance = std::max(BRep_Tool::Tolerance(edge), 1e-9 * diagonal);
-    collapsed[e - 1] = collapsedEdge(edge, tolerance);
-    roles[e - 1].collapsed = collapsed[e - 1] != 0;
-    if (collapsed[e - 1])
+    collapsedTolerance[e - 1] = collapsedEdgeTolerance(edge, tolerance);
+    roles[e - 1].collapsed = collapsedTolerance[e - 1] >= 0;
+    if (roles[e - 1].collapsed)
     {
       continue;
     }
@@ -522,18 +524,13 @@ void SurfaceMesher::meshEdges()
     const int lastNode = last.IsNull() ? -1 : Vertices.FindIndex(last) - 1;
     double t0, t1;
     BRep_Tool::Range(edge, t0, t1);
-    if (collapsed[e - 1])
+    if (roles[e - 1].collapsed)
     {
       // A pole or apex: one 3D point, two ends in the parameter plane.
       mesh.parameters = { t0, t1 };
       mesh.nodes = { firstNode, firstNode };
       mesh.mids = { firstNode };
-      if (!BRep_Tool::Degenerated(edge) && BRep_Tool::IsGeometric(edge))
-      {
-        // Two points within the vertex's tolerance of it are within twice that of each other.
-        mesh.collapsedTolerance = std::max(
-          { BRep_Tool::Tolerance(edge), 1e-9 * diagonal, 2 * BRep_Tool::Tolerance(first) });
-      }
+      mesh.collapsedTolerance = collapsedTolerance[e - 1];
       continue;
     }
     BRepAdaptor_Curve curve(edge);
