@@ -63,6 +63,12 @@ def write_xml(writer, path, data):
         raise RuntimeError("could not write " + path)
 
 
+# -noreset: Xvfb otherwise resets whenever its last client disconnects, and a window opened during
+# that reset gets "bad X server connection" and aborts (example.solver with both cores busy: 1 run
+# in 5 before, none in 10 with it).
+XVFB_SERVER_ARGS = "-screen 0 1280x1024x24 -noreset"
+
+
 def run_gui_script(script, extra_env, timeout, test_scripts=(), macros=()):
     """Runs `script` in the paraview GUI under Xvfb with the plugin on PV_PLUGIN_PATH and returns
     (exit code, log), or (None, log) if it did not finish within `timeout` seconds. A private
@@ -83,7 +89,7 @@ def run_gui_script(script, extra_env, timeout, test_scripts=(), macros=()):
         os.makedirs(folder, exist_ok=True)
         import shutil
         shutil.copy(macro, folder)
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "paraview", "--dr",
+    cmd = ["xvfb-run", "-a", "-s", XVFB_SERVER_ARGS, "paraview", "--dr",
            "--script=" + script] + ["--test-script=" + t for t in test_scripts] + ["--exit"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, start_new_session=True)

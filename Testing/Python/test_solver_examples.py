@@ -24,10 +24,11 @@ out = tempfile.mkdtemp()
 
 
 def run(example, *arguments):
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", pvpython,
+    cmd = ["xvfb-run", "-a", "-s", T.XVFB_SERVER_ARGS, pvpython,
            os.path.join(T.SOURCE_DIR, "Examples", example)] + list(arguments)
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
-    print(p.stdout[-3000:], p.stderr[-2000:])
+    errors = [line for line in p.stderr.splitlines() if "ERR|" in line]
+    print(p.stdout[-3000:], "\n".join(errors[:5]), p.stderr[-2000:])
     c.check(p.returncode == 0, "%s: exit code %d" % (example, p.returncode))
     return p.stdout
 
