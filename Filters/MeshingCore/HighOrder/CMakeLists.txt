@@ -4,7 +4,7 @@ add_library(afm_highorder
   QuadraticTetJacobian.cxx
   CurvedMeshRepair.cxx)
 target_include_directories(afm_highorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(afm_highorder PUBLIC afm_threads Eigen3::Eigen)
+target_link_libraries(afm_highorder PUBLIC afm_threads Eigen3::Eigen PRIVATE afm_geometry)
 target_compile_options(afm_highorder PRIVATE ${AFM_WARNING_FLAGS})
 
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)

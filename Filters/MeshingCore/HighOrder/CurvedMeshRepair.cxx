@@ -2,6 +2,7 @@
 
 #include "ParallelFor.h"
 #include "QuadraticTetJacobian.h"
+#include "Quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,9 @@
 //     normalized minimum Bezier coefficient for invalid ones (<= 0), so raising it drives the
 //     certified bound positive. A moved free corner carries its free edge mid-nodes by half its
 //     displacement, so the moved edges keep their curvature. No node gets farther than half the
-//     mean edge length around it from its input position.
+//     mean edge length around it from its input position, and no corner tetrahedron gets a
+//     dihedral angle below both its own smallest one and kCornerDihedralFloorDegrees: a valid
+//     curved element on a sliver is no repair (moving corners so had made 0.24 degree slivers).
 //  3. Straightening (last resort, optional). A fixed mid-node of a still-invalid element is moved
 //     to its straight midpoint, the free nodes around it are reset to their input and step 2 is
 //     re-run there; kept only if fewer elements are invalid (or the element improved and nothing
@@ -120,6 +123,7 @@ public:
     }
     valid_.resize(tets.size());
     score_.resize(tets.size());
+    cornerCosine_.resize(tets.size());
     // Every element's verdict on its own: the one part of the repair that sees the whole mesh.
     parallelFor(tets.size(),
                 threads_,
@@ -128,6 +132,7 @@ public:
                 {
                   for (size_t t = begin; t < end; ++t)
                   {
+                    cornerCosine_[t] = cornerCosine(int(t));
                     evaluate(int(t), valid_[t], score_[t]);
                     if (!valid_[t] && isValidElement(gather(int(t))))
                     {
@@ -296,6 +301,7 @@ public:
       const std::vector<Vector3d> savedPoints = points_;
       const std::vector<char> savedValid = valid_;
       const std::vector<double> savedScore = score_;
+      const std::vector<double> savedCornerCosine = cornerCosine_;
       // Undo what the optimization fitted to the curved edge: the free nodes of its elements go
       // back to where they were on input.
       std::vector<int> reset{ m };
@@ -314,7 +320,10 @@ public:
       std::sort(touched.begin(), touched.end());
       touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
       for (int s : touched)
+      {
         evaluate(s, valid_[s], score_[s]);
+        cornerCosine_[s] = cornerCosine(s);
+      }
       for (int s : touched)
         if (!valid(s))
           optimizeAround(s);
@@ -328,6 +337,7 @@ public:
       points_ = savedPoints;
       valid_ = savedValid;
       score_ = savedScore;
+      cornerCosine_ = savedCornerCosine;
     }
     return false;
   }
@@ -392,6 +402,13 @@ private:
     const Vector3d a = x[1] - x[0], b = x[2] - x[0], c = x[3] - x[0];
     const double scale = std::max({ a.squaredNorm(), b.squaredNorm(), c.squaredNorm() });
     return a.dot(b.cross(c)) > 1e-12 * scale * std::sqrt(scale);
+  }
+
+  // The cosine of the smallest dihedral angle of t's corner tetrahedron.
+  double cornerCosine(int t) const
+  {
+    const auto& n = tets_[t];
+    return maxDihedralCosine(points_[n[0]], points_[n[1]], points_[n[2]], points_[n[3]]);
   }
 
   static bool isValidElement(const QuadraticTetNodes& x)
@@ -468,7 +485,8 @@ private:
       points_[m.node] = m.position;
     }
     std::vector<char> newValid(affected.size());
-    std::vector<double> newScore(affected.size()), before, after;
+    std::vector<double> newScore(affected.size()), newCornerCosine(affected.size()), before, after;
+    const double floorCosine = std::cos(kCornerDihedralFloorDegrees * M_PI / 180.0);
     int invalidBefore = 0, invalidAfter = 0;
     bool breaksValid = false;
     for (size_t i = 0; i < affected.size(); ++i)
@@ -477,6 +495,8 @@ private:
       evaluate(t, newValid[i], newScore[i]);
       // Never invert a corner tet, not even of an element that is still invalid.
       breaksValid = breaksValid || (valid_[t] && !newValid[i]) || !cornersPositive(gather(t));
+      newCornerCosine[i] = cornerCosine(t);
+      breaksValid = breaksValid || newCornerCosine[i] > std::max(cornerCosine_[t], floorCosine);
       invalidBefore += valid_[t] ? 0 : 1;
       invalidAfter += newValid[i] ? 0 : 1;
       before.push_back(score_[t]);
@@ -493,6 +513,7 @@ private:
     {
       valid_[affected[i]] = newValid[i];
       score_[affected[i]] = newScore[i];
+      cornerCosine_[affected[i]] = newCornerCosine[i];
     }
     return true;
   }
@@ -590,6 +611,7 @@ private:
   }
 
   static constexpr size_t kMinTetsPerThread = 2048;
+  static constexpr double kCornerDihedralFloorDegrees = 10.0;
   const int threads_;
   std::vector<Vector3d>& points_;
   const std::vector<Vector3d> input_;
@@ -602,6 +624,7 @@ private:
   std::vector<double> reach_; // how far a node may get from its input position
   std::vector<char> valid_;
   std::vector<double> score_;
+  std::vector<double> cornerCosine_; // cornerCosine(t), kept up to date with the moves
 };
 
 } // namespace

@@ -1,7 +1,7 @@
 // Repair of 10-node tetrahedra that are inverted somewhere (det J <= 0 at some point, decided
 // exactly with the Bezier bounds of QuadraticTetJacobian.h) after the curved boundary mid-nodes
-// were put on the CAD geometry: move free nodes, straighten a boundary edge only as the last
-// resort.
+// were put on the CAD geometry: move free nodes (no corner tetrahedron made a sliver), straighten a
+// boundary edge only as the last resort.
 #pragma once
 
 #include <Eigen/Dense>

@@ -1,3 +1,3 @@
 afm_add_gtest(afm_highorder_tests
   SOURCES TestQuadraticTetJacobian.cxx TestCurvedMeshRepair.cxx CurvedMeshFixtures.cxx
-  LIBS afm_highorder)
+  LIBS afm_highorder afm_geometry)

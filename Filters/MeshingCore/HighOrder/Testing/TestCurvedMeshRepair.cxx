@@ -1,6 +1,7 @@
 #include "CurvedMeshFixtures.h"
 #include "CurvedMeshRepair.h"
 #include "QuadraticTetJacobian.h"
+#include "Quality.h"
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,15 @@ afm::QuadraticTetNodes nodesOf(const CurvedMesh& mesh, int t)
   return x;
 }
 
+std::vector<double> cornerDihedrals(const CurvedMesh& mesh)
+{
+  std::vector<double> angles;
+  for (const auto& tet : mesh.tets)
+    angles.push_back(afm::minDihedralAngle(
+      mesh.points[tet[0]], mesh.points[tet[1]], mesh.points[tet[2]], mesh.points[tet[3]]));
+  return angles;
+}
+
 std::vector<bool> validity(const CurvedMesh& mesh)
 {
   std::vector<bool> valid;
@@ -31,12 +41,14 @@ std::vector<bool> validity(const CurvedMesh& mesh)
 }
 
 // Repairs the mesh and checks what must hold whatever the case: the report matches an independent
-// recount, no valid element became invalid, and only straightened boundary mid-nodes moved, onto
-// their straight midpoints.
+// recount, no valid element became invalid, no corner tetrahedron got a dihedral angle below both
+// its own smallest one and 10 degrees, and only straightened boundary mid-nodes moved, onto their
+// straight midpoints.
 afm::CurvedRepairReport repairAndCheck(CurvedMesh& mesh, bool allowStraightening = true)
 {
   const std::vector<Vector3d> before = mesh.points;
   const std::vector<bool> validBefore = validity(mesh);
+  const std::vector<double> anglesBefore = cornerDihedrals(mesh);
   const afm::CurvedRepairReport report =
     afm::repairCurvedTets(mesh.points, mesh.tets, mesh.fixed, allowStraightening);
   EXPECT_EQ(report.invalidBefore, int(std::count(validBefore.begin(), validBefore.end(), false)));
@@ -49,6 +61,10 @@ afm::CurvedRepairReport repairAndCheck(CurvedMesh& mesh, bool allowStraightening
       EXPECT_TRUE(validAfter[t]) << "tet " << t << " made invalid";
     }
   }
+  const std::vector<double> anglesAfter = cornerDihedrals(mesh);
+  for (size_t t = 0; t < anglesBefore.size(); ++t)
+    EXPECT_GE(anglesAfter[t], std::min(anglesBefore[t], 10.0) - 1e-9)
+      << "tet " << t << " made a sliver: " << anglesBefore[t] << " degrees before";
   int movedFixed = 0;
   for (const auto& tet : mesh.tets)
     for (int k = 0; k < 10; ++k)
@@ -104,6 +120,19 @@ TEST(CurvedMeshRepair, ThinLayerOverCavityIsRepairedByInteriorMoves)
       worst = std::min(worst, afm::scaledJacobian(nodesOf(mesh, t)));
     EXPECT_GT(worst, 0.0);
   }
+}
+
+TEST(CurvedMeshRepair, CornerMovesMakeNoSlivers)
+{
+  // The first layer 0.05 thick under an outer sphere of radius 1.2: all 160 inverted elements are
+  // repaired by interior moves. Moving corners without the dihedral floor took the smallest
+  // dihedral angle from 4.83 to 0.01 degrees (124 corner tets below min(their own, 10 degrees));
+  // repairAndCheck() fails on that.
+  CurvedMesh mesh = afm::testing::sphereCavity(1, 0.05, 1.2);
+  const afm::CurvedRepairReport report = repairAndCheck(mesh);
+  EXPECT_EQ(report.invalidBefore, 160);
+  EXPECT_EQ(report.invalidAfter, 0);
+  EXPECT_EQ(report.straightenedEdges, 0);
 }
 
 TEST(CurvedMeshRepair, InteriorInversionNeedsFreeMidNodesOnly)
