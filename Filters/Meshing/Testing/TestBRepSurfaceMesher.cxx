@@ -19,11 +19,13 @@
 #include <BRep_Builder.hxx>
 #include <Geom2d_Line.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
 #include <Geom_SurfaceOfLinearExtrusion.hxx>
 #include <Geom_ToroidalSurface.hxx>
 #include <TColStd_Array1OfInteger.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array1OfPnt.hxx>
+#include <TColgp_Array2OfPnt.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -300,6 +302,37 @@ TEST(BRepSurfaceMesher, CreasedFaceIsMeshedSideBySide)
   const afm::CreaseSplit smoothSplit = afm::splitFacesAtCreases(smooth);
   EXPECT_EQ(smoothSplit.creasedFaces, 1);
   EXPECT_EQ(smoothSplit.originalFace, std::vector<int>(2, 0));
+}
+
+// A knot line that is a crease across a wall but runs on through a flat part of the same face
+// (as each corner's knot line of a B-spline tube with flat end caps runs on to the cap's centre)
+// is divided in the wall only. Degree 1 both ways, C0 at u = 1 and v = 1: for u <= 1 the plane
+// z = 0, whose speed along v jumps 9 times at v = 1 (flat: a kink of the parameters alone); for
+// u >= 1 a wall that turns there. Three pieces: the flat part whole, the wall in two. Dividing at
+// every line that is a crease somewhere made four, cutting the flat part too.
+TEST(BRepSurfaceMesher, CreaseRunningIntoAFlatPartDividesTheWallOnly)
+{
+  const double y[3] = { 0, 1, 10 }, tilt[3] = { 0, 0, 1 };
+  TColgp_Array2OfPnt poles(0, 2, 0, 2); // from 0: GCC 12 warns about OCCT's row table from 1
+  for (int j = 0; j < 3; ++j)
+  {
+    poles(0, j) = gp_Pnt(0, y[j], 0);
+    poles(1, j) = gp_Pnt(1, y[j], 0);
+    poles(2, j) = gp_Pnt(1 + tilt[j], y[j], 1);
+  }
+  TColStd_Array1OfReal knots(1, 3);
+  TColStd_Array1OfInteger multiplicities(1, 3);
+  for (int k = 0; k < 3; ++k)
+  {
+    knots(k + 1) = k;
+    multiplicities(k + 1) = k == 1 ? 1 : 2;
+  }
+  Handle(Geom_BSplineSurface) surface =
+    new Geom_BSplineSurface(poles, knots, knots, multiplicities, multiplicities, 1, 1);
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(surface, 1e-7);
+  const afm::CreaseSplit split = afm::splitFacesAtCreases(face);
+  EXPECT_EQ(split.creasedFaces, 1);
+  EXPECT_EQ(split.originalFace, std::vector<int>(3, 0));
 }
 
 TEST(BRepSurfaceMesher, SameMeshOnAnyNumberOfThreadsMultiFaceModel)

@@ -773,51 +773,95 @@ FaceMesh meshOnScaledParameterPlane(const ParametricSurface& surface,
   return mesh;
 }
 
-FaceMesh meshOnProjectionPlane(const ParametricSurface& surface,
-                               const SizeFunction& sizeField,
-                               const std::vector<BoundaryLoop>& inputLoops,
-                               const FaceMesherOptions& options,
-                               std::string& message)
+// The face sampled at its boundary nodes and on a grid of uv points inside its loops.
+struct FaceSamples
 {
-  // Sample the face: its boundary nodes and a grid of uv points inside its loops.
-  std::vector<Eigen::Vector2d> seeds;
-  std::vector<Eigen::Vector3d> boundaryPoints;
+  std::vector<Eigen::Vector2d> seeds;          // uv of all samples, the boundary nodes first
+  std::vector<Eigen::Vector3d> boundaryPoints; // the boundary nodes in 3D
+  std::vector<Eigen::Vector3d> normals;        // unit normals where the parameters are regular
+  std::vector<SurfaceDerivatives> derivatives; // there
+  Eigen::Vector3d meanNormal = Eigen::Vector3d::Zero();
+  int singular = 0; // samples on a pole (no normal)
+};
+
+FaceSamples sampleFace(const ParametricSurface& surface, const std::vector<BoundaryLoop>& loops)
+{
+  FaceSamples samples;
   Eigen::Vector2d lo(std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
-  for (const BoundaryLoop& loop : inputLoops)
+  for (const BoundaryLoop& loop : loops)
     for (const BoundaryNode& node : loop)
     {
-      seeds.push_back(node.uv);
-      boundaryPoints.push_back(surface.point(node.uv.x(), node.uv.y()));
+      samples.seeds.push_back(node.uv);
+      samples.boundaryPoints.push_back(surface.point(node.uv.x(), node.uv.y()));
       lo = lo.cwiseMin(node.uv);
       hi = hi.cwiseMax(node.uv);
     }
-  if (seeds.size() < 3 || !lo.allFinite() || !hi.allFinite())
-  {
-    message = "too few boundary nodes";
-    return failure(FaceMeshStatus::InvalidInput, message);
-  }
+  if (samples.seeds.size() < 3 || !lo.allFinite() || !hi.allFinite())
+    return samples;
   const int grid = 24;
   for (int i = 0; i <= grid; ++i)
     for (int j = 0; j <= grid; ++j)
     {
       const Eigen::Vector2d uv(lo.x() + (hi.x() - lo.x()) * (i + 0.5) / (grid + 1),
                                lo.y() + (hi.y() - lo.y()) * (j + 0.5) / (grid + 1));
-      if (insideLoops(inputLoops, uv))
-        seeds.push_back(surface.clampParameters(uv));
+      if (insideLoops(loops, uv))
+        samples.seeds.push_back(surface.clampParameters(uv));
     }
-  // Unit normals where the parametrization is regular (not on poles).
-  std::vector<Eigen::Vector3d> normals;
-  Eigen::Vector3d meanNormal = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector2d& uv : seeds)
+  for (const Eigen::Vector2d& uv : samples.seeds)
   {
     const SurfaceDerivatives d = surface.derivatives(uv.x(), uv.y());
     const Eigen::Vector3d n = d.su.cross(d.sv);
     if (!(n.norm() > 1e-6 * d.su.norm() * d.sv.norm()) || !n.allFinite())
+    {
+      ++samples.singular;
       continue;
-    normals.push_back(n.normalized());
-    meanNormal += normals.back();
+    }
+    samples.normals.push_back(n.normalized());
+    samples.derivatives.push_back(d);
+    samples.meanNormal += samples.normals.back();
+  }
+  return samples;
+}
+
+// A flat face (normals within half a degree) whose parameters are not an affine map of the plane:
+// they stretch, kink at a C0 knot line or run into a pole, as in a flat B-spline cap spanned from
+// its centre. Its parameter plane distorts what its projection plane shows as it is.
+bool flatWithNonAffineParameters(const FaceSamples& samples)
+{
+  if (samples.normals.size() < 3)
+    return false;
+  const Eigen::Vector3d mean = samples.meanNormal.normalized();
+  const double flatCosine = std::cos(0.5 * M_PI / 180.0);
+  for (const Eigen::Vector3d& n : samples.normals)
+    if (n.dot(mean) < flatCosine)
+      return false;
+  if (samples.singular > 0)
+    return true;
+  const SurfaceDerivatives& first = samples.derivatives.front();
+  for (const SurfaceDerivatives& d : samples.derivatives)
+    if ((d.su - first.su).norm() > 1e-2 * first.su.norm() ||
+        (d.sv - first.sv).norm() > 1e-2 * first.sv.norm())
+      return true;
+  return false;
+}
+
+FaceMesh meshOnProjectionPlane(const ParametricSurface& surface,
+                               const SizeFunction& sizeField,
+                               const std::vector<BoundaryLoop>& inputLoops,
+                               const FaceMesherOptions& options,
+                               const FaceSamples& samples,
+                               std::string& message)
+{
+  const std::vector<Eigen::Vector2d>& seeds = samples.seeds;
+  const std::vector<Eigen::Vector3d>& boundaryPoints = samples.boundaryPoints;
+  const std::vector<Eigen::Vector3d>& normals = samples.normals;
+  const Eigen::Vector3d& meanNormal = samples.meanNormal;
+  if (boundaryPoints.size() < 3)
+  {
+    message = "too few boundary nodes";
+    return failure(FaceMeshStatus::InvalidInput, message);
   }
   if (normals.empty())
   {
@@ -911,6 +955,16 @@ FaceMesh meshFace(const ParametricSurface& surface,
                   const std::vector<BoundaryLoop>& loops,
                   const FaceMesherOptions& options)
 {
+  const FaceSamples samples =
+    options.fallbacks && !loops.empty() ? sampleFace(surface, loops) : FaceSamples();
+  std::string planeMessage;
+  if (flatWithNonAffineParameters(samples))
+  {
+    FaceMesh projected =
+      meshOnProjectionPlane(surface, sizeField, loops, options, samples, planeMessage);
+    if (projected.status == FaceMeshStatus::Ok)
+      return projected;
+  }
   FaceMesh mesh = meshOnParameterPlane(surface, sizeField, loops, options);
   if (mesh.status == FaceMeshStatus::Ok || !options.fallbacks || loops.empty())
     return mesh;
@@ -932,8 +986,8 @@ FaceMesh meshFace(const ParametricSurface& surface,
     scaled.parameterPlaneMessage = mesh.message;
     return scaled;
   }
-  std::string planeMessage;
-  FaceMesh projected = meshOnProjectionPlane(surface, sizeField, loops, options, planeMessage);
+  FaceMesh projected =
+    meshOnProjectionPlane(surface, sizeField, loops, options, samples, planeMessage);
   if (projected.status == FaceMeshStatus::Ok)
   {
     projected.parameterPlaneMessage = mesh.message;

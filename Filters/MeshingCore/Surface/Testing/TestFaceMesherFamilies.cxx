@@ -407,5 +407,81 @@ TEST(FaceMesherFamilies, SeamCopiesOfAWideCylinderAreNotOneSpot)
   EXPECT_NEAR(meshArea(mesh), exact, 0.01 * exact);
 }
 
+// A flat rectangle written as a B-spline end cap is: spanned from its centre, u from the centre
+// (a pole) to the rim, v once around the rim, degree 1 in v with a C0 knot at each corner. Its
+// parameter plane squeezes the long sides' quarters into the same v range as the short sides'
+// and kinks at the diagonals (occt__OCC17026-1.igs's caps, 900 x 36000); its plane shows the
+// rectangle as it is, so the face is meshed there.
+class CentreSpannedRectangle : public ParametricSurface
+{
+public:
+  CentreSpannedRectangle(double halfWidth, double halfHeight)
+    : a_(halfWidth)
+    , b_(halfHeight)
+  {
+  }
+  Eigen::Vector3d point(double u, double v) const override { return u * rim(v); }
+  SurfaceDerivatives derivatives(double u, double v) const override
+  {
+    return { rim(v), u * rimTangent(v) };
+  }
+  double uMin() const override { return 0; }
+  double uMax() const override { return 1; }
+  double vMin() const override { return 0; }
+  double vMax() const override { return 4; }
+  double vPeriod() const override { return 4; }
+
+private:
+  // Counter-clockwise from the corner (a, -b): one side per unit of v.
+  Eigen::Vector3d corner(int k) const
+  {
+    const double x[4] = { a_, a_, -a_, -a_ }, y[4] = { -b_, b_, b_, -b_ };
+    return { x[((k % 4) + 4) % 4], y[((k % 4) + 4) % 4], 0 };
+  }
+  int side(double v) const { return std::min(3, std::max(0, int(std::floor(v)))); }
+  Eigen::Vector3d rim(double v) const
+  {
+    const int k = side(v);
+    return corner(k) + (v - k) * (corner(k + 1) - corner(k));
+  }
+  Eigen::Vector3d rimTangent(double v) const { return corner(side(v) + 1) - corner(side(v)); }
+  double a_, b_;
+};
+
+TEST(FaceMesherFamilies, FlatCapSpannedFromItsCentreIsMeshedOnItsPlane)
+{
+  const double halfWidth = 0.5, halfHeight = 10;
+  CentreSpannedRectangle cap(halfWidth, halfHeight);
+  UniformSizeField size(0.3);
+  NodeRegistry ids;
+  BoundaryLoop loop;
+  appendSegment(loop, cap, size, ids, V2(0, 0), V2(1, 0)); // seam, centre to corner
+  for (int k = 0; k < 4; ++k)
+    appendSegment(loop, cap, size, ids, V2(1, k), V2(1, k + 1)); // the rim
+  appendSegment(loop, cap, size, ids, V2(1, 4), V2(0, 4));       // seam back
+  appendSegment(loop, cap, size, ids, V2(0, 4), V2(0, 0));       // the pole
+  const std::vector<BoundaryLoop> loops{ loop };
+
+  const FaceMesh mesh = meshFace(cap, size, loops);
+  ASSERT_EQ(mesh.status, FaceMeshStatus::Ok) << mesh.message;
+  EXPECT_TRUE(mesh.planeSurface) << "meshed on its plane";
+  expectValidMesh(mesh, cap, loops);
+  const double exact = 4 * halfWidth * halfHeight;
+  EXPECT_NEAR(meshArea(mesh), exact, 1e-9 * exact);
+  const MeshStatistics stats = measure(mesh, size);
+  std::cout << "[quality] centre-spanned flat cap: " << stats.summary() << std::endl;
+  EXPECT_GE(stats.minAngle, 20.0);
+  EXPECT_GE(stats.meanRadiusRatio, 0.9);
+
+  // Its parameter plane alone makes worse triangles (measured: min angle 2.9, mean 2r/R 0.64).
+  const FaceMesh plain = meshFace(cap, size, loops, parameterPlaneOnly());
+  if (plain.status == FaceMeshStatus::Ok)
+  {
+    const MeshStatistics plainStats = measure(plain, size);
+    std::cout << "[quality] the same on its parameter plane: " << plainStats.summary() << std::endl;
+    EXPECT_LT(plainStats.minAngle, stats.minAngle);
+  }
+}
+
 } // namespace
 } // namespace afm::test
