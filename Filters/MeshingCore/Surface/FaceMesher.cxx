@@ -957,8 +957,10 @@ FaceMesh meshFace(const ParametricSurface& surface,
 {
   const FaceSamples samples =
     options.fallbacks && !loops.empty() ? sampleFace(surface, loops) : FaceSamples();
+  // A flat face whose parameters distort it goes to its plane first, the others last.
   std::string planeMessage;
-  if (flatWithNonAffineParameters(samples))
+  const bool planeFirst = flatWithNonAffineParameters(samples);
+  if (planeFirst)
   {
     FaceMesh projected =
       meshOnProjectionPlane(surface, sizeField, loops, options, samples, planeMessage);
@@ -986,12 +988,15 @@ FaceMesh meshFace(const ParametricSurface& surface,
     scaled.parameterPlaneMessage = mesh.message;
     return scaled;
   }
-  FaceMesh projected =
-    meshOnProjectionPlane(surface, sizeField, loops, options, samples, planeMessage);
-  if (projected.status == FaceMeshStatus::Ok)
+  if (!planeFirst)
   {
-    projected.parameterPlaneMessage = mesh.message;
-    return projected;
+    FaceMesh projected =
+      meshOnProjectionPlane(surface, sizeField, loops, options, samples, planeMessage);
+    if (projected.status == FaceMeshStatus::Ok)
+    {
+      projected.parameterPlaneMessage = mesh.message;
+      return projected;
+    }
   }
   mesh.message +=
     "; scaled parameter plane: " + scaledMessage + "; projection plane: " + planeMessage;
