@@ -267,14 +267,14 @@ CreaseSplit splitFacesAtCreases(const TopoDS_Shape& input)
 {
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(input, TopAbs_FACE, faces);
-  int creased = 0;
   try
   {
-    for (int f = 1; f <= faces.Extent(); ++f)
+    bool anyCrease = false;
+    for (int f = 1; f <= faces.Extent() && !anyCrease; ++f)
     {
-      creased += hasCrease(TopoDS::Face(faces(f))) ? 1 : 0;
+      anyCrease = hasCrease(TopoDS::Face(faces(f)));
     }
-    if (creased == 0)
+    if (!anyCrease)
     {
       return unchanged(input, faces.Extent());
     }
@@ -283,7 +283,6 @@ CreaseSplit splitFacesAtCreases(const TopoDS_Shape& input)
     // divided in the walls only (the cap is a piece of its own by then); then whatever else is
     // a crease somewhere.
     CreaseSplit result = unchanged(input, faces.Extent());
-    result.creasedFaces = creased;
     constexpr int maxFullPasses = 4;
     for (int pass = 0; pass <= maxFullPasses; ++pass)
     {
@@ -305,6 +304,13 @@ CreaseSplit splitFacesAtCreases(const TopoDS_Shape& input)
         pass = maxFullPasses - 1; // no full crease left: the last pass divides at the others
       }
     }
+    std::vector<int> pieces(static_cast<size_t>(faces.Extent()), 0);
+    for (const int f : result.originalFace)
+    {
+      ++pieces[static_cast<size_t>(f)];
+    }
+    result.creasedFaces =
+      static_cast<int>(std::count_if(pieces.begin(), pieces.end(), [](int n) { return n > 1; }));
     return result;
   }
   catch (const Standard_Failure&)
