@@ -825,10 +825,12 @@ FaceSamples sampleFace(const ParametricSurface& surface, const std::vector<Bound
   return samples;
 }
 
-// A flat face (normals within half a degree) whose parameters are not an affine map of the plane:
-// they stretch, kink at a C0 knot line or run into a pole, as in a flat B-spline cap spanned from
-// its centre. Its parameter plane distorts what its projection plane shows as it is.
-bool flatWithNonAffineParameters(const FaceSamples& samples)
+// A flat face (normals within half a degree) whose parameters distort it badly: they run into a
+// pole, or their derivatives turn by more than 20 degrees or change their length more than 3 times
+// over the face (a kink at a C0 knot line, a strong stretch), as in a flat B-spline cap spanned
+// from its centre. Its projection plane shows it as it is. (Milder distortion stays on the
+// parameter plane, which is cheaper to evaluate.)
+bool flatWithDistortedParameters(const FaceSamples& samples)
 {
   if (samples.normals.size() < 3)
     return false;
@@ -839,10 +841,15 @@ bool flatWithNonAffineParameters(const FaceSamples& samples)
       return false;
   if (samples.singular > 0)
     return true;
+  const double turnCosine = std::cos(20.0 * M_PI / 180.0), stretch = 3.0;
   const SurfaceDerivatives& first = samples.derivatives.front();
+  auto distorted = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+  {
+    const double la = a.norm(), lb = b.norm();
+    return a.dot(b) < turnCosine * la * lb || std::max(la, lb) > stretch * std::min(la, lb);
+  };
   for (const SurfaceDerivatives& d : samples.derivatives)
-    if ((d.su - first.su).norm() > 1e-2 * first.su.norm() ||
-        (d.sv - first.sv).norm() > 1e-2 * first.sv.norm())
+    if (distorted(d.su, first.su) || distorted(d.sv, first.sv))
       return true;
   return false;
 }
@@ -959,7 +966,7 @@ FaceMesh meshFace(const ParametricSurface& surface,
     options.fallbacks && !loops.empty() ? sampleFace(surface, loops) : FaceSamples();
   // A flat face whose parameters distort it goes to its plane first, the others last.
   std::string planeMessage;
-  const bool planeFirst = flatWithNonAffineParameters(samples);
+  const bool planeFirst = flatWithDistortedParameters(samples);
   if (planeFirst)
   {
     FaceMesh projected =
