@@ -10,6 +10,7 @@
 #include "WallThickness.h"
 
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
 #include <BRepTools_WireExplorer.hxx>
@@ -443,6 +444,24 @@ std::vector<TopoDS_Edge> wireEdges(const TopoDS_Wire& wire, const TopoDS_Face& f
   return chained;
 }
 
+// The ends of an edge on the face, as the face's own boundary has them (its pcurve's ends on the
+// surface), in the direction the wire runs through it; false without a pcurve.
+bool boundaryEnds(const TopoDS_Edge& edge,
+                  const TopoDS_Face& face,
+                  const BRepAdaptor_Surface& surface,
+                  std::pair<gp_Pnt, gp_Pnt>& ends)
+{
+  double first = 0, last = 0;
+  const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
+  if (pcurve.IsNull())
+    return false;
+  const gp_Pnt2d a = pcurve->Value(first), b = pcurve->Value(last);
+  ends = { surface.Value(a.X(), a.Y()), surface.Value(b.X(), b.Y()) };
+  if (edge.Orientation() == TopAbs_REVERSED)
+    std::swap(ends.first, ends.second);
+  return true;
+}
+
 // Where a wire of the face does not close (its last edge ends elsewhere than its first
 // begins: a corrupted file's face bounded by a quarter circle alone), a description of the gap;
 // empty when every wire closes. Such a face encloses nothing: there is nothing to mesh.
@@ -463,6 +482,54 @@ std::string openWireGap(const TopoDS_Face& face)
     return out.str();
   }
   return std::string();
+}
+
+// Where two consecutive edges of a wire meet only through their common vertex, a description of
+// the widest such gap; empty when there is none. On the face (its pcurves' ends on the surface),
+// one edge ends farther from where the next begins than either of them is long and than a tenth
+// of the wire: the file's vertices sit away from its curves, their tolerances raised to match
+// (occt__bug25415_part_of_hdrv8w64p254_4x2_1016x502h838p.stp, vertex tolerances 0.5-3 in faces
+// 1-2 across). Such a wire bounds no definite region.
+std::string wideJunctionGap(const TopoDS_Face& face)
+{
+  const BRepAdaptor_Surface surface(face);
+  double widest = 0;
+  gp_Pnt where;
+  for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next())
+  {
+    std::vector<std::pair<gp_Pnt, gp_Pnt>> ends; // each edge's, in the wire's direction
+    double wireLength = 0;
+    for (BRepTools_WireExplorer edges(TopoDS::Wire(wires.Current()), face); edges.More();
+         edges.Next())
+    {
+      std::pair<gp_Pnt, gp_Pnt> edgeEnds;
+      if (!BRep_Tool::Degenerated(edges.Current()) &&
+          boundaryEnds(edges.Current(), face, surface, edgeEnds))
+      {
+        ends.push_back(edgeEnds);
+        wireLength += edgeEnds.first.Distance(edgeEnds.second);
+      }
+    }
+    for (std::size_t i = 0; ends.size() > 1 && i < ends.size(); ++i)
+    {
+      const auto& before = ends[i];
+      const auto& after = ends[(i + 1) % ends.size()];
+      const double gap = before.second.Distance(after.first);
+      const double joined =
+        std::max(before.first.Distance(before.second), after.first.Distance(after.second));
+      if (gap > joined && gap > 0.1 * wireLength && gap > widest)
+      {
+        widest = gap;
+        where = before.second;
+      }
+    }
+  }
+  if (widest == 0)
+    return std::string();
+  std::ostringstream out;
+  out << "its boundary wire joins two edges across a gap of " << widest << " at (" << where.X()
+      << ", " << where.Y() << ", " << where.Z() << "), wider than the edges it joins";
+  return out.str();
 }
 
 void SurfaceMesher::meshEdges()
@@ -856,9 +923,19 @@ FaceOutcome SurfaceMesher::meshOneFace(int faceIndex, FaceTriangles& out) const
   }
   if (!ok)
   {
+    out.triangles.clear();
+    // A face of no solid that could not be meshed because its boundary does not hold together:
+    // skipped, and said why.
+    const std::string junction = FacesInSolids.Contains(face) ? "" : wideJunctionGap(face);
+    if (!junction.empty())
+    {
+      outcome.message = "face " + std::to_string(OriginalFace[faceIndex - 1]) +
+                        " is not meshed: it belongs to no solid and " + junction +
+                        ", so it encloses nothing definite (" + error + ")";
+      return outcome;
+    }
     outcome.failed = true;
     outcome.message = (gap.empty() ? "" : gap + ": ") + error;
-    out.triangles.clear();
   }
   return outcome;
 }

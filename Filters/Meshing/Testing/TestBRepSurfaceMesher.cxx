@@ -20,6 +20,8 @@
 #include <Geom2d_Line.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <Geom_Line.hxx>
+#include <Geom_Plane.hxx>
 #include <Geom_SurfaceOfLinearExtrusion.hxx>
 #include <Geom_ToroidalSurface.hxx>
 #include <TColStd_Array1OfInteger.hxx>
@@ -83,6 +85,67 @@ TEST(BRepSurfaceMesher, FreeFaceWithAnOpenWireIsSkipped)
     warned = warned || (w.find("face 6") != std::string::npos &&
                         w.find("boundary wire is open") != std::string::npos);
   EXPECT_TRUE(warned);
+  int boxTriangles = 0, freeTriangles = 0;
+  for (const afm::SurfaceMeshTriangle& t : result.triangles)
+    (t.solidId == 0 ? boxTriangles : freeTriangles) += 1;
+  EXPECT_GT(boxTriangles, 0);
+  EXPECT_EQ(freeTriangles, 0);
+}
+
+// A plane face bounded by two edges of one line, A over x in [0, 0.14] and B over [-0.03, 0],
+// joined at x = 0 and, through a vertex of tolerance 0.2, from A's end at 0.14 to B's start at
+// -0.03 (as occt__bug25415_part_of_hdrv8w64p254_4x2_1016x502h838p.stp holds its faces 2 and
+// 17: the file's vertices sit away from its curves, their tolerances raised to match).
+TopoDS_Face planeFaceJoinedAcrossAWideGap()
+{
+  const Handle(Geom_Plane) plane = new Geom_Plane(gp_Pnt(50, 0, 0), gp_Dir(0, 0, 1));
+  const Handle(Geom_Line) line = new Geom_Line(gp_Pnt(50, 0, 0), gp_Dir(1, 0, 0));
+  const Handle(Geom2d_Line) trace = new Geom2d_Line(gp_Pnt2d(0, 0), gp_Dir2d(1, 0));
+  BRep_Builder builder;
+  TopoDS_Face face;
+  builder.MakeFace(face, plane, 1e-7);
+  TopoDS_Vertex joint, far;
+  builder.MakeVertex(joint, gp_Pnt(50, 0, 0), 1e-7);
+  builder.MakeVertex(far, gp_Pnt(50.055, 0, 0), 0.2);
+  auto edge = [&](double from, double to, const TopoDS_Vertex& start, const TopoDS_Vertex& end)
+  {
+    TopoDS_Edge e;
+    builder.MakeEdge(e, line, 1e-7);
+    builder.Add(e, start.Oriented(TopAbs_FORWARD));
+    builder.Add(e, end.Oriented(TopAbs_REVERSED));
+    builder.Range(e, from, to);
+    builder.UpdateEdge(e, trace, face, 1e-7);
+    builder.UpdateVertex(start, from, e, BRep_Tool::Tolerance(start));
+    builder.UpdateVertex(end, to, e, BRep_Tool::Tolerance(end));
+    return e;
+  };
+  TopoDS_Wire wire;
+  builder.MakeWire(wire);
+  builder.Add(wire, edge(0, 0.14, joint, far));
+  builder.Add(wire, edge(-0.03, 0, far, joint));
+  builder.Add(face, wire);
+  return face;
+}
+
+// A face of no solid that cannot be meshed because its wire holds together only through such a
+// vertex is not meshed, with a warning that names the gap; it does not fail the model.
+TEST(BRepSurfaceMesher, FreeFaceJoinedAcrossAWideGapIsSkipped)
+{
+  BRep_Builder builder;
+  TopoDS_Compound model;
+  builder.MakeCompound(model);
+  builder.Add(model, BRepPrimAPI_MakeBox(gp_Pnt(100, 0, 0), 20, 20, 20).Solid());
+  builder.Add(model, planeFaceJoinedAcrossAWideGap());
+  afm::BRepSurfaceMeshOptions options;
+  options.elementSize = 5;
+  const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(model, options);
+  EXPECT_TRUE(result.errors.empty()) << result.errors.front();
+  EXPECT_TRUE(result.failedFaces.empty());
+  bool warned = false;
+  for (const std::string& w : result.warnings)
+    warned = warned || (w.find("face 6") != std::string::npos &&
+                        w.find("across a gap of 0.17") != std::string::npos);
+  EXPECT_TRUE(warned) << (result.warnings.empty() ? "" : result.warnings.front());
   int boxTriangles = 0, freeTriangles = 0;
   for (const afm::SurfaceMeshTriangle& t : result.triangles)
     (t.solidId == 0 ? boxTriangles : freeTriangles) += 1;
