@@ -38,6 +38,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 namespace afm
 {
@@ -532,6 +533,93 @@ std::string wideJunctionGap(const TopoDS_Face& face)
   return out.str();
 }
 
+// The part [ta, tb] of an edge's range [t0, t1] that does not run back through the edge's own
+// ends. A curve that overshoots its start vertex and comes back through it (a badly fitted
+// B-spline: an edge of occt__OCC131-3.igs runs 1.2 past its start, 7.7 back along its
+// neighbour, returns through its start and goes on) gives its faces' boundaries a spike of no
+// area that no triangulation can recover; the spike is left out: the range starts at the curve's
+// last pass within `near` of its start, and ends at its first pass within `near` of its end,
+// where the part left out encloses no area (at most `near` times its length: a loop that
+// encloses some is kept, the face's boundary then touches itself there, and says so).
+std::pair<double, double> spikeFreeRange(const BRepAdaptor_Curve& curve,
+                                         double t0,
+                                         double t1,
+                                         double near)
+{
+  constexpr int samples = 64;
+  std::vector<gp_Pnt> p(samples + 1);
+  for (int k = 0; k <= samples; ++k)
+    p[k] = curve.Value(t0 + (t1 - t0) * k / samples);
+  // The parameter of the curve's point nearest to q between samples k and k + 1, and its
+  // distance: golden-section search where the chord comes near q (the distance is unimodal
+  // there; a kink, as at a degree-1 B-spline's pole, is no obstacle).
+  const auto nearest = [&](int k, const gp_Pnt& q, double& t)
+  {
+    const gp_Vec chord(p[k], p[k + 1]);
+    const double length2 = chord.SquareMagnitude();
+    const double s = length2 > 0 ? std::clamp(gp_Vec(p[k], q).Dot(chord) / length2, 0.0, 1.0) : 0.0;
+    if (p[k].Translated(s * chord).Distance(q) > 0.5 * std::sqrt(length2) + near)
+    {
+      t = t0 + (t1 - t0) * (k + s) / samples;
+      return p[k].Translated(s * chord).Distance(q);
+    }
+    constexpr double golden = 0.6180339887498949;
+    double lo = t0 + (t1 - t0) * k / samples, hi = t0 + (t1 - t0) * (k + 1) / samples;
+    for (int i = 0; i < 60; ++i)
+    {
+      const double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
+      if (curve.Value(a).Distance(q) <= curve.Value(b).Distance(q))
+        hi = b;
+      else
+        lo = a;
+    }
+    t = 0.5 * (lo + hi);
+    return curve.Value(t).Distance(q);
+  };
+  // Whether the closed polygon `loop` encloses no area: no more than its length times `near`
+  // or a thousandth of its length (the chords out and back along a curved spike do not
+  // coincide).
+  const auto enclosesNothing = [&](const std::vector<gp_Pnt>& loop)
+  {
+    gp_XYZ twiceArea(0, 0, 0);
+    double length = 0;
+    for (std::size_t k = 0; k + 1 < loop.size(); ++k)
+    {
+      twiceArea += (loop[k].XYZ() - loop[0].XYZ()).Crossed(loop[k + 1].XYZ() - loop[0].XYZ());
+      length += loop[k].Distance(loop[k + 1]);
+    }
+    return 0.5 * twiceArea.Modulus() <= std::max(near, 1e-3 * length) * length;
+  };
+  double ta = t0, tb = t1;
+  bool away = false;
+  for (int k = 0; k < samples; ++k)
+  {
+    away = away || p[k].Distance(p[0]) > 4 * near;
+    double t = 0;
+    if (away && nearest(k, p[0], t) <= near)
+    {
+      std::vector<gp_Pnt> loop(p.begin(), p.begin() + k + 1);
+      loop.push_back(curve.Value(t));
+      if (enclosesNothing(loop))
+        ta = t;
+    }
+  }
+  away = false;
+  for (int k = samples - 1; k >= 0; --k)
+  {
+    away = away || p[k + 1].Distance(p[samples]) > 4 * near;
+    double t = 0;
+    if (away && nearest(k, p[samples], t) <= near)
+    {
+      std::vector<gp_Pnt> loop{ curve.Value(t) };
+      loop.insert(loop.end(), p.begin() + k + 1, p.end());
+      if (enclosesNothing(loop))
+        tb = t;
+    }
+  }
+  return ta < tb ? std::make_pair(ta, tb) : std::make_pair(t0, t1);
+}
+
 void SurfaceMesher::meshEdges()
 {
   NodeList& points = Result.points;
@@ -604,6 +692,11 @@ void SurfaceMesher::meshEdges()
     CurveDiscretizationOptions discretization;
     discretization.minSegments = minSegments[e - 1];
     const CappedSizeFunction edgeSize(*Sizing, EdgeCaps[e - 1]);
+    if (!roles[e - 1].endsMeet)
+    {
+      const double near = std::max(BRep_Tool::Tolerance(edge), 1e-9 * diagonal);
+      std::tie(t0, t1) = spikeFreeRange(curve, t0, t1, near);
+    }
     const CurveDiscretization d = discretizeCurve(
       [&curve](double t) { return toEigen(curve.Value(t)); }, t0, t1, edgeSize, discretization);
     mesh.parameters = d.parameters;

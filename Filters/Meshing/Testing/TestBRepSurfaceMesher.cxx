@@ -10,6 +10,7 @@
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -151,6 +152,55 @@ TEST(BRepSurfaceMesher, FreeFaceJoinedAcrossAWideGapIsSkipped)
     (t.solidId == 0 ? boxTriangles : freeTriangles) += 1;
   EXPECT_GT(boxTriangles, 0);
   EXPECT_EQ(freeTriangles, 0);
+}
+
+// A 10 x 10 square face whose bottom edge, a degree-1 B-spline, runs from its start (0, 0) up
+// the left edge to (0, 1), back to (0, 0) and on to (10, 0): a spike of no area along its
+// neighbour, as an edge of occt__OCC131-3.igs's face 0 has (its curve overshoots its start).
+TopoDS_Face squareWithASpikedEdge()
+{
+  TColgp_Array1OfPnt poles(1, 4);
+  poles(1) = gp_Pnt(0, 0, 0);
+  poles(2) = gp_Pnt(0, 1, 0);
+  poles(3) = gp_Pnt(0, 0, 0);
+  poles(4) = gp_Pnt(10, 0, 0);
+  TColStd_Array1OfReal knots(1, 4);
+  TColStd_Array1OfInteger multiplicities(1, 4);
+  for (int k = 1; k <= 4; ++k)
+  {
+    knots(k) = k - 1;
+    multiplicities(k) = k == 1 || k == 4 ? 2 : 1;
+  }
+  const Handle(Geom_BSplineCurve) spiked = new Geom_BSplineCurve(poles, knots, multiplicities, 1);
+  BRepBuilderAPI_MakeWire wire;
+  wire.Add(BRepBuilderAPI_MakeEdge(spiked).Edge());
+  wire.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(10, 0, 0), gp_Pnt(10, 10, 0)).Edge());
+  wire.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(10, 10, 0), gp_Pnt(0, 10, 0)).Edge());
+  wire.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 10, 0), gp_Pnt(0, 0, 0)).Edge());
+  return BRepBuilderAPI_MakeFace(wire.Wire(), true).Face();
+}
+
+// The spike is left out of the edge's discretization, so the face meshes, and its triangles
+// cover the square once.
+TEST(BRepSurfaceMesher, EdgeOvershootingItsStartIsMeshedWithoutTheSpike)
+{
+  afm::BRepSurfaceMeshOptions options;
+  options.elementSize = 1;
+  options.order = 1;
+  const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(squareWithASpikedEdge(), options);
+  ASSERT_TRUE(result.errors.empty()) << result.errors.front();
+  EXPECT_TRUE(result.failedFaces.empty());
+  double area = 0;
+  for (const afm::SurfaceMeshTriangle& t : result.triangles)
+  {
+    const Eigen::Vector3d& a = result.points[t.nodes[0]];
+    const Eigen::Vector3d& b = result.points[t.nodes[1]];
+    const Eigen::Vector3d& c = result.points[t.nodes[2]];
+    const double twice = (b - a).cross(c - a).norm();
+    EXPECT_GT(twice, 1e-3);
+    area += 0.5 * twice;
+  }
+  EXPECT_NEAR(area, 100.0, 1e-9);
 }
 
 // A model of many faces of many kinds, as the corpus files are: a filleted plate with holes
