@@ -114,6 +114,7 @@ private:
   std::vector<std::array<int, 3>> solidTriangles(int solidId, std::vector<int>* index) const;
   bool addWallSizes();
   bool refineCrossings(bool lastChance);
+  bool refineFailedFaces();
   void remesh();
   bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
@@ -143,6 +144,7 @@ private:
   // a solid smaller than ElementSize when MinElementSize is automatic.
   std::vector<double> SolidFloors, FaceFloors, EdgeFloors;
   std::vector<EdgeMesh> EdgeMeshes;
+  std::vector<int> FailedFaceIndices; // faces of the last pass that could not be meshed (index - 1)
   BRepSurfaceMeshResult Result;
 };
 
@@ -1054,6 +1056,7 @@ void SurfaceMesher::mergeFace(int faceIndex, FaceTriangles& face, const FaceOutc
   NodeList().swap(face.points);
   if (outcome.failed)
   {
+    FailedFaceIndices.push_back(faceIndex - 1);
     const int faceId = OriginalFace[faceIndex - 1];
     if (std::find(Result.failedFaces.begin(), Result.failedFaces.end(), faceId) ==
         Result.failedFaces.end())
@@ -1082,6 +1085,7 @@ void SurfaceMesher::mergeFace(int faceIndex, FaceTriangles& face, const FaceOutc
 // (they reach VTK); a face not started after an abort is skipped.
 bool SurfaceMesher::meshEdgesAndFaces(double progressStart, double progressEnd)
 {
+  FailedFaceIndices.clear();
   meshEdges();
   const int faceCount = Faces.Extent();
   const int firstOwnNode = static_cast<int>(Result.points.size());
@@ -1153,6 +1157,11 @@ BRepSurfaceMeshResult SurfaceMesher::run()
   {
     remesh();
   }
+  // A face that could not be meshed is meshed again with smaller elements, twice at most.
+  for (int round = 0; round < 2 && !Result.aborted && refineFailedFaces(); ++round)
+  {
+    remesh();
+  }
   // Faces meshed apart can cut each other where they come close: both are refined there, twice
   // at most; what still crosses is an error naming the faces.
   for (int round = 0; round < 3 && !Result.aborted && refineCrossings(round == 2); ++round)
@@ -1171,6 +1180,45 @@ void SurfaceMesher::remesh()
   Result.warnings = std::move(previous.warnings);
   EdgeMeshes.clear();
   meshEdgesAndFaces(0.5, 1);
+}
+
+// The faces that could not be meshed ask for elements half as long as the longest segment of
+// their boundary, along and inside them, below the size floor if need be (a boundary too coarse
+// for its face: on occt__bug32314_corrupted.stp at 1/8 of the diagonal, a triangle had to join
+// the two copies of a seam node); true if one did. Each says so in a warning.
+bool SurfaceMesher::refineFailedFaces()
+{
+  bool refined = false;
+  for (const int f : FailedFaceIndices)
+  {
+    double longest = 0;
+    for (TopExp_Explorer ex(Faces(f + 1), TopAbs_EDGE); ex.More(); ex.Next())
+    {
+      const EdgeMesh& mesh = EdgeMeshes[Edges.FindIndex(ex.Current()) - 1];
+      for (std::size_t k = 0; k + 1 < mesh.nodes.size(); ++k)
+        longest = std::max(
+          longest, (Result.points[mesh.nodes[k]] - Result.points[mesh.nodes[k + 1]]).norm());
+    }
+    const double wanted = 0.5 * longest;
+    if (!(wanted > 0) || !(wanted < FaceCaps[f]))
+      continue;
+    // The size floor (MinElementSize, or a small solid's own) gives way: a face left unmeshed
+    // leaves its solid without a mesh.
+    const bool belowFloor = wanted < FaceFloors[f];
+    const double floor = FaceFloors[f];
+    FaceFloors[f] = std::min(FaceFloors[f], wanted);
+    addFaceSize(f, wanted);
+    refined = true;
+    std::ostringstream text;
+    text << "face " << OriginalFace[f] << " could not be meshed at the size asked for: tried "
+         << "again with elements of at most " << wanted;
+    if (belowFloor)
+      text << ", below the smallest size " << floor << " (MinElementSize) there";
+    if (std::find(Result.warnings.begin(), Result.warnings.end(), text.str()) ==
+        Result.warnings.end())
+      Result.warnings.push_back(text.str());
+  }
+  return refined;
 }
 
 // Finds the triangles of each solid's surface that cross others away from shared nodes. Unless

@@ -85,6 +85,7 @@ afm_add_python_test(reader.gui LABEL gui COMMAND ${AFM_PVPYTHON} ${here}/test_gu
 # whose expect is "open" go through it too: every face meshed, the closed solids among them
 # tetrahedralized, and without any an error that says where the faces are open.
 # Known defects (corpus_known_defects.txt) report a skip while they fail and fail once they pass.
+# Coarse: every `solid` file's surface at ElementSize = diagonal / 8, every face meshed.
 # The optimizer's own check (a second run without it) is left to the Data models, for time.
 set(AFM_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Third-party IGES corpus")
 set(AFM_CORPUS2_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus2" CACHE PATH
@@ -115,6 +116,8 @@ foreach(dir IN ITEMS "${AFM_CORPUS_DIR}" "${AFM_CORPUS2_DIR}")
       if(row MATCHES "^\\| `[^`]+` \\| solid \\| [0-9]+ \\| [0-9]+ \\| ([0-9.e+-]+) \\|")
         set(reference --reference-volume ${CMAKE_MATCH_1})
       endif()
+      afm_add_python_test(corpus.coarse.${n} LABEL corpus TIMEOUT 300
+        COMMAND ${AFM_PVPYTHON} ${here}/coarse_surface_case.py ${n} --corpus ${dir})
       afm_add_python_test(corpus.pipeline.${n} LABEL corpus TIMEOUT 900 COST 60
         COMMAND ${AFM_PVPYTHON} ${here}/pipeline_case.py ${n} --corpus ${dir} ${reference}
           --min-dihedral 10 --min-good-angle-fraction 0 --min-mean-radius-ratio 0
