@@ -67,15 +67,15 @@ TopoDS_Face torusFaceWithAnOpenWire(const gp_Ax3& placement = gp_Ax3())
   return face;
 }
 
-// A face of no solid that encloses nothing is not meshed, with a warning that says why; it does
-// not fail the model (the solids beside it are meshed and closed).
-TEST(BRepSurfaceMesher, FreeFaceWithAnOpenWireIsSkipped)
+// A box and a face of no solid that encloses nothing: the face is not meshed, with a warning on
+// face 6 that contains `why`; it does not fail the model (the box is meshed and closed).
+void expectFreeFaceSkipped(const TopoDS_Face& free, const std::string& why)
 {
   BRep_Builder builder;
   TopoDS_Compound model;
   builder.MakeCompound(model);
   builder.Add(model, BRepPrimAPI_MakeBox(gp_Pnt(100, 0, 0), 20, 20, 20).Solid());
-  builder.Add(model, torusFaceWithAnOpenWire());
+  builder.Add(model, free);
   afm::BRepSurfaceMeshOptions options;
   options.elementSize = 5;
   const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(model, options);
@@ -83,14 +83,19 @@ TEST(BRepSurfaceMesher, FreeFaceWithAnOpenWireIsSkipped)
   EXPECT_TRUE(result.failedFaces.empty());
   bool warned = false;
   for (const std::string& w : result.warnings)
-    warned = warned || (w.find("face 6") != std::string::npos &&
-                        w.find("boundary wire is open") != std::string::npos);
-  EXPECT_TRUE(warned);
+    warned = warned || (w.find("face 6") != std::string::npos && w.find(why) != std::string::npos);
+  EXPECT_TRUE(warned) << (result.warnings.empty() ? "" : result.warnings.front());
   int boxTriangles = 0, freeTriangles = 0;
   for (const afm::SurfaceMeshTriangle& t : result.triangles)
     (t.solidId == 0 ? boxTriangles : freeTriangles) += 1;
   EXPECT_GT(boxTriangles, 0);
   EXPECT_EQ(freeTriangles, 0);
+}
+
+// A face of no solid whose wire is open encloses nothing.
+TEST(BRepSurfaceMesher, FreeFaceWithAnOpenWireIsSkipped)
+{
+  expectFreeFaceSkipped(torusFaceWithAnOpenWire(), "boundary wire is open");
 }
 
 // A plane face bounded by two edges of one line, A over x in [0, 0.14] and B over [-0.03, 0],
@@ -129,29 +134,10 @@ TopoDS_Face planeFaceJoinedAcrossAWideGap()
 }
 
 // A face of no solid that cannot be meshed because its wire holds together only through such a
-// vertex is not meshed, with a warning that names the gap; it does not fail the model.
+// vertex is not meshed either; the warning names the gap.
 TEST(BRepSurfaceMesher, FreeFaceJoinedAcrossAWideGapIsSkipped)
 {
-  BRep_Builder builder;
-  TopoDS_Compound model;
-  builder.MakeCompound(model);
-  builder.Add(model, BRepPrimAPI_MakeBox(gp_Pnt(100, 0, 0), 20, 20, 20).Solid());
-  builder.Add(model, planeFaceJoinedAcrossAWideGap());
-  afm::BRepSurfaceMeshOptions options;
-  options.elementSize = 5;
-  const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(model, options);
-  EXPECT_TRUE(result.errors.empty()) << result.errors.front();
-  EXPECT_TRUE(result.failedFaces.empty());
-  bool warned = false;
-  for (const std::string& w : result.warnings)
-    warned = warned || (w.find("face 6") != std::string::npos &&
-                        w.find("across a gap of 0.17") != std::string::npos);
-  EXPECT_TRUE(warned) << (result.warnings.empty() ? "" : result.warnings.front());
-  int boxTriangles = 0, freeTriangles = 0;
-  for (const afm::SurfaceMeshTriangle& t : result.triangles)
-    (t.solidId == 0 ? boxTriangles : freeTriangles) += 1;
-  EXPECT_GT(boxTriangles, 0);
-  EXPECT_EQ(freeTriangles, 0);
+  expectFreeFaceSkipped(planeFaceJoinedAcrossAWideGap(), "across a gap of 0.17");
 }
 
 // A 10 x 10 square face whose bottom edge, a degree-1 B-spline, runs from its start (0, 0) up
