@@ -541,8 +541,8 @@ std::string wideJunctionGap(const TopoDS_Face& face)
 // neighbour, returns through its start and goes on) gives its faces' boundaries a spike of no
 // area that no triangulation can recover; the spike is left out: the range starts at the curve's
 // last pass within `near` of its start, and ends at its first pass within `near` of its end,
-// where the part left out encloses no area (at most `near` times its length: a loop that
-// encloses some is kept, the face's boundary then touches itself there, and says so).
+// where the part left out encloses no area (see enclosesNothing: a loop that encloses some is
+// kept, the face's boundary then touches itself there, and the face says so).
 std::pair<double, double> spikeFreeRange(const BRepAdaptor_Curve& curve,
                                          double t0,
                                          double t1,
