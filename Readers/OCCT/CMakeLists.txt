@@ -5,6 +5,9 @@ add_library(afm_occt_brep STATIC
   OCCTGuard.cxx OCCTMessages.cxx CreaseSplit.cxx)
 set_target_properties(afm_occt_brep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(afm_occt_brep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# The thresholds CreaseSplit shares with the face mesher (ParameterDistortion.h).
+target_include_directories(afm_occt_brep PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/MeshingCore/Surface)
 target_include_directories(afm_occt_brep SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(afm_occt_brep PUBLIC
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKBO TKShHealing TKMesh

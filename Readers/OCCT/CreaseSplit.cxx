@@ -1,4 +1,5 @@
 #include "CreaseSplit.h"
+#include "ParameterDistortion.h"
 
 #include <Adaptor3d_Surface.hxx>
 #include <BRepAdaptor_Surface.hxx>
@@ -29,15 +30,15 @@ namespace
 {
 // A knot line is a crease where the derivative across it turns by more than this angle or its
 // length changes by more than this factor, at one of the samples along the line.
-const double maxTurnCosine = std::cos(20.0 * M_PI / 180.0);
-constexpr double maxStretch = 3.0;
+const double maxTurnCosine = std::cos(distortingTurnDegrees * M_PI / 180.0);
+constexpr double maxStretch = distortingStretch;
 constexpr int samplesAlongLine = 9;
 // Where the surface is one plane on both sides of a knot line, the line only kinks the
 // parametrization: dividing there makes no piece better and can make needle faces (a flat cap
 // that a B-spline spans as a degenerate end, its corners' knot lines running to its centre, was
 // cut along its diagonals into triangles with 1.4 degree corners). Flat at a sample: the normals
 // on the line and halfway to the neighbouring knot lines agree within this angle.
-const double flatNormalCosine = std::cos(0.5 * M_PI / 180.0);
+const double flatNormalCosine = std::cos(flatNormalDegrees * M_PI / 180.0);
 
 enum class Crease
 {

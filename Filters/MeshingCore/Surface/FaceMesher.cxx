@@ -6,6 +6,7 @@
 #include "FaceTriangulation.h"
 #include "MeshSmoother2D.h"
 #include "NodeRemoval2D.h"
+#include "ParameterDistortion.h"
 #include "Predicates2D.h"
 #include "ProjectedSurface.h"
 #include "SurfaceMetric.h"
@@ -835,13 +836,14 @@ bool flatWithDistortedParameters(const FaceSamples& samples)
   if (samples.normals.size() < 3)
     return false;
   const Eigen::Vector3d mean = samples.meanNormal.normalized();
-  const double flatCosine = std::cos(0.5 * M_PI / 180.0);
+  const double flatCosine = std::cos(flatNormalDegrees * M_PI / 180.0);
   for (const Eigen::Vector3d& n : samples.normals)
     if (n.dot(mean) < flatCosine)
       return false;
   if (samples.singular > 0)
     return true;
-  const double turnCosine = std::cos(20.0 * M_PI / 180.0), stretch = 3.0;
+  const double turnCosine = std::cos(distortingTurnDegrees * M_PI / 180.0);
+  const double stretch = distortingStretch;
   const SurfaceDerivatives& first = samples.derivatives.front();
   auto distorted = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   {
