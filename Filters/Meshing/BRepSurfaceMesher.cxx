@@ -378,6 +378,20 @@ double collapsedEdgeTolerance(const TopoDS_Edge& edge, double tolerance)
   return onePoint || inVertex ? std::max(tolerance, 2 * vertexTolerance) : -1;
 }
 
+// The ends of an edge's pcurve on the face in the direction the wire runs through it; false
+// without a pcurve.
+bool pcurveEnds(const TopoDS_Edge& edge, const TopoDS_Face& face, gp_Pnt2d& start, gp_Pnt2d& end)
+{
+  double p0, p1;
+  const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, p0, p1);
+  if (pcurve.IsNull())
+    return false;
+  const bool forward = edge.Orientation() != TopAbs_REVERSED;
+  start = pcurve->Value(forward ? p0 : p1);
+  end = pcurve->Value(forward ? p1 : p0);
+  return true;
+}
+
 // The oriented edges of a wire in loop order. BRepTools_WireExplorer stops early on wires it
 // cannot walk (edges stored out of order, a wire of a corrupted file); then the edges are
 // chained by their uv ends on the face instead.
@@ -404,15 +418,9 @@ std::vector<TopoDS_Edge> wireEdges(const TopoDS_Wire& wire, const TopoDS_Face& f
   std::vector<Ends> ends;
   for (const TopoDS_Edge& edge : stored)
   {
-    double p0, p1;
-    const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, p0, p1);
-    if (pcurve.IsNull())
-    {
-      ends.push_back({ gp_Pnt2d(), gp_Pnt2d(), false });
-      continue;
-    }
-    const bool forward = edge.Orientation() != TopAbs_REVERSED;
-    ends.push_back({ pcurve->Value(forward ? p0 : p1), pcurve->Value(forward ? p1 : p0), true });
+    Ends e{};
+    e.valid = pcurveEnds(edge, face, e.start, e.end);
+    ends.push_back(e);
   }
   std::vector<TopoDS_Edge> chained;
   std::vector<char> used(stored.size(), 0);
@@ -445,24 +453,6 @@ std::vector<TopoDS_Edge> wireEdges(const TopoDS_Wire& wire, const TopoDS_Face& f
     current = next;
   }
   return chained;
-}
-
-// The ends of an edge on the face, as the face's own boundary has them (its pcurve's ends on the
-// surface), in the direction the wire runs through it; false without a pcurve.
-bool boundaryEnds(const TopoDS_Edge& edge,
-                  const TopoDS_Face& face,
-                  const BRepAdaptor_Surface& surface,
-                  std::pair<gp_Pnt, gp_Pnt>& ends)
-{
-  double first = 0, last = 0;
-  const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
-  if (pcurve.IsNull())
-    return false;
-  const gp_Pnt2d a = pcurve->Value(first), b = pcurve->Value(last);
-  ends = { surface.Value(a.X(), a.Y()), surface.Value(b.X(), b.Y()) };
-  if (edge.Orientation() == TopAbs_REVERSED)
-    std::swap(ends.first, ends.second);
-  return true;
 }
 
 // Where a wire of the face does not close (its last edge ends elsewhere than its first
@@ -500,18 +490,16 @@ std::string wideJunctionGap(const TopoDS_Face& face)
   gp_Pnt where;
   for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next())
   {
-    std::vector<std::pair<gp_Pnt, gp_Pnt>> ends; // each edge's, in the wire's direction
+    // Each edge's ends on the surface, in the wire's direction.
+    std::vector<std::pair<gp_Pnt, gp_Pnt>> ends;
     double wireLength = 0;
-    for (BRepTools_WireExplorer edges(TopoDS::Wire(wires.Current()), face); edges.More();
-         edges.Next())
+    for (const TopoDS_Edge& edge : wireEdges(TopoDS::Wire(wires.Current()), face))
     {
-      std::pair<gp_Pnt, gp_Pnt> edgeEnds;
-      if (!BRep_Tool::Degenerated(edges.Current()) &&
-          boundaryEnds(edges.Current(), face, surface, edgeEnds))
-      {
-        ends.push_back(edgeEnds);
-        wireLength += edgeEnds.first.Distance(edgeEnds.second);
-      }
+      gp_Pnt2d start, end;
+      if (BRep_Tool::Degenerated(edge) || !pcurveEnds(edge, face, start, end))
+        continue;
+      ends.emplace_back(surface.Value(start.X(), start.Y()), surface.Value(end.X(), end.Y()));
+      wireLength += ends.back().first.Distance(ends.back().second);
     }
     for (std::size_t i = 0; ends.size() > 1 && i < ends.size(); ++i)
     {
@@ -1214,9 +1202,7 @@ bool SurfaceMesher::refineFailedFaces()
          << "again with elements of at most " << wanted;
     if (belowFloor)
       text << ", below the smallest size " << floor << " (MinElementSize) there";
-    if (std::find(Result.warnings.begin(), Result.warnings.end(), text.str()) ==
-        Result.warnings.end())
-      Result.warnings.push_back(text.str());
+    Result.warnings.push_back(text.str());
   }
   return refined;
 }

@@ -14,6 +14,20 @@ CORPUS2_DIR = os.environ.get("AFM_CORPUS2", os.path.join(SOURCE_DIR, "..", "shar
 KNOWN_DEFECTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus_known_defects.txt")
 
 
+def corpus_file(parser):
+    """Adds the corpus file's NAME and --corpus DIR (default ../shared/corpus) to `parser`,
+    parses the command line and returns (args, the file's path); exits with a visible skip when
+    the folder or the file is not there."""
+    parser.add_argument("name")
+    parser.add_argument("--corpus", default=CORPUS_DIR)
+    args = parser.parse_args()
+    path = os.path.join(args.corpus, args.name)
+    if not os.path.isdir(args.corpus) or not os.path.exists(path):
+        print("SKIPPED: %s is not there" % path)
+        sys.exit(SKIP)
+    return args, path
+
+
 def known_corpus_defect(kind, name):
     """What corpus_known_defects.txt says fails today in the `kind` test ("reader" or
     "pipeline") of the corpus file `name`, or None."""

@@ -7,22 +7,14 @@ error, and each solid's surface closed.
 FILE is a name in the corpus folder DIR (default ../shared/corpus; skipped when it is absent)."""
 import argparse
 import math
-import os
-import sys
 
 from paraview import simple
 
 import afm_testing as T
 
 parser = argparse.ArgumentParser()
-parser.add_argument("name")
-parser.add_argument("--corpus", default=T.CORPUS_DIR)
 parser.add_argument("--divisions", type=float, default=8)
-args = parser.parse_args()
-path = os.path.join(args.corpus, args.name)
-if not os.path.isdir(args.corpus) or not os.path.exists(path):
-    print("SKIPPED: %s is not there" % path)
-    sys.exit(T.SKIP)
+args, path = T.corpus_file(parser)
 
 T.load_plugin(globals())
 c = T.Checker()

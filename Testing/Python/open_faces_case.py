@@ -8,21 +8,13 @@ FILE is a name in the corpus folder DIR (default ../shared/corpus; skipped when 
 file listed as `surface FILE` in corpus_known_defects.txt reports a skip while it fails; a crash
 or a hang still fails it, and so does a pass (then the list is out of date)."""
 import argparse
-import os
-import sys
 
 from paraview import simple
 
 import afm_testing as T
 
 parser = argparse.ArgumentParser()
-parser.add_argument("name")
-parser.add_argument("--corpus", default=T.CORPUS_DIR)
-args = parser.parse_args()
-path = os.path.join(args.corpus, args.name)
-if not os.path.isdir(args.corpus) or not os.path.exists(path):
-    print("SKIPPED: %s is not there" % path)
-    sys.exit(T.SKIP)
+args, path = T.corpus_file(parser)
 
 T.load_plugin(globals())
 c = T.Checker()

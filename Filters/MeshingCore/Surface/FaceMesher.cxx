@@ -843,12 +843,12 @@ bool flatWithDistortedParameters(const FaceSamples& samples)
   if (samples.singular > 0)
     return true;
   const double turnCosine = std::cos(distortingTurnDegrees * M_PI / 180.0);
-  const double stretch = distortingStretch;
   const SurfaceDerivatives& first = samples.derivatives.front();
   auto distorted = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   {
     const double la = a.norm(), lb = b.norm();
-    return a.dot(b) < turnCosine * la * lb || std::max(la, lb) > stretch * std::min(la, lb);
+    return a.dot(b) < turnCosine * la * lb ||
+           std::max(la, lb) > distortingStretch * std::min(la, lb);
   };
   for (const SurfaceDerivatives& d : samples.derivatives)
     if (distorted(d.su, first.su) || distorted(d.sv, first.sv))
