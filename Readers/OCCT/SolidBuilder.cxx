@@ -5,12 +5,14 @@
 #include "TextUtilities.h"
 
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepCheck_ListOfStatus.hxx>
 #include <BRepCheck_Result.hxx>
+#include <BRepClass3d.hxx>
 #include <BRepGProp.hxx>
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
@@ -318,6 +320,78 @@ bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
   return volume > 0;
 }
 
+// A solid whose cavity touches its outer shell along an edge (a cover over a pocket, written as
+// the pocket's void inside one shell of block and cover) has two sets of edges on top of each
+// other there, with no material between the shells, and their surface meshes cross. Cut from the
+// outer shell's solid, the cavity becomes the pocket: the solid falls into the parts that touch
+// there, sharing those edges. Empty when the solid has one shell or no such edges, or when the
+// cut does not give its volume in valid solids.
+std::vector<TopoDS_Shape> splitAtTouchingCavities(const TopoDS_Solid& solid,
+                                                  const Message_ProgressRange& progress)
+{
+  TopTools_IndexedMapOfShape shells;
+  TopExp::MapShapes(solid, TopAbs_SHELL, shells);
+  if (shells.Extent() < 2 || !hasCoincidentEdges(solid))
+  {
+    return {};
+  }
+  const TopoDS_Shell outer = BRepClass3d::OuterShell(solid);
+  BRep_Builder builder;
+  auto solidOf = [&builder](const TopoDS_Shape& shell)
+  {
+    TopoDS_Solid made;
+    builder.MakeSolid(made);
+    builder.Add(made, shell);
+    return made;
+  };
+  TopoDS_Solid outerSolid = solidOf(outer);
+  if (outer.IsNull() || !makeOutward(outerSolid))
+  {
+    return {};
+  }
+  double expectedVolume = signedVolume(outerSolid);
+  TopTools_ListOfShape arguments, cavities;
+  arguments.Append(outerSolid);
+  for (int i = 1; i <= shells.Extent(); ++i)
+  {
+    TopoDS_Solid cavity = solidOf(shells(i));
+    if (shells(i).IsSame(outer))
+    {
+      continue;
+    }
+    if (!makeOutward(cavity))
+    {
+      return {};
+    }
+    expectedVolume -= signedVolume(cavity);
+    cavities.Append(cavity);
+  }
+  BRepAlgoAPI_Cut cut;
+  cut.SetArguments(arguments);
+  cut.SetTools(cavities);
+  cut.Build(progress);
+  if (!cut.IsDone() || cut.HasErrors())
+  {
+    return {};
+  }
+  std::vector<TopoDS_Shape> parts;
+  double volume = 0;
+  for (TopExp_Explorer ex(cut.Shape(), TopAbs_SOLID); ex.More(); ex.Next())
+  {
+    if (!BRepCheck_Analyzer(ex.Current()).IsValid())
+    {
+      return {};
+    }
+    volume += signedVolume(ex.Current());
+    parts.push_back(ex.Current());
+  }
+  if (std::abs(volume - expectedVolume) > 1e-4 * std::abs(expectedVolume))
+  {
+    return {};
+  }
+  return parts;
+}
+
 void flattenInto(const TopoDS_Shape& shape, std::vector<TopoDS_Shape>& leaves)
 {
   if (shape.ShapeType() != TopAbs_COMPOUND)
@@ -380,10 +454,27 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
   // A solid the file places twice at the same spot (under two products) is one solid.
   TopTools_IndexedMapOfShape fileSolids;
   TopExp::MapShapes(input, TopAbs_SOLID, fileSolids);
-  for (int i = 1; i <= fileSolids.Extent(); ++i)
-  {
-    solids.push_back(fileSolids(i));
-  }
+  runOCCTStage("separating cavities that touch the outer boundary",
+               [&]
+               {
+                 for (int i = 1; i <= fileSolids.Extent(); ++i)
+                 {
+                   const std::vector<TopoDS_Shape> parts =
+                     splitAtTouchingCavities(TopoDS::Solid(fileSolids(i)), deadline.range());
+                   deadline.check("separating cavities that touch the outer boundary");
+                   if (parts.empty())
+                   {
+                     solids.push_back(fileSolids(i));
+                     continue;
+                   }
+                   warnings.push_back(
+                     "solid " + std::to_string(i - 1) +
+                     " of the file: a cavity touches its outer boundary along an edge, with no "
+                     "material between them there; cut out of the outer shell, it leaves " +
+                     std::to_string(parts.size()) + " solid(s) that touch there");
+                   solids.insert(solids.end(), parts.begin(), parts.end());
+                 }
+               });
   std::vector<TopoDS_Shape> looseFaces;
   for (TopExp_Explorer ex(input, TopAbs_FACE, TopAbs_SOLID); ex.More(); ex.Next())
   {

@@ -5,12 +5,14 @@
 #include "OCCT/BRepModel.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeSolid.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepClass3d.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
@@ -26,6 +28,7 @@
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array1OfPnt.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
@@ -320,4 +323,52 @@ TEST(AssemblySolids, PartsTouchingInsideACreasedFaceAreGlued)
   EXPECT_EQ(r.summary.solids, 2);
   expectOutwardAndValid(r, 2000.0);
   EXPECT_EQ(sharedFaces(r.shape), 1) << joined(r.warnings);
+}
+
+// A cover over a pocket, written as one solid: its outer shell is a block with a cap standing on
+// its top face, and a cavity (the pocket) right under the cap, whose top face is the cap's base.
+// The cavity touches the outer shell only along the cap's rim, where two sets of edges lie on top
+// of each other, so the surface meshes of the two shells crossed there (as in a 1018-face
+// heat-exchanger STEP file from pythonocc's demos). The reader splits it where it touches: the
+// block with an open pocket and the cap, solids that share the rim.
+TEST(AssemblySolids, ACavityTouchingItsOuterShellAlongAnEdgeIsSplitThere)
+{
+  const TopoDS_Shape outer =
+    BRepAlgoAPI_Fuse(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(),
+                     BRepPrimAPI_MakeBox(gp_Pnt(3, 3, 10), 4, 4, 1).Shape())
+      .Shape();
+  TopoDS_Solid outerSolid;
+  for (TopExp_Explorer ex(outer, TopAbs_SOLID); ex.More(); ex.Next())
+  {
+    outerSolid = TopoDS::Solid(ex.Current());
+  }
+  const TopoDS_Shape pocket = BRepPrimAPI_MakeBox(gp_Pnt(3, 3, 5), 4, 4, 5).Shape();
+  BRep_Builder builder;
+  TopoDS_Solid solid;
+  builder.MakeSolid(solid);
+  builder.Add(solid, BRepClass3d::OuterShell(outerSolid));
+  for (TopExp_Explorer ex(pocket, TopAbs_SHELL); ex.More(); ex.Next())
+  {
+    builder.Add(solid, ex.Current().Reversed());
+  }
+  GProp_GProps props;
+  BRepGProp::VolumeProperties(solid, props);
+  ASSERT_NEAR(props.Mass(), 1000 + 16 - 80, 1e-6);
+
+  const auto r = loadAsBRep({ solid }, "cavity_touching_outer_shell.brep");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 2) << joined(r.warnings);
+  expectOutwardAndValid(r, 936.0);
+  EXPECT_NE(joined(r.warnings).find("touches its outer boundary"), std::string::npos)
+    << joined(r.warnings);
+  // Block and cap share the rim's four edges (so their meshes share its nodes), no face.
+  TopTools_IndexedDataMapOfShapeListOfShape edgeSolids;
+  TopExp::MapShapesAndUniqueAncestors(r.shape, TopAbs_EDGE, TopAbs_SOLID, edgeSolids);
+  int sharedEdges = 0;
+  for (int i = 1; i <= edgeSolids.Extent(); ++i)
+  {
+    sharedEdges += edgeSolids(i).Extent() > 1 ? 1 : 0;
+  }
+  EXPECT_EQ(sharedEdges, 4);
+  EXPECT_EQ(sharedFaces(r.shape), 0);
 }
