@@ -113,7 +113,11 @@ DegenerateSplit splitDegenerateSegment(const SurfaceMetric& metric,
   int fanPieces = split.pieces;
   while (fanPieces < 64 && turnsTooFar(fanPieces))
     ++fanPieces;
-  if (fanPieces > split.pieces)
+  // The frontal mesher may still join two pieces in one fan triangle, as the metric shrinks
+  // towards the pole: a drill point's two pieces over its half turn became the flat triangle
+  // through the axis, which the other half makes too. Two pieces that one triangle could join
+  // over too wide a turn are pinned as well.
+  if (fanPieces > split.pieces || (split.pieces == 2 && turnsTooFar(1)))
   {
     split.pieces = fanPieces;
     for (int k = 0; k < fanPieces; ++k)

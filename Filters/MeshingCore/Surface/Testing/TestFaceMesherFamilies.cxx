@@ -211,6 +211,25 @@ TEST(FaceMesherFamilies, HoleTouchingTheOuterLoopAtAVertex)
   }
 }
 
+// Edges of two half cones' meshes (interior nodes numbered from 1000000) not used once each way;
+// the base circle at z = height once.
+int edgesNotUsedOnceEachWay(const std::map<std::pair<int, int>, int>& directedEdges,
+                            const NodeRegistry& ids,
+                            double height)
+{
+  int bad = 0;
+  for (const auto& [edge, uses] : directedEdges)
+  {
+    const auto back = directedEdges.find({ edge.second, edge.first });
+    const bool onBase = edge.first < 1000000 && edge.second < 1000000 &&
+                        std::abs(ids.point(edge.first).z() - height) < 1e-9 &&
+                        std::abs(ids.point(edge.second).z() - height) < 1e-9;
+    if (uses != 1 || (!onBase && (back == directedEdges.end() || back->second != 1)))
+      ++bad;
+  }
+  return bad;
+}
+
 // A cone split into two half faces along two generating lines (CAD systems write cones so),
 // each face with its own degenerate apex edge over half a turn, at the default curvature
 // sizing, whose minimum size rules near the apex. The last nodes of the two lines before the
@@ -243,18 +262,85 @@ TEST(FaceMesherFamilies, HalfConesMeetOnlyAlongTheirLines)
     expectValidMesh(mesh, cone, { loop });
     countDirectedEdges(mesh, nextInteriorId, directedEdges);
   }
-  // The two halves together: every edge once each way, except along the base circle.
-  int bad = 0;
-  for (const auto& [edge, uses] : directedEdges)
+  EXPECT_EQ(edgesNotUsedOnceEachWay(directedEdges, ids, 100), 0)
+    << "edges of the two half cones not used once each way";
+}
+
+// A size that depends on the distance from one point: piecewise linear through sizes[0] at the
+// point and sizes[k + 1] at distances[k], constant beyond.
+class DistanceSizeTable : public SizeFunction
+{
+public:
+  DistanceSizeTable(const Eigen::Vector3d& center,
+                    std::vector<double> distances,
+                    std::vector<double> sizes)
+    : center_(center)
+    , distances_(std::move(distances))
+    , sizes_(std::move(sizes))
   {
-    const auto back = directedEdges.find({ edge.second, edge.first });
-    const bool onBase = edge.first < 1000000 && edge.second < 1000000 &&
-                        std::abs(ids.point(edge.first).z() - 100) < 1e-9 &&
-                        std::abs(ids.point(edge.second).z() - 100) < 1e-9;
-    if (uses != 1 || (!onBase && (back == directedEdges.end() || back->second != 1)))
-      ++bad;
+    distances_.insert(distances_.begin(), 0.0);
   }
-  EXPECT_EQ(bad, 0) << "edges of the two half cones not used once each way";
+  double size(const Eigen::Vector3d& x) const override
+  {
+    const double d = (x - center_).norm();
+    for (std::size_t k = 1; k < distances_.size(); ++k)
+      if (d < distances_[k])
+      {
+        const double t = (d - distances_[k - 1]) / (distances_[k] - distances_[k - 1]);
+        return sizes_[k - 1] + t * (sizes_[k] - sizes_[k - 1]);
+      }
+    return sizes_.back();
+  }
+
+private:
+  Eigen::Vector3d center_;
+  std::vector<double> distances_, sizes_;
+};
+
+// A drill point (half angle 60 degrees, at the bottom of a hole in gmsh's benchmark Block.stp)
+// written as two half cones: the nodes of its lines and arc, its sizes and its apex edges' uv
+// ends as that file has them. The size gives each apex edge two pieces, and the frontal mesher
+// joined them by one fan triangle over the half turn (its edges' midpoints see the surface turn
+// by just under 70 degrees, so nothing split it): both halves made the flat triangle through
+// the axis, and the solid's surface used one edge twice each way.
+TEST(FaceMesherFamilies, HalfDrillPointsMeetOnlyAlongTheirLines)
+{
+  const double halfAngle = M_PI / 3, slant = 1.3856406460563289;
+  const double height = slant * std::cos(halfAngle);
+  Cone cone(halfAngle);
+  const std::vector<double> lineNodes{ 0.042631, 0.093244, 0.160488, 0.249853, 0.368624,
+                                       0.526494, 0.736264, 1.015099, slant };
+  // The file's sizes at the apex and the line nodes, by distance from the apex.
+  const std::vector<double> sizes{ 0.0497, 0.0462, 0.0613, 0.0815, 0.1083,
+                                   0.1439, 0.1913, 0.2542, 0.3379, 0.449 };
+  DistanceSizeTable size(cone.point(0, 0), lineNodes, sizes);
+  NodeRegistry ids;
+  std::map<std::pair<int, int>, int> directedEdges;
+  int nextInteriorId = 1000000;
+  for (const double u0 : { 0.0, M_PI })
+  {
+    const double u1 = u0 + M_PI;
+    BoundaryLoop loop;
+    const int apex = ids.idFor(cone.point(u0, 0));
+    // The degenerate apex edge, (u0, 0) to (u1, 0), its far end 1.6e-12 below the apex's v
+    // as the file's pcurve has it (with v = 0 exactly the frontal mesher finds the fan).
+    loop.push_back({ V2(u0, -6.4e-16), apex });
+    loop.push_back({ V2(u1, -1.62e-12), apex });
+    for (const double v : lineNodes)
+      loop.push_back({ V2(u1, v), ids.idFor(cone.point(u1, v)) });
+    for (int k = 7; k >= 1; --k) // the arc, 8 segments
+    {
+      const double u = u0 + M_PI * k / 8;
+      loop.push_back({ V2(u, slant), ids.idFor(cone.point(u, slant)) });
+    }
+    for (auto v = lineNodes.rbegin(); v != lineNodes.rend(); ++v)
+      loop.push_back({ V2(u0, *v), ids.idFor(cone.point(u0, *v)) });
+    const FaceMesh mesh = meshFace(cone, size, { loop });
+    expectValidMesh(mesh, cone, { loop });
+    countDirectedEdges(mesh, nextInteriorId, directedEdges);
+  }
+  EXPECT_EQ(edgesNotUsedOnceEachWay(directedEdges, ids, height), 0)
+    << "edges of the two half cones not used once each way";
 }
 
 // A half cylinder (a hole of radius 5 through a plate, written as two half faces) meshed far
