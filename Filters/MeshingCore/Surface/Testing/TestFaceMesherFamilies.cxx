@@ -9,6 +9,7 @@
 #include "ProjectedSurface.h"
 #include "TestSurfaces.h"
 
+#include <functional>
 #include <gtest/gtest.h>
 #include <iostream>
 #include <map>
@@ -211,12 +212,24 @@ TEST(FaceMesherFamilies, HoleTouchingTheOuterLoopAtAVertex)
   }
 }
 
-// Edges of two half cones' meshes (interior nodes numbered from 1000000) not used once each way;
-// the base circle at z = height once.
-int edgesNotUsedOnceEachWay(const std::map<std::pair<int, int>, int>& directedEdges,
-                            const NodeRegistry& ids,
-                            double height)
+// Meshes the two halves of a cone, u in [0, pi] and [pi, 2 pi], on the loops `loopOf(u0, u1)`
+// gives; returns how many edges of the two meshes together are not used once each way (the
+// base circle at z = height once).
+int halfConeEdgesNotUsedOnceEachWay(const Cone& cone,
+                                    const SizeFunction& size,
+                                    const NodeRegistry& ids,
+                                    double height,
+                                    const std::function<BoundaryLoop(double, double)>& loopOf)
 {
+  std::map<std::pair<int, int>, int> directedEdges;
+  int nextInteriorId = 1000000;
+  for (const double u0 : { 0.0, M_PI })
+  {
+    const BoundaryLoop loop = loopOf(u0, u0 + M_PI);
+    const FaceMesh mesh = meshFace(cone, size, { loop });
+    expectValidMesh(mesh, cone, { loop });
+    countDirectedEdges(mesh, nextInteriorId, directedEdges);
+  }
   int bad = 0;
   for (const auto& [edge, uses] : directedEdges)
   {
@@ -247,23 +260,17 @@ TEST(FaceMesherFamilies, HalfConesMeetOnlyAlongTheirLines)
   GradedSizeField size(parameters);
   size.addSurfaceCurvature(cone, 0, 2 * M_PI, 0, slant);
   NodeRegistry ids;
-  std::map<std::pair<int, int>, int> directedEdges;
-  int nextInteriorId = 1000000;
-  for (const double u0 : { 0.0, M_PI })
+  auto loopOf = [&](double u0, double u1)
   {
-    const double u1 = u0 + M_PI;
     BoundaryLoop loop;
     appendSegment(loop, cone, size, ids, V2(u0, slant), V2(u0, 0));
     const int apex = ids.idFor(cone.point(u0, 0));
     loop.push_back({ V2(u0, 0), apex }); // the degenerate apex edge, (u0, 0) to (u1, 0)
     appendSegment(loop, cone, size, ids, V2(u1, 0), V2(u1, slant));
     appendSegment(loop, cone, size, ids, V2(u1, slant), V2(u0, slant));
-    const FaceMesh mesh = meshFace(cone, size, { loop });
-    expectValidMesh(mesh, cone, { loop });
-    countDirectedEdges(mesh, nextInteriorId, directedEdges);
-  }
-  EXPECT_EQ(edgesNotUsedOnceEachWay(directedEdges, ids, 100), 0)
-    << "edges of the two half cones not used once each way";
+    return loop;
+  };
+  EXPECT_EQ(halfConeEdgesNotUsedOnceEachWay(cone, size, ids, 100, loopOf), 0);
 }
 
 // A size that depends on the distance from one point: piecewise linear through sizes[0] at the
@@ -315,11 +322,8 @@ TEST(FaceMesherFamilies, HalfDrillPointsMeetOnlyAlongTheirLines)
                                    0.1439, 0.1913, 0.2542, 0.3379, 0.449 };
   DistanceSizeTable size(cone.point(0, 0), lineNodes, sizes);
   NodeRegistry ids;
-  std::map<std::pair<int, int>, int> directedEdges;
-  int nextInteriorId = 1000000;
-  for (const double u0 : { 0.0, M_PI })
+  auto loopOf = [&](double u0, double u1)
   {
-    const double u1 = u0 + M_PI;
     BoundaryLoop loop;
     const int apex = ids.idFor(cone.point(u0, 0));
     // The degenerate apex edge, (u0, 0) to (u1, 0), its far end 1.6e-12 below the apex's v
@@ -335,12 +339,9 @@ TEST(FaceMesherFamilies, HalfDrillPointsMeetOnlyAlongTheirLines)
     }
     for (auto v = lineNodes.rbegin(); v != lineNodes.rend(); ++v)
       loop.push_back({ V2(u0, *v), ids.idFor(cone.point(u0, *v)) });
-    const FaceMesh mesh = meshFace(cone, size, { loop });
-    expectValidMesh(mesh, cone, { loop });
-    countDirectedEdges(mesh, nextInteriorId, directedEdges);
-  }
-  EXPECT_EQ(edgesNotUsedOnceEachWay(directedEdges, ids, height), 0)
-    << "edges of the two half cones not used once each way";
+    return loop;
+  };
+  EXPECT_EQ(halfConeEdgesNotUsedOnceEachWay(cone, size, ids, height, loopOf), 0);
 }
 
 // A half cylinder (a hole of radius 5 through a plate, written as two half faces) meshed far
