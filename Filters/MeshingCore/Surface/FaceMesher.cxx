@@ -526,6 +526,14 @@ FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
     }
     if (!(mesh.tri.orientation(t) > 0))
       return failure(FaceMeshStatus::Failed, "internal error: an inverted uv triangle");
+    if (mesh.flippedOnSurface(tr.v[0], tr.v[1], tr.v[2]))
+    {
+      std::ostringstream out;
+      out << "a triangle faces away from the surface near uv ("
+          << mesh.tri.point(tr.v[0]).transpose()
+          << "): the boundary turns against the surface there (edges off the face?)";
+      return failure(FaceMeshStatus::Failed, out.str());
+    }
     std::array<int, 3> triangle{};
     std::array<bool, 3> onBoundary{};
     for (int k = 0; k < 3; ++k)

@@ -83,6 +83,18 @@ Eigen::Vector3d unitNormal(const ParametricSurface& surface,
 }
 } // namespace
 
+bool FaceTriangulation::flippedOnSurface(int a, int b, int c) const
+{
+  if (!surface)
+    return false;
+  const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];
+  const Eigen::Vector3d normal =
+    (xyz[static_cast<std::size_t>(b)] - xa).cross(xyz[static_cast<std::size_t>(c)] - xa);
+  const Eigen::Vector2d centroid = (tri.point(a) + tri.point(b) + tri.point(c)) / 3.0;
+  const Eigen::Vector3d n = unitNormal(*surface, centroid, 1e-9);
+  return !n.isZero() && normal.dot(n) < 0;
+}
+
 bool FaceTriangulation::turnsAwayFromSurface(int a, int b, int c) const
 {
   const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];

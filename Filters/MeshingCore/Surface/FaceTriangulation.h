@@ -66,6 +66,10 @@ struct FaceTriangulation
   void updateKeyEdges(int a, int b, int c, int delta);
   /// True when the triangle on a, b, c would repeat a directed node-id edge (counts include it).
   bool tangled(int a, int b, int c) const;
+  /// Whether the triangle faces the other way than the surface at its uv centroid (its 3D
+  /// normal more than 90 degrees from the surface normal there): a fold, which no later step
+  /// can mesh around (the volume fills it with a flat element).
+  bool flippedOnSurface(int a, int b, int c) const;
   /// True when the fan of inserting p would join one node id to p twice with edges that are
   /// both short in the metric. Long such edges belong to coarse triangles that later insertions
   /// replace, so they are no reason to refuse a point.

@@ -570,5 +570,37 @@ TEST(FaceMesherFamilies, FlatCapSpannedFromItsCentreIsMeshedOnItsPlane)
   }
 }
 
+// A sheet whose parametrization folds back on itself at v = 1/6 (y = v - 3 v^2: the surface
+// normal Su x Sv turns over there), as some B-spline faces do along an edge (gmsh's benchmark
+// Solid_56.step: a face's triangles along its edge with a flat face faced away from its surface,
+// and the volume filled the fold with flat tetrahedra, 0 and 180 degrees). A triangle across the
+// fold faces away from the surface at its centroid: no plane gives the face a valid mesh, and it
+// fails with a message that says so, never handing on the fold.
+class FoldedSheet : public ParametricSurface
+{
+public:
+  Eigen::Vector3d point(double u, double v) const override { return { u, v - 3 * v * v, 0 }; }
+  SurfaceDerivatives derivatives(double, double v) const override
+  {
+    return { Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1 - 6 * v, 0) };
+  }
+  double uMin() const override { return 0; }
+  double uMax() const override { return 1; }
+  double vMin() const override { return 0; }
+  double vMax() const override { return 0.3; }
+};
+
+TEST(FaceMesherFamilies, FoldedParametrizationFailsTheFace)
+{
+  FoldedSheet sheet;
+  UniformSizeField size(0.05);
+  NodeRegistry ids;
+  const BoundaryLoop loop =
+    polygonLoop(sheet, size, ids, { V2(0, 0), V2(1, 0), V2(1, 0.3), V2(0, 0.3) });
+  const FaceMesh mesh = meshFace(sheet, size, { loop });
+  EXPECT_NE(mesh.status, FaceMeshStatus::Ok) << mesh.triangles.size() << " triangles";
+  EXPECT_NE(mesh.message.find("faces away from the surface"), std::string::npos) << mesh.message;
+}
+
 } // namespace
 } // namespace afm::test
