@@ -766,8 +766,10 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
     return false;
   }
 
+  FaceMesherOptions options;
+  options.rejectFolds = FacesInSolids.Contains(face);
   const FaceMesh mesh =
-    afm::meshFace(surface, CappedSizeFunction(*Sizing, FaceCaps[faceIndex - 1]), loops);
+    afm::meshFace(surface, CappedSizeFunction(*Sizing, FaceCaps[faceIndex - 1]), loops, options);
   if (mesh.status != FaceMeshStatus::Ok)
   {
     error = mesh.message;

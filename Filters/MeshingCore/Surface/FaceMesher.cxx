@@ -526,7 +526,7 @@ FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
     }
     if (!(mesh.tri.orientation(t) > 0))
       return failure(FaceMeshStatus::Failed, "internal error: an inverted uv triangle");
-    if (mesh.flippedOnSurface(tr.v[0], tr.v[1], tr.v[2]))
+    if (options.rejectFolds && mesh.flippedOnSurface(tr.v[0], tr.v[1], tr.v[2]))
     {
       std::ostringstream out;
       out << "a triangle faces away from the surface near uv ("

@@ -93,6 +93,10 @@ struct FaceMesherOptions
   bool fallbacks = true;
   /// Least cosine between the projection plane's normal and the face normal over the face.
   double projectionMinCosine = 0.2;
+  /// A triangle facing away from the surface (a fold of its parametrization) fails the plane:
+  /// in a solid the volume would fill the fold with flat elements. Off for a face that is only
+  /// displayed (in no solid), where a fold does no harm.
+  bool rejectFolds = true;
 };
 
 /// Meshes the face bounded by `loops` on `surface` with edge lengths following `sizeField`.
