@@ -531,7 +531,7 @@ FaceMesh meshOnParameterPlane(const ParametricSurface& surface,
       std::ostringstream out;
       out << "a triangle faces away from the surface near uv ("
           << mesh.tri.point(tr.v[0]).transpose()
-          << "): the boundary turns against the surface there (edges off the face?)";
+          << "): the surface's parametrization folds over there";
       return failure(FaceMeshStatus::Failed, out.str());
     }
     std::array<int, 3> triangle{};
