@@ -83,28 +83,29 @@ Eigen::Vector3d unitNormal(const ParametricSurface& surface,
 }
 } // namespace
 
-bool FaceTriangulation::flippedOnSurface(int a, int b, int c) const
+std::pair<Eigen::Vector3d, Eigen::Vector3d> FaceTriangulation::normals(int a, int b, int c) const
 {
-  if (!surface)
-    return false;
   const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];
   const Eigen::Vector3d normal =
     (xyz[static_cast<std::size_t>(b)] - xa).cross(xyz[static_cast<std::size_t>(c)] - xa);
   const Eigen::Vector2d centroid = (tri.point(a) + tri.point(b) + tri.point(c)) / 3.0;
-  const Eigen::Vector3d n = unitNormal(*surface, centroid, 1e-9);
+  return { normal, unitNormal(*surface, centroid, 1e-9) };
+}
+
+bool FaceTriangulation::flippedOnSurface(int a, int b, int c) const
+{
+  if (!surface)
+    return false;
+  const auto [normal, n] = normals(a, b, c);
   return !n.isZero() && normal.dot(n) < 0;
 }
 
 bool FaceTriangulation::turnsAwayFromSurface(int a, int b, int c) const
 {
-  const Eigen::Vector3d& xa = xyz[static_cast<std::size_t>(a)];
-  const Eigen::Vector3d normal =
-    (xyz[static_cast<std::size_t>(b)] - xa).cross(xyz[static_cast<std::size_t>(c)] - xa);
+  const auto [normal, n] = normals(a, b, c);
   const double length = normal.norm();
   if (!(length > 0))
     return false; // a triangle without area: nothing to compare
-  const Eigen::Vector2d centroid = (tri.point(a) + tri.point(b) + tri.point(c)) / 3.0;
-  const Eigen::Vector3d n = unitNormal(*surface, centroid, 1e-9);
   if (!n.isZero() && normal.dot(n) < kMinNormalCosine * length)
     return true;
   return spansTurn(a, b, c);

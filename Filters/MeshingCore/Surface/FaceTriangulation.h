@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace afm
@@ -80,6 +81,9 @@ struct FaceTriangulation
 private:
   bool shared(int v) const { return sharedKey[static_cast<std::size_t>(v)]; }
   bool turnsAwayFromSurface(int a, int b, int c) const;
+  /// The triangle's 3D normal (area-weighted) and the unit surface normal at its uv centroid
+  /// (zero on a pole).
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> normals(int a, int b, int c) const;
   /// Unit surface normal at vertex v, zero where the parametrization is singular (a pole).
   /// Cached per vertex: recomputed only when the vertex has moved in uv since.
   Eigen::Vector3d vertexNormal(int v) const;
