@@ -344,8 +344,12 @@ std::vector<TopoDS_Shape> splitAtTouchingCavities(const TopoDS_Solid& solid,
     builder.Add(made, shell);
     return made;
   };
+  if (outer.IsNull())
+  {
+    return {};
+  }
   TopoDS_Solid outerSolid = solidOf(outer);
-  if (outer.IsNull() || !makeOutward(outerSolid))
+  if (!makeOutward(outerSolid))
   {
     return {};
   }
@@ -354,11 +358,11 @@ std::vector<TopoDS_Shape> splitAtTouchingCavities(const TopoDS_Solid& solid,
   arguments.Append(outerSolid);
   for (int i = 1; i <= shells.Extent(); ++i)
   {
-    TopoDS_Solid cavity = solidOf(shells(i));
     if (shells(i).IsSame(outer))
     {
       continue;
     }
+    TopoDS_Solid cavity = solidOf(shells(i));
     if (!makeOutward(cavity))
     {
       return {};
