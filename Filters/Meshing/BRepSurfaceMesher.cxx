@@ -7,6 +7,7 @@
 #include "OCCT/CreaseSplit.h"
 #include "ParallelFor.h"
 #include "SurfaceIntersections.h"
+#include "TangentCorners.h"
 #include "WallThickness.h"
 
 #include <BRepAdaptor_Curve.hxx>
@@ -657,6 +658,12 @@ void SurfaceMesher::meshEdges()
     }
   }
   const std::vector<int> minSegments = minimumEdgeSegments(roles, loops);
+  const std::vector<TangentCornerPin> pins = tangentCornerPins(
+    Faces,
+    Edges,
+    wireEdges,
+    [this](const gp_Pnt& x) { return Sizing->size(toEigen(x)); },
+    [this](int e) { return EdgeCaps[static_cast<size_t>(e)]; });
 
   EdgeMeshes.resize(edgeCount);
   for (int e = 1; e <= edgeCount; ++e)
@@ -687,8 +694,31 @@ void SurfaceMesher::meshEdges()
       const double near = std::max(BRep_Tool::Tolerance(edge), 1e-9 * diagonal);
       std::tie(t0, t1) = spikeFreeRange(curve, t0, t1, near);
     }
-    const CurveDiscretization d = discretizeCurve(
-      [&curve](double t) { return toEigen(curve.Value(t)); }, t0, t1, edgeSize, discretization);
+    // A zero-angle corner's pinned first node (TangentCorners.h) bounds the size field's part.
+    const TangentCornerPin& pin = pins[static_cast<size_t>(e - 1)];
+    double a = t0, b = t1;
+    if (!roles[e - 1].endsMeet && (pin.fromFirst > 0 || pin.fromLast > 0))
+    {
+      GCPnts_AbscissaPoint from(curve, pin.fromFirst, t0), to(curve, -pin.fromLast, t1);
+      if (pin.fromFirst > 0 && from.IsDone() && from.Parameter() > t0 && from.Parameter() < t1)
+        a = from.Parameter();
+      if (pin.fromLast > 0 && to.IsDone() && to.Parameter() > a && to.Parameter() < t1)
+        b = to.Parameter();
+      discretization.minSegments =
+        std::max(1, discretization.minSegments - (a != t0 ? 1 : 0) - (b != t1 ? 1 : 0));
+    }
+    CurveDiscretization d = discretizeCurve(
+      [&curve](double t) { return toEigen(curve.Value(t)); }, a, b, edgeSize, discretization);
+    if (a != t0)
+    {
+      d.parameters.insert(d.parameters.begin(), t0);
+      d.points.insert(d.points.begin(), toEigen(curve.Value(t0)));
+    }
+    if (b != t1)
+    {
+      d.parameters.push_back(t1);
+      d.points.push_back(toEigen(curve.Value(t1)));
+    }
     mesh.parameters = d.parameters;
     const size_t n = d.parameters.size();
     mesh.nodes.resize(n);

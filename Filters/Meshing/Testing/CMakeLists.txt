@@ -13,7 +13,8 @@ gtest_discover_tests(TestAdvancingFrontTetrahedralize TEST_PREFIX "tetrahedraliz
 # to the module), on one and on several threads.
 add_executable(TestBRepSurfaceMesher TestBRepSurfaceMesher.cxx
   ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepSurfaceMesher.cxx
-  ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepFaceSurface.cxx)
+  ${PROJECT_SOURCE_DIR}/Filters/Meshing/BRepFaceSurface.cxx
+  ${PROJECT_SOURCE_DIR}/Filters/Meshing/TangentCorners.cxx)
 target_include_directories(TestBRepSurfaceMesher PRIVATE ${PROJECT_SOURCE_DIR}/Filters/Meshing)
 target_link_libraries(TestBRepSurfaceMesher PRIVATE
   afm_surface afm_geometry afm_threads afm_occt_brep TKPrim TKFillet GTest::gtest_main)

@@ -7,14 +7,19 @@
 #include "OCCT/BRepModel.h"
 #include "ParallelFor.h"
 
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRep_Builder.hxx>
@@ -329,6 +334,59 @@ TEST(BRepSurfaceMesher, SmallPartOfALargeModelGetsItsOwnMinimumSize)
   const SolidMesh spanned = solidMesh(floored, 1);
   EXPECT_TRUE(spanned.thinWallWarning);
   EXPECT_LT(spanned.triangles, plate.triangles / 2) << plate.triangles;
+}
+
+// The smallest corner angle, in degrees, of the triangles with a corner within `radius` of x.
+double smallestAngleNear(const afm::BRepSurfaceMeshResult& result,
+                         const Eigen::Vector3d& x,
+                         double radius)
+{
+  double smallest = 180;
+  for (const afm::SurfaceMeshTriangle& t : result.triangles)
+  {
+    const Eigen::Vector3d p[3] = { result.points[static_cast<size_t>(t.nodes[0])],
+                                   result.points[static_cast<size_t>(t.nodes[1])],
+                                   result.points[static_cast<size_t>(t.nodes[2])] };
+    if ((p[0] - x).norm() > radius && (p[1] - x).norm() > radius && (p[2] - x).norm() > radius)
+      continue;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector3d u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+      smallest = std::min(smallest, std::atan2(u.cross(v).norm(), u.dot(v)) * 180 / M_PI);
+    }
+  }
+  return smallest;
+}
+
+// A hexagon nut (flats 16 from the axis) with a chamfer (a 60 degree cone from radius 17.5 down
+// to 16 on top of a cylinder of 17.5), as in occt__bug33398.step: each flat touches the
+// chamfer's top circle at its middle, e.g. (16, 0, 10), where two chamfer faces taper to
+// nothing between the circle and the flat's hyperbola, zero-angle corners whose strips widen as
+// the square of the distance. The faces' narrowness asked for segments of 0.8 there, and the tip
+// triangles had corners of 1.7 degrees; the pinned first nodes give them 6.6.
+TEST(BRepSurfaceMesher, ZeroAngleCornerGetsALongerTipTriangle)
+{
+  const double drop = 1.5 / std::tan(M_PI / 3);
+  const TopoDS_Shape cylinder = BRepPrimAPI_MakeCylinder(17.5, 10 - drop).Shape();
+  const TopoDS_Shape chamfer =
+    BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(0, 0, 10 - drop), gp::DZ()), 17.5, 16, drop).Shape();
+  const TopoDS_Shape nut = BRepAlgoAPI_Fuse(cylinder, chamfer).Shape();
+  BRepBuilderAPI_MakePolygon hexagon;
+  for (int k = 0; k < 6; ++k)
+  {
+    const double a = M_PI / 6 + k * M_PI / 3, r = 16 / std::cos(M_PI / 6);
+    hexagon.Add(gp_Pnt(r * std::cos(a), r * std::sin(a), -1));
+  }
+  hexagon.Close();
+  const TopoDS_Shape prism =
+    BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(hexagon.Wire()).Face(), gp_Vec(0, 0, 12)).Shape();
+  const TopoDS_Shape part = BRepAlgoAPI_Common(nut, prism).Shape();
+  afm::BRepSurfaceMeshOptions options;
+  options.order = 1;
+  options.elementSize = 9;
+  const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(part, options);
+  ASSERT_TRUE(result.errors.empty()) << result.errors.front();
+  EXPECT_GT(smallestAngleNear(result, Eigen::Vector3d(16, 0, 10), 4), 5.0);
 }
 
 // The side of a tube extruded along z from a closed B-spline curve through `corners` (in the
