@@ -489,14 +489,21 @@ private:
     const double floorCosine = std::cos(kCornerDihedralFloorDegrees * M_PI / 180.0);
     int invalidBefore = 0, invalidAfter = 0;
     bool breaksValid = false;
+    // The first tet the moves break rejects them: the cheap corner tests come before det J.
     for (size_t i = 0; i < affected.size(); ++i)
     {
       const int t = affected[i];
-      evaluate(t, newValid[i], newScore[i]);
       // Never invert a corner tet, not even of an element that is still invalid.
-      breaksValid = breaksValid || (valid_[t] && !newValid[i]) || !cornersPositive(gather(t));
       newCornerCosine[i] = cornerCosine(t);
-      breaksValid = breaksValid || newCornerCosine[i] > std::max(cornerCosine_[t], floorCosine);
+      breaksValid =
+        !cornersPositive(gather(t)) || newCornerCosine[i] > std::max(cornerCosine_[t], floorCosine);
+      if (!breaksValid)
+      {
+        evaluate(t, newValid[i], newScore[i]);
+        breaksValid = valid_[t] && !newValid[i];
+      }
+      if (breaksValid)
+        break;
       invalidBefore += valid_[t] ? 0 : 1;
       invalidAfter += newValid[i] ? 0 : 1;
       before.push_back(score_[t]);
@@ -579,23 +586,28 @@ private:
     length /= std::max(edges, 1);
     if (!(length > 0))
       return false;
-    bool movedAny = false;
+    bool movedAny = false, moved = true;
     double step = 0.1 * length;
+    std::vector<Vector3d> directions;
     for (int iteration = 0; iteration < 12 && step > 1e-2 * length; ++iteration)
     {
-      std::vector<Vector3d> directions;
-      const double h = 1e-5 * length, base = worstScoreWith(n, Vector3d::Zero());
-      Vector3d gradient;
-      for (int i = 0; i < 3; ++i)
-        gradient[i] = (worstScoreWith(n, h * Vector3d::Unit(i)) - base) / h;
-      if (gradient.norm() > 0)
-        directions.push_back(gradient.normalized());
-      for (int i = 0; i < 3; ++i)
+      // A failed iteration restored every node: the same gradient and directions hold.
+      if (moved)
       {
-        directions.push_back(Vector3d::Unit(i));
-        directions.push_back(-Vector3d::Unit(i));
+        directions.clear();
+        const double h = 1e-5 * length, base = worstScoreWith(n, Vector3d::Zero());
+        Vector3d gradient;
+        for (int i = 0; i < 3; ++i)
+          gradient[i] = (worstScoreWith(n, h * Vector3d::Unit(i)) - base) / h;
+        if (gradient.norm() > 0)
+          directions.push_back(gradient.normalized());
+        for (int i = 0; i < 3; ++i)
+        {
+          directions.push_back(Vector3d::Unit(i));
+          directions.push_back(-Vector3d::Unit(i));
+        }
       }
-      bool moved = false;
+      moved = false;
       for (const Vector3d& d : directions)
         if (tryMoves(displaced(n, step * d)))
         {
