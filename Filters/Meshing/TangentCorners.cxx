@@ -122,7 +122,9 @@ double pinLength(const EdgeFromCorner& a,
       bestDegrees = degrees;
     }
   }
-  if (bestDegrees < kMinGain * before || a.pcurve.IsNull() || b.pcurve.IsNull())
+  // (Zero degrees: OCCT could not place the points.)
+  if (!(bestDegrees > 0) || bestDegrees < kMinGain * before || a.pcurve.IsNull() ||
+      b.pcurve.IsNull())
     return 0;
   // The tip triangle must lie on the face: not so at a corner of 360 degrees.
   const gp_Pnt2d ua = a.pcurve->Value(a.parameterAt(best)),
