@@ -7,6 +7,9 @@ the same size, in one run: how many files each tool meshes validly.
     /usr/bin/python3 Benchmarks/corpus_meshing.py --data connecting_rod,forging_die --out data_pipeline
         the same on Data models (Data/NAME.igs) instead of the corpora: the whole pipeline
         (IGES -> 10-node tets) beside gmsh's (OCC import, 2D, 3D, second order), issue 12
+    /usr/bin/python3 Benchmarks/corpus_meshing.py --folder DIR --out external_meshing
+        the same on every CAD file in DIR (files from outside the corpora, each taken as a solid
+        file; its volume compared with OCCT's volume of our reader's B-Rep)
 
 Ours: `afm_steps.py cad` (reader without display tessellation -> BRepSurfaceMesh ->
 AdvancingFrontTetrahedralize), seconds per stage. gmsh: `gmsh FILE -3 -order 2 -nt 1` with OCC
@@ -130,6 +133,9 @@ def main():
     parser.add_argument("--out", default="corpus_meshing")
     parser.add_argument("--data", default="",
                         help="comma-separated Data model names, measured instead of the corpora")
+    parser.add_argument("--folder", default="",
+                        help="measure every .igs/.iges/.stp/.step/.brep file of this folder "
+                             "instead of the corpora")
     args = parser.parse_args()
     wanted = set(filter(None, args.files.split(",")))
     workdir = tempfile.mkdtemp(prefix="afm_corpus_bench_")
@@ -139,8 +145,14 @@ def main():
         rows = json.load(open(rows_file))
     os.makedirs(bl.RESULTS, exist_ok=True)
     order = []
-    sources = ([(bl.DATA, m + ".igs", "solid", None, None) for m in args.data.split(",")]
-               if args.data else bl.corpus_rows())
+    if args.data:
+        sources = [(bl.DATA, m + ".igs", "solid", None, None) for m in args.data.split(",")]
+    elif args.folder:
+        cad = (".igs", ".iges", ".stp", ".step", ".brep")
+        sources = [(os.path.abspath(args.folder), name, "solid", None, None)
+                   for name in sorted(os.listdir(args.folder)) if name.lower().endswith(cad)]
+    else:
+        sources = bl.corpus_rows()
     for folder, name, expect, ref_volume, ref_solids in sources:
         order.append(name)
         if args.render or (wanted and name not in wanted):
@@ -165,8 +177,10 @@ def main():
     notes = [summary,
              "Ours at default settings, 10-node (afm-mesh's defaults, threads: all cores, used "
              "across solids); gmsh at our element size, second order, OCC healing and sewing, "
-             "one thread. Volume vs the corpus2 README's reference "
-             "(corpus: OCCT's volume of our reader's B-Rep), of the corner tetrahedra for both tools "
+             "one thread. Volume vs " + ("OCCT's volume of our reader's B-Rep" if args.folder
+                                          else "the corpus2 README's reference (corpus: OCCT's "
+                                               "volume of our reader's B-Rep)") +
+             ", of the corner tetrahedra for both tools "
              "(a 10-node mesh fills the curved volume; the corpus test checks that within 2%). "
              "'valid' is meshcheck.py's verdict "
              "(positive, conforming, closed, tet volume = enclosed volume)."]
@@ -176,7 +190,8 @@ def main():
                        bl.markdown_table(["corpus", "file", "expect", "ours", "seconds"],
                                          other_rows)))
     title = ("Data models, whole pipeline: ours vs gmsh" if args.data else
-             "Real CAD files: ours vs gmsh")
+             "CAD files of %s: ours vs gmsh" % os.path.basename(os.path.abspath(args.folder))
+             if args.folder else "Real CAD files: ours vs gmsh")
     bl.write_results(args.out, title, notes, tables)
     print(summary)
 
