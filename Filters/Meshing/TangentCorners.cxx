@@ -29,21 +29,20 @@ constexpr double kMaxStretch = 5; // of the size at the tip: the neighbouring fa
 // the face's pcurve.
 struct EdgeFromCorner
 {
-  TopoDS_Edge edge; // forward
-  int index = -1;   // in the edge map, from 0
+  int index = -1; // in the edge map, from 0
   bool atFirst = false;
   double tCorner = 0, length = 0;
-  BRepAdaptor_Curve curve;
+  BRepAdaptor_Curve curve; // of the forward edge
   Handle(Geom2d_Curve) pcurve;
 
   EdgeFromCorner(const TopoDS_Edge& oriented,
                  const TopoDS_Face& face,
                  bool cornerAtWireStart,
                  int edgeIndex)
-    : edge(TopoDS::Edge(oriented.Oriented(TopAbs_FORWARD)))
-    , index(edgeIndex)
-    , curve(edge)
+    : index(edgeIndex)
   {
+    const TopoDS_Edge edge = TopoDS::Edge(oriented.Oriented(TopAbs_FORWARD));
+    curve.Initialize(edge);
     // The wire runs through a reversed edge from its last parameter to its first.
     const bool reversed = oriented.Orientation() == TopAbs_REVERSED;
     atFirst = cornerAtWireStart != reversed;
