@@ -2,12 +2,18 @@
 // exact volumes, sewing of trimmed surfaces, unit handling, BRep text round trip, bad files.
 #include "OCCT/BRepModel.h"
 
+#include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <Geom_Circle.hxx>
+#include <Geom_SurfaceOfRevolution.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
 #include <STEPControl_Writer.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Ax2.hxx>
 
 #include <gtest/gtest.h>
 
@@ -104,6 +110,31 @@ TEST(BRepModel, StepFilesAreReadByExtension)
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.summary.solids, 1);
   EXPECT_NEAR(r.summary.volume, 6.0, 1e-9);
+}
+
+// A face closed on itself is a solid when it bounds a volume (a sphere as one NURBS face), not
+// when its surface comes back over itself: a full circle through the axis turned a full turn
+// about it covers the sphere twice, once each way (rodpersky-pyIGES nentity.igs has such a face),
+// and closes with no free edge around a volume of rounding noise.
+TEST(BRepModel, AFaceClosedOnItselfIsASolidOnlyWhereItEnclosesAVolume)
+{
+  auto r = load(writeIGES(BRepPrimAPI_MakeSphere(10).Shape(), "sphere144.igs", "MM", 0));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 1);
+  EXPECT_NEAR(r.summary.volume, 4.0 / 3.0 * Pi * 1000, 4.0 * Pi * 1e-3);
+
+  Handle(Geom_Circle) meridian = new Geom_Circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 1, 0)), 10);
+  Handle(Geom_SurfaceOfRevolution) turned =
+    new Geom_SurfaceOfRevolution(meridian, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)));
+  const TopoDS_Shape doubleCover = BRepBuilderAPI_MakeFace(turned, 0, 2 * Pi, 0, 2 * Pi, 1e-7);
+  r = load(writeIGES(doubleCover, "double_sphere144.igs", "MM", 0));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.summary.solids, 0);
+  EXPECT_EQ(r.summary.faces, 1);
+  std::string warnings;
+  for (const auto& w : r.warnings)
+    warnings += w + "\n";
+  EXPECT_NE(warnings.find("encloses almost no volume"), std::string::npos) << warnings;
 }
 
 TEST(BRepModel, TextRoundTripKeepsTopologyAndVolume)
