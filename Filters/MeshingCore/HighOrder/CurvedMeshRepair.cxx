@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 // Strategy, in order of preference (each step only accepts changes that make no valid element
@@ -48,6 +49,53 @@ namespace
 using Eigen::Vector3d;
 
 const int kEdgeEnds[6][2] = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 0, 3 }, { 1, 3 }, { 2, 3 } };
+const size_t kMinTetsPerThread = 2048;
+
+// Sorted lists of ints, one per node, in one array: list n is ids[offsets[n] .. offsets[n+1]).
+class NodeLists
+{
+public:
+  struct Range
+  {
+    const int* first;
+    const int* last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+  };
+
+  NodeLists() = default;
+  // `pairs(add)` calls add(node, value) for every entry, the same ones each time (it runs twice:
+  // to count, then to fill); repeated values of a node are kept once.
+  template<class Pairs>
+  NodeLists(size_t nodes, Pairs pairs)
+    : offsets_(nodes + 1, 0)
+  {
+    pairs([this](int n, int) { ++offsets_[n + 1]; });
+    for (size_t n = 0; n < nodes; ++n)
+      offsets_[n + 1] += offsets_[n];
+    ids_.resize(offsets_[nodes]);
+    std::vector<int> next(offsets_.begin(), offsets_.end() - 1);
+    pairs([&](int n, int value) { ids_[next[n]++] = value; });
+    int kept = 0;
+    for (size_t n = 0; n < nodes; ++n)
+    {
+      const auto first = ids_.begin() + offsets_[n], last = ids_.begin() + offsets_[n + 1];
+      std::sort(first, last);
+      offsets_[n] = kept;
+      kept = int(std::move(first, std::unique(first, last), ids_.begin() + kept) - ids_.begin());
+    }
+    offsets_[nodes] = kept;
+    ids_.resize(size_t(kept));
+  }
+
+  Range operator[](int n) const
+  {
+    return { ids_.data() + offsets_[n], ids_.data() + offsets_[n + 1] };
+  }
+
+private:
+  std::vector<int> offsets_, ids_;
+};
 
 struct Move
 {
@@ -58,89 +106,85 @@ struct Move
 class Repairer
 {
 public:
+  // `valid`: every element's verdict on its own (initialVerdict), the one part of the repair that
+  // sees the whole mesh.
   Repairer(std::vector<Vector3d>& points,
            const std::vector<std::array<int, 10>>& tets,
            const std::vector<bool>& fixed,
+           std::vector<char> valid,
            int threads)
     : threads_(threads)
     , points_(points)
     , input_(points)
     , tets_(tets)
     , fixed_(fixed)
-    , nodeTets_(points.size())
     , edgeEnds_(points.size(), { -1, -1 })
-    , cornerMids_(points.size())
   {
     // A mid-node on two different edges, or used as a corner too, is broken input: never moved.
     std::vector<bool> ambiguous(points.size(), false), corner(points.size(), false);
     for (const auto& tet : tets)
       for (int k = 0; k < 4; ++k)
         corner[tet[k]] = true;
-    for (int t = 0; t < int(tets.size()); ++t)
+    for (const auto& tet : tets)
     {
-      for (int k = 0; k < 10; ++k)
-        nodeTets_[tets[t][k]].push_back(t);
       for (int k = 4; k < 10; ++k)
-        ambiguous[tets[t][k]] = ambiguous[tets[t][k]] || corner[tets[t][k]];
+        ambiguous[tet[k]] = ambiguous[tet[k]] || corner[tet[k]];
       for (int e = 0; e < 6; ++e)
       {
-        const int m = tets[t][4 + e], a = tets[t][kEdgeEnds[e][0]], b = tets[t][kEdgeEnds[e][1]];
+        const int m = tet[4 + e], a = tet[kEdgeEnds[e][0]], b = tet[kEdgeEnds[e][1]];
         const std::array<int, 2> ends{ std::min(a, b), std::max(a, b) };
         if (edgeEnds_[m][0] >= 0 && edgeEnds_[m] != ends)
           ambiguous[m] = true;
         edgeEnds_[m] = ends;
-        cornerMids_[a].push_back(m);
-        cornerMids_[b].push_back(m);
       }
     }
-    for (auto& list : nodeTets_)
-      list.erase(std::unique(list.begin(), list.end()), list.end()); // pushed in order
+    nodeTets_ = NodeLists(points.size(),
+                          [&](auto&& add)
+                          {
+                            for (int t = 0; t < int(tets.size()); ++t)
+                              for (int k = 0; k < 10; ++k)
+                                add(tets[t][k], t);
+                          });
+    cornerMids_ = NodeLists(points.size(),
+                            [&](auto&& add)
+                            {
+                              for (const auto& tet : tets)
+                                for (int e = 0; e < 6; ++e)
+                                {
+                                  add(tet[kEdgeEnds[e][0]], tet[4 + e]);
+                                  add(tet[kEdgeEnds[e][1]], tet[4 + e]);
+                                }
+                            });
     movable_.resize(points.size());
     broken_.resize(points.size());
     straightenable_.resize(points.size());
-    reach_.assign(points.size(), 0.0);
     for (size_t n = 0; n < points.size(); ++n)
     {
       movable_[n] = !fixed[n] && !ambiguous[n];
       broken_[n] = ambiguous[n];
       straightenable_[n] = fixed[n] && !ambiguous[n] && edgeEnds_[n][0] >= 0;
-      // Moves stay within half the mean edge length around the node: untangling must not
-      // wreck the straight-sided mesh (the optimization would trade any shape for the worst).
-      double length = 0.0;
-      int count = 0;
-      for (int t : nodeTets_[n])
-        for (const auto& e : kEdgeEnds)
-        {
-          length += (points[tets[t][e[0]]] - points[tets[t][e[1]]]).norm();
-          ++count;
-        }
-      reach_[n] = count > 0 ? 0.5 * length / count : 0.0;
     }
-    for (auto& list : cornerMids_)
-    {
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    }
-    valid_.resize(tets.size());
-    score_.resize(tets.size());
-    cornerCosine_.resize(tets.size());
-    // Every element's verdict on its own: the one part of the repair that sees the whole mesh.
-    parallelFor(tets.size(),
-                threads_,
-                kMinTetsPerThread,
-                [this](size_t begin, size_t end)
-                {
-                  for (size_t t = begin; t < end; ++t)
-                  {
-                    cornerCosine_[t] = cornerCosine(int(t));
-                    evaluate(int(t), valid_[t], score_[t]);
-                    if (!valid_[t] && isValidElement(gather(int(t))))
-                    {
-                      valid_[t] = 1;
-                      score_[t] = std::max(scaledJacobian(gather(int(t)), 4), 1e-300);
-                    }
-                  }
-                });
+    reach_.assign(points.size(), kNotComputed);
+    valid_ = std::move(valid);
+    // Scores and corner cosines are computed when first needed, near the invalid elements: each
+    // is a function of its element's nodes, and every move re-evaluates the elements it touches.
+    score_.assign(tets.size(), kNotComputed);
+    cornerCosine_.assign(tets.size(), kNotComputed);
+  }
+
+  // Valid for the search: certified with the search's budget, or with the full one.
+  static char initialVerdict(const QuadraticTetNodes& x)
+  {
+    return searchVerdict(x) || isValidElement(x) ? 1 : 0;
+  }
+
+  static QuadraticTetNodes gather(const std::vector<Vector3d>& points,
+                                  const std::array<int, 10>& tet)
+  {
+    QuadraticTetNodes x;
+    for (int k = 0; k < 10; ++k)
+      x[k] = points[tet[k]];
+    return x;
   }
 
   bool isMidNode(int n) const { return edgeEnds_[n][0] >= 0; }
@@ -256,13 +300,13 @@ public:
       int sweepsValid = 0;
       for (int sweep = 0; sweep < (level == 0 ? 8 : 4) && sweepsValid < 2; ++sweep)
       {
-        const double before = score_[t];
+        const double before = score(t);
         bool moved = false;
         for (int n : nodes)
           moved = optimizeNode(n) || moved;
         if (valid(t))
           ++sweepsValid;
-        else if (score_[t] < before + 1e-3 * std::abs(before))
+        else if (score(t) < before + 1e-3 * std::abs(before))
           break;
         if (!moved)
           break;
@@ -298,6 +342,7 @@ public:
     for (const auto& candidate : candidates)
     {
       const int m = candidate.second, before = invalidCount();
+      const double scoreBefore = score(t);
       const std::vector<Vector3d> savedPoints = points_;
       const std::vector<char> savedValid = valid_;
       const std::vector<double> savedScore = score_;
@@ -332,7 +377,7 @@ public:
       for (size_t s = 0; s < valid_.size(); ++s)
         keptValid = keptValid && (valid_[s] || !savedValid[s]);
       if (invalidCount() < before ||
-          (keptValid && score_[t] > savedScore[t] + 1e-6 * std::abs(savedScore[t])))
+          (keptValid && score(t) > scoreBefore + 1e-6 * std::abs(scoreBefore)))
         return true;
       points_ = savedPoints;
       valid_ = savedValid;
@@ -421,27 +466,62 @@ private:
     return 0.5 * (points_[edgeEnds_[m][0]] + points_[edgeEnds_[m][1]]);
   }
 
-  QuadraticTetNodes gather(int t) const
+  QuadraticTetNodes gather(int t) const { return gather(points_, tets_[t]); }
+
+  // A smaller subdivision budget than isValidEverywhere's: an element it cannot certify counts
+  // as invalid, which only ever rejects a move.
+  static bool searchVerdict(const QuadraticTetNodes& x)
   {
-    QuadraticTetNodes x;
-    for (int k = 0; k < 10; ++k)
-      x[k] = points_[tets_[t][k]];
-    return x;
+    const DetJBounds bounds = detJBounds(x, 6, 512);
+    return bounds.certified && bounds.lower > bounds.tolerance && cornersPositive(x);
   }
 
   void evaluate(int t, char& isValid, double& score) const
   {
     const QuadraticTetNodes x = gather(t);
-    // A smaller subdivision budget than isValidEverywhere's: an element it cannot certify counts
-    // as invalid, which only ever rejects a move.
-    const DetJBounds bounds = detJBounds(x, 6, 512);
-    isValid = bounds.certified && bounds.lower > bounds.tolerance && cornersPositive(x) ? 1 : 0;
-    if (isValid)
+    isValid = searchVerdict(x) ? 1 : 0;
+    score = scoreOf(x, isValid != 0);
+  }
+
+  // How far n may get from its input position: moves stay within half the mean edge length
+  // around it there, for untangling must not wreck the straight-sided mesh (the optimization
+  // would trade any shape for the worst).
+  double reach(int n)
+  {
+    if (std::isnan(reach_[n]))
     {
-      // Positive whenever valid; the floor keeps valid elements strictly above invalid ones.
-      score = std::max(scaledJacobian(x, 4), 1e-300);
-      return;
+      double length = 0.0;
+      int count = 0;
+      for (int t : nodeTets_[n])
+        for (const auto& e : kEdgeEnds)
+        {
+          length += (input_[tets_[t][e[0]]] - input_[tets_[t][e[1]]]).norm();
+          ++count;
+        }
+      reach_[n] = count > 0 ? 0.5 * length / count : 0.0;
     }
+    return reach_[n];
+  }
+
+  // t's score and corner cosine as of its nodes now, computed on first use.
+  double score(int t)
+  {
+    if (std::isnan(score_[t]))
+      score_[t] = scoreOf(gather(t), valid(t));
+    return score_[t];
+  }
+  double cachedCornerCosine(int t)
+  {
+    if (std::isnan(cornerCosine_[t]))
+      cornerCosine_[t] = cornerCosine(t);
+    return cornerCosine_[t];
+  }
+
+  static double scoreOf(const QuadraticTetNodes& x, bool isValid)
+  {
+    // Positive whenever valid; the floor keeps valid elements strictly above invalid ones.
+    if (isValid)
+      return std::max(scaledJacobian(x, 4), 1e-300);
     // sqrt(2) min coefficient / rms edge^3: 1 for the regular straight tet, like the scaled
     // Jacobian; the minimum coefficient bounds det J from below, so it is <= 0 here.
     double squares = 0.0;
@@ -450,7 +530,7 @@ private:
     const double rms = std::sqrt(squares / 6.0);
     const std::array<double, 20> c = detJBezierCoefficients(x);
     const double minimum = *std::min_element(c.begin(), c.end());
-    score = rms > 0 ? std::min(0.0, std::sqrt(2.0) * minimum / (rms * rms * rms)) : 0.0;
+    return rms > 0 ? std::min(0.0, std::sqrt(2.0) * minimum / (rms * rms * rms)) : 0.0;
   }
 
   // Tets sharing a corner with any of the given tets (including them), sorted.
@@ -476,8 +556,14 @@ private:
     affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
 
     for (const Move& m : moves)
-      if ((m.position - input_[m.node]).norm() > reach_[m.node])
+      if ((m.position - input_[m.node]).norm() > reach(m.node))
         return false;
+    // The old values, read below once the nodes have moved.
+    for (int t : affected)
+    {
+      score(t);
+      cachedCornerCosine(t);
+    }
     std::vector<Vector3d> old;
     for (const Move& m : moves)
     {
@@ -622,18 +708,18 @@ private:
     return movedAny;
   }
 
-  static constexpr size_t kMinTetsPerThread = 2048;
+  static constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
   static constexpr double kCornerDihedralFloorDegrees = 10.0;
   const int threads_;
   std::vector<Vector3d>& points_;
   const std::vector<Vector3d> input_;
   const std::vector<std::array<int, 10>>& tets_;
   const std::vector<bool>& fixed_;
-  std::vector<std::vector<int>> nodeTets_;
+  NodeLists nodeTets_;                       // the elements using each node, ascending
   std::vector<std::array<int, 2>> edgeEnds_; // corner ends of a mid-node's edge, {-1,-1} else
-  std::vector<std::vector<int>> cornerMids_;
+  NodeLists cornerMids_;                     // the mid-nodes of each corner's edges, ascending
   std::vector<bool> movable_, straightenable_, broken_;
-  std::vector<double> reach_; // how far a node may get from its input position
+  std::vector<double> reach_; // reach(n), computed on first use
   std::vector<char> valid_;
   std::vector<double> score_;
   std::vector<double> cornerCosine_; // cornerCosine(t), kept up to date with the moves
@@ -648,10 +734,21 @@ CurvedRepairReport repairCurvedTets(std::vector<Eigen::Vector3d>& points,
                                     int threads)
 {
   CurvedRepairReport report;
-  Repairer repairer(points, tets, fixed, std::max(1, threads));
-  report.invalidBefore = repairer.invalidCount();
+  threads = std::max(1, threads);
+  std::vector<char> valid(tets.size());
+  parallelFor(tets.size(),
+              threads,
+              kMinTetsPerThread,
+              [&](size_t begin, size_t end)
+              {
+                for (size_t t = begin; t < end; ++t)
+                  valid[t] = Repairer::initialVerdict(Repairer::gather(points, tets[t]));
+              });
+  report.invalidBefore = int(std::count(valid.begin(), valid.end(), char(0)));
+  // Nearly always: nothing to repair, and none of the repair's own tables is needed.
   if (report.invalidBefore == 0)
     return report;
+  Repairer repairer(points, tets, fixed, std::move(valid), threads);
 
   repairer.propagateCurvature();
   for (int pass = 0, before = -1; pass < 3 && repairer.invalidCount() != before; ++pass)
