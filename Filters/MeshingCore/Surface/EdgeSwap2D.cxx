@@ -58,6 +58,10 @@ int swapEdgesForQuality(FaceTriangulation& mesh)
       if (mesh.repeatsNode(a, b, d) || mesh.repeatsNode(d, c, a))
         continue;
       const double before = std::min(quality(t), quality(s));
+      // Most candidates fail on the radius ratios, which bound the qualities from above, before
+      // the surface normals the qualities evaluate.
+      if (!(std::min(mesh.radiusRatio(a, b, d), mesh.radiusRatio(d, c, a)) > before + 1e-6))
+        continue;
       const double after = std::min(mesh.quality(a, b, d), mesh.quality(d, c, a));
       if (!(after > before + 1e-6))
         continue;

@@ -236,6 +236,13 @@ Eigen::Vector3d FaceTriangulation::vertexNormal(int v) const
   return normal_[i];
 }
 
+double FaceTriangulation::radiusRatio(int a, int b, int c) const
+{
+  return triangleRadiusRatio(xyz[static_cast<std::size_t>(a)],
+                             xyz[static_cast<std::size_t>(b)],
+                             xyz[static_cast<std::size_t>(c)]);
+}
+
 double FaceTriangulation::quality(int t) const
 {
   const Triangulation2D::Triangle& tr = tri.triangle(t);

@@ -45,6 +45,9 @@ struct FaceTriangulation
   /// its corners (a triangle spanning half a turn of a cylinder, whose centroid normal agrees).
   double quality(int a, int b, int c) const;
   double quality(int t) const;
+  /// The 3D normalized radius ratio alone: at least quality(a, b, c), without its surface
+  /// evaluations, so a test against a threshold can fail on it first.
+  double radiusRatio(int a, int b, int c) const;
   /// True when the triangle spans so much of a curved surface that its normal is more than about
   /// 70 degrees off the surface normal at a corner and at an edge midpoint (e.g. the flat
   /// triangle across the diameter of a half cylinder between its two straight edges, whose
