@@ -849,21 +849,34 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
 // Every edge of a closed, consistently oriented surface is used once in each direction.
 void SurfaceMesher::checkClosed(int solidId, size_t firstTriangle)
 {
-  std::map<std::pair<int, int>, int> directed;
+  // Sorted directed edges, repeats kept: an edge's uses are the length of its run.
+  std::vector<std::pair<int, int>> directed;
+  directed.reserve(3 * (Result.triangles.size() - firstTriangle));
   for (size_t t = firstTriangle; t < Result.triangles.size(); ++t)
   {
     const auto& n = Result.triangles[t].nodes;
     for (int k = 0; k < 3; ++k)
     {
-      ++directed[{ n[k], n[(k + 1) % 3] }];
+      directed.emplace_back(n[k], n[(k + 1) % 3]);
     }
   }
+  std::sort(directed.begin(), directed.end());
+  const auto usesOf = [&directed](const std::pair<int, int>& edge)
+  {
+    const auto range = std::equal_range(directed.begin(), directed.end(), edge);
+    return static_cast<int>(range.second - range.first);
+  };
   std::ostringstream bad;
   int count = 0;
-  for (const auto& [edge, uses] : directed)
+  for (size_t i = 0, next = 0; i < directed.size(); i = next)
   {
-    const auto reverse = directed.find({ edge.second, edge.first });
-    const int back = reverse == directed.end() ? 0 : reverse->second;
+    const std::pair<int, int> edge = directed[i];
+    while (next < directed.size() && directed[next] == edge)
+    {
+      ++next;
+    }
+    const int uses = static_cast<int>(next - i);
+    const int back = usesOf({ edge.second, edge.first });
     if (uses == 1 && back == 1)
     {
       continue;
