@@ -97,10 +97,14 @@ bool projectionsSeparated(const Triangle& t1,
                   std::initializer_list<const Eigen::Vector2d*> near,
                   std::initializer_list<const Eigen::Vector2d*> far)
   {
+    // A point that is a or b is on the line: no arithmetic (the filter cannot certify a zero,
+    // and the exact fallback cost more than the rest of the test).
+    auto orientation = [&](const Eigen::Vector2d& q)
+    { return q == a || q == b ? 0 : orient2d(a, b, q); };
     int side = 0;
     for (const Eigen::Vector2d* q : near)
     {
-      const int o = orient2d(a, b, *q);
+      const int o = orientation(*q);
       if (o != 0 && side != 0 && o != side)
         return false;
       if (o != 0)
@@ -109,7 +113,7 @@ bool projectionsSeparated(const Triangle& t1,
     if (side == 0)
       return false;
     for (const Eigen::Vector2d* q : far)
-      if (orient2d(a, b, *q) != -side)
+      if (orientation(*q) != -side)
         return false;
     return true;
   };
