@@ -38,7 +38,8 @@ int TetMeshAssembly::newPoint(std::int64_t inputId, const Eigen::Vector3d& posit
 // surface edge, else a straight midpoint shared by every tet on the edge.
 int TetMeshAssembly::midNode(int a, int b)
 {
-  const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+  const std::uint64_t key =
+    static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
   auto it = this->EdgeMid.find(key);
   if (it != this->EdgeMid.end())
   {
@@ -85,6 +86,11 @@ void TetMeshAssembly::addSolid(const SolidInput& solid,
     out[i] = i < solid.inputIds.size()
                ? this->outputPoint(solid.inputIds[i], solid.pointCopies[i], solid.surface.points[i])
                : this->newPoint(-1, result.points[i]);
+  }
+  if (this->Quadratic)
+  {
+    // About 1.2 edges per tet in a tet mesh.
+    this->EdgeMid.reserve(this->EdgeMid.size() + result.tets.size() * 6 / 5);
   }
   for (size_t t = 0; t < result.tets.size(); ++t)
   {

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -106,7 +107,9 @@ private:
   const EdgeMidNodes& MidNodes;
   bool Quadratic;
   std::map<std::pair<std::int64_t, int>, int> FromInput; // (input point, copy) -> point
-  std::map<std::pair<int, int>, int> EdgeMid;            // (min, max) corner -> mid-node
+  // (min, max) corner, as min << 32 | max -> mid-node; hashed: one look-up per edge of every
+  // tet (a std::map took 0.1 s per 100k tets).
+  std::unordered_map<std::uint64_t, int> EdgeMid;
 };
 
 } // namespace afm
