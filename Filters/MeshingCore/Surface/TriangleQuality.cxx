@@ -12,12 +12,12 @@ double triangleRadiusRatio(const Eigen::Vector3d& a,
                            const Eigen::Vector3d& c)
 {
   const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
-  const double twiceArea = (b - a).cross(c - a).norm();
+  const double twiceAreaSquared = (b - a).cross(c - a).squaredNorm();
   const double denominator = la * lb * lc * (la + lb + lc);
   // r = 2A / (la + lb + lc) and R = la lb lc / (4A), so 2r/R = 16 A^2 / (la lb lc (la + lb + lc)).
   if (!(denominator > 0))
     return 0.0;
-  return std::min(1.0, 4.0 * twiceArea * twiceArea / denominator);
+  return std::min(1.0, 4.0 * twiceAreaSquared / denominator);
 }
 
 double minimumAngleDegrees(const Eigen::Vector3d& a,
