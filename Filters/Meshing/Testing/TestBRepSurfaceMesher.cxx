@@ -558,9 +558,11 @@ TEST(BRepSurfaceMesher, ProgressAndAbortOnTheCallingThread)
   EXPECT_GT(last, 0.0);
   EXPECT_LE(last, 1.0);
 
-  // Aborted after the third question: some faces are not meshed, the result says aborted.
+  // Aborted from the second question on: the calling thread asks before its first face and once
+  // more after the faces, so at least twice whatever the other threads take (after the third
+  // question, the run was done before it came in about 1 run in 4 once faces got faster).
   abortCalls = 0;
-  options.abortRequested = [&]() { return ++abortCalls > 3; };
+  options.abortRequested = [&]() { return ++abortCalls > 1; };
   progressCalls = 0;
   const afm::BRepSurfaceMeshResult aborted = afm::meshBRepSurface(model, options);
   EXPECT_TRUE(aborted.aborted);

@@ -489,18 +489,22 @@ private:
   double reach(int n)
   {
     if (std::isnan(reach_[n]))
-    {
-      double length = 0.0;
-      int count = 0;
-      for (int t : nodeTets_[n])
-        for (const auto& e : kEdgeEnds)
-        {
-          length += (input_[tets_[t][e[0]]] - input_[tets_[t][e[1]]]).norm();
-          ++count;
-        }
-      reach_[n] = count > 0 ? 0.5 * length / count : 0.0;
-    }
+      reach_[n] = 0.5 * meanEdgeLength(input_, n);
     return reach_[n];
+  }
+
+  // The mean length of the edges of n's elements with the nodes at `at` (0 without elements).
+  double meanEdgeLength(const std::vector<Vector3d>& at, int n) const
+  {
+    double length = 0.0;
+    int count = 0;
+    for (int t : nodeTets_[n])
+      for (const auto& e : kEdgeEnds)
+      {
+        length += (at[tets_[t][e[0]]] - at[tets_[t][e[1]]]).norm();
+        ++count;
+      }
+    return count > 0 ? length / count : 0.0;
   }
 
   // t's score and corner cosine as of its nodes now, computed on first use.
@@ -661,15 +665,7 @@ private:
 
   bool optimizeNode(int n)
   {
-    double length = 0.0;
-    int edges = 0;
-    for (int t : nodeTets_[n])
-      for (const auto& e : kEdgeEnds)
-      {
-        length += (points_[tets_[t][e[0]]] - points_[tets_[t][e[1]]]).norm();
-        ++edges;
-      }
-    length /= std::max(edges, 1);
+    const double length = meanEdgeLength(points_, n);
     if (!(length > 0))
       return false;
     bool movedAny = false, moved = true;
