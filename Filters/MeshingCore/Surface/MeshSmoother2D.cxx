@@ -90,14 +90,14 @@ int smoothInteriorNodes(FaceTriangulation& mesh, const SurfaceMetric& metric, in
       if (!mesh.movable[static_cast<std::size_t>(node)] || ring.size() < 3)
         continue;
       const Eigen::Vector2d current = tri.point(node);
-      const Eigen::Matrix2d m = metric.metric(current);
+      const Eigen::Matrix2d m = metric.metric(current), mInverse = m.inverse();
       Eigen::Vector2d ideal = Eigen::Vector2d::Zero(), centroid = Eigen::Vector2d::Zero();
       for (const RingEdge& e : ring)
       {
         const Eigen::Vector2d& pa = tri.point(e.a);
         const Eigen::Vector2d& pb = tri.point(e.b);
         const Eigen::Vector2d edge = pb - pa;
-        Eigen::Vector2d n = m.inverse() * Eigen::Vector2d(-edge.y(), edge.x());
+        Eigen::Vector2d n = mInverse * Eigen::Vector2d(-edge.y(), edge.x());
         n /= std::sqrt(std::max(n.dot(m * n), 1e-300));
         const double length = std::sqrt(edge.dot(m * edge));
         ideal += 0.5 * (pa + pb) + 0.5 * std::sqrt(3.0) * length * n;
