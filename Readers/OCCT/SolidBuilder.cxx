@@ -320,19 +320,27 @@ bool solidFromClosedShell(const TopoDS_Shell& shell, TopoDS_Solid& solid)
   return volume > 0;
 }
 
-// Whether a solid made of one face closed on itself encloses almost no volume for its area: a
-// surface that comes back over itself, once each way (a "torus" of major radius 0 written for a
-// sphere, its two sheets 1e-3 of its size apart), closes with no free edge but bounds two
-// cancelling volumes. Its mean thickness V/A is then a tiny fraction of its size sqrt(A): 6e-5
-// there, where a sphere has 0.09 and even a torus of radii 100:1 has 8e-3.
-bool enclosesAlmostNoVolume(const TopoDS_Shape& solid, double& volume, double& area, gp_Pnt& centre)
+// Why a solid made of one face closed on itself is no solid, or empty: it encloses almost no
+// volume for its area. A surface that comes back over itself, once each way (a "torus" of major
+// radius 0 written for a sphere, its two sheets 1e-3 of its size apart), closes with no free edge
+// but bounds two cancelling volumes. Its mean thickness V/A is then a tiny fraction of its size
+// sqrt(A): 6e-5 there, where a sphere has 0.09 and even a torus of radii 100:1 has 8e-3.
+std::string whyLoneFaceIsNoSolid(const TopoDS_Solid& solid)
 {
   GProp_GProps surfaceProps;
   BRepGProp::SurfaceProperties(solid, surfaceProps);
-  area = surfaceProps.Mass();
-  centre = surfaceProps.CentreOfMass();
-  volume = signedVolume(solid);
-  return area > 0 && std::abs(volume) < 1e-3 * area * std::sqrt(area);
+  const double area = surfaceProps.Mass(), volume = signedVolume(solid);
+  if (!(area > 0) || std::abs(volume) >= 1e-3 * area * std::sqrt(area))
+    return {};
+  const gp_Pnt at = surfaceProps.CentreOfMass();
+  std::ostringstream message;
+  message.precision(3);
+  message << "a face closed on itself around (" << at.X() << ", " << at.Y() << ", " << at.Z()
+          << ") mm encloses almost no volume for its area (mean thickness "
+          << volume / area / std::sqrt(area)
+          << " of its size; a sphere's is 0.094): its surface comes back over itself; it is "
+             "output as an open face";
+  return message.str();
 }
 
 // A solid whose cavity touches its outer shell along an edge (a cover over a pocket, written as
@@ -539,24 +547,30 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
                    [&]
                    {
                      BRep_Builder builder;
-                     auto addShellOrSolid = [&](const TopoDS_Shell& shell)
+                     auto addShellOrSolid = [&](const TopoDS_Shell& shell, bool loneFace)
                      {
                        TopoDS_Solid solid;
+                       std::string noSolid;
                        if (countFreeEdges(shell) == 0 &&
                            (hasNonManifoldEdges(shell) || hasCoincidentEdges(shell)))
                        {
                          for (TopExp_Explorer ex(shell, TopAbs_FACE); ex.More(); ex.Next())
                            joinedFaces.push_back(ex.Current());
                        }
-                       else if (solidFromClosedShell(shell, solid))
-                         solids.push_back(solid);
-                       else
+                       else if (!solidFromClosedShell(shell, solid))
                          openParts.push_back(shell);
+                       else if (loneFace && !(noSolid = whyLoneFaceIsNoSolid(solid)).empty())
+                       {
+                         warnings.push_back(noSolid);
+                         openParts.push_back(shell);
+                       }
+                       else
+                         solids.push_back(solid);
                      };
                      for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next())
                      {
                        for (const auto& part : edgeConnectedShells(TopoDS::Shell(ex.Current())))
-                         addShellOrSolid(part);
+                         addShellOrSolid(part, false);
                      }
                      // A single face closed on itself (a periodic NURBS sphere) is a shell of its
                      // own.
@@ -565,24 +579,7 @@ TopoDS_Shape buildSolids(const TopoDS_Shape& input,
                        TopoDS_Shell shell;
                        builder.MakeShell(shell);
                        builder.Add(shell, ex.Current());
-                       TopoDS_Solid solid;
-                       double volume = 0, area = 0;
-                       gp_Pnt at;
-                       if (solidFromClosedShell(shell, solid) &&
-                           enclosesAlmostNoVolume(solid, volume, area, at))
-                       {
-                         std::ostringstream message;
-                         message.precision(3);
-                         message << "a face closed on itself around (" << at.X() << ", " << at.Y()
-                                 << ", " << at.Z() << ") mm encloses almost no volume for its "
-                                 << "area (mean thickness " << volume / area / std::sqrt(area)
-                                 << " of its size; a sphere's is 0.094): its surface comes back "
-                                 << "over itself; it is output as an open face";
-                         warnings.push_back(message.str());
-                         openParts.push_back(shell);
-                         continue;
-                       }
-                       addShellOrSolid(shell);
+                       addShellOrSolid(shell, true);
                      }
                    });
       if (!joinedFaces.empty())
