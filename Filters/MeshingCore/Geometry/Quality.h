@@ -63,6 +63,7 @@ public:
   }
 
 private:
+  friend class StarRadiusRatios; // keeps these terms one array per component
   // With the fixed vertices a, b, c ordered so that (a, b, c, q) has the tet's orientation:
   Eigen::Vector3d A;       // a
   Eigen::Vector3d U, V, E; // b - a, c - a, c - b

@@ -3,6 +3,7 @@
 #include "ParallelFor.h"
 #include "Predicates.h"
 #include "Quality.h"
+#include "StarRadiusRatios.h"
 #include "TetAdjacency.h"
 
 #include <algorithm>
@@ -37,20 +38,28 @@ struct Star
   const int* begin;
   const int* end;
   int node;
-  std::vector<TetRadiusRatioOfMovingVertex> quality;
+  // Per thread, reused from node to node: S of each tet, and those values at a trial position.
+  StarRadiusRatios& quality;
+  std::vector<double>& values;
 
   Star(const std::vector<Eigen::Vector3d>& points_,
        const std::vector<std::array<int, 4>>& tets_,
        const int* begin_,
        const int* end_,
-       int node_)
+       int node_,
+       StarRadiusRatios& quality_,
+       std::vector<double>& values_)
     : points(points_)
     , tets(tets_)
     , begin(begin_)
     , end(end_)
     , node(node_)
+    , quality(quality_)
+    , values(values_)
   {
-    quality.reserve(static_cast<std::size_t>(end - begin));
+    const std::size_t count = static_cast<std::size_t>(end - begin);
+    quality.resize(count);
+    values.resize(count);
     for (const int* it = begin; it != end; ++it)
     {
       const std::array<int, 4>& t = tets[static_cast<std::size_t>(*it)];
@@ -59,7 +68,7 @@ struct Star
                                                  points[static_cast<std::size_t>(t[2])],
                                                  points[static_cast<std::size_t>(t[3])] };
       const int moving = static_cast<int>(std::find(t.begin(), t.end(), node) - t.begin());
-      quality.emplace_back(p, moving);
+      quality.set(static_cast<std::size_t>(it - begin), p, moving);
     }
   }
 
@@ -76,9 +85,10 @@ struct Star
     // sum(log S) as the log of the product: one log per star instead of one per tet, the
     // product rescaled before it could underflow.
     double logSum = 0, product = 1;
-    for (std::size_t i = 0; i < quality.size(); ++i)
+    quality.evaluate(q, values.data());
+    for (std::size_t i = 0; i < values.size(); ++i)
     {
-      double s = quality[i](q);
+      const double s = values[i];
       if (s < r.worst)
       {
         r.worst = s;
@@ -117,8 +127,15 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
                            double meshMin)
 {
   const std::size_t sv = static_cast<std::size_t>(v);
-  const Star star(
-    points, tets, adj.ids.data() + adj.offsets[sv], adj.ids.data() + adj.offsets[sv + 1], v);
+  thread_local StarRadiusRatios quality;
+  thread_local std::vector<double> values;
+  const Star star(points,
+                  tets,
+                  adj.ids.data() + adj.offsets[sv],
+                  adj.ids.data() + adj.offsets[sv + 1],
+                  v,
+                  quality,
+                  values);
   const Eigen::Vector3d start = points[sv];
 
   // Centroid of the neighbours (with multiplicity) and a local length scale.
@@ -199,8 +216,8 @@ Eigen::Vector3d smoothNode(const std::vector<Eigen::Vector3d>& points,
     {
       Eigen::Vector3d e = Eigen::Vector3d::Zero();
       e[d] = h;
-      const TetRadiusRatioOfMovingVertex& worst = star.quality[static_cast<std::size_t>(worstTet)];
-      grad[d] = (worst(best + e) - worst(best - e)) / (2 * h);
+      const std::size_t worst = static_cast<std::size_t>(worstTet);
+      grad[d] = (star.quality(worst, best + e) - star.quality(worst, best - e)) / (2 * h);
     }
     double norm = grad.norm();
     if (!(norm > 0))

@@ -1,4 +1,5 @@
 #include "Quality.h"
+#include "StarRadiusRatios.h"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 using Eigen::Vector3d;
 
@@ -100,6 +102,52 @@ TEST(Quality, TetRadiusRatioOfMovingVertexIsTetRadiusRatio)
       ASSERT_NEAR(actual, expected, 1e-9 + 1e-9 * expected) << i << " k " << k;
   }
   EXPECT_GT(inverted, 30000); // both sides covered
+}
+
+TEST(Quality, StarRadiusRatiosAreTetRadiusRatioOfMovingVertexBitForBit)
+{
+  // The smoother's star evaluation must give the same bits as one tet at a time (the same
+  // meshes): stars of 1 to 40 tets (odd sizes leave a last tet outside the pairs), each tet
+  // with its own moving vertex, at good, inverted and badly scaled positions.
+  std::mt19937_64 random(4711);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  afm::StarRadiusRatios star;
+  std::vector<afm::TetRadiusRatioOfMovingVertex> single;
+  std::vector<double> values;
+  int zeros = 0, positives = 0;
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    const std::size_t count = 1 + static_cast<std::size_t>(trial % 40);
+    const double scale = std::pow(10.0, 4 * unit(random));
+    star.resize(count);
+    single.clear();
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      std::array<Vector3d, 4> p;
+      for (Vector3d& q : p)
+        q = scale * Vector3d(unit(random), unit(random), unit(random));
+      const int moving = static_cast<int>((trial + i) % 4);
+      star.set(i, p, moving);
+      single.emplace_back(p, moving);
+    }
+    values.assign(count, -1);
+    for (int position = 0; position < 5; ++position)
+    {
+      const Vector3d q = scale * Vector3d(unit(random), unit(random), unit(random));
+      star.evaluate(q, values.data());
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        const double expected = single[i](q);
+        ASSERT_EQ(std::memcmp(&expected, &values[i], sizeof(double)), 0)
+          << trial << " tet " << i << ": " << expected << " vs " << values[i];
+        const double alone = star(i, q);
+        ASSERT_EQ(std::memcmp(&expected, &alone, sizeof(double)), 0) << trial << " tet " << i;
+        (expected > 0 ? positives : zeros) += 1;
+      }
+    }
+  }
+  EXPECT_GT(zeros, 10000); // inverted positions covered
+  EXPECT_GT(positives, 10000);
 }
 
 namespace
