@@ -35,6 +35,7 @@ public:
   double operator()(const Eigen::Vector3d& p3) const;
 
 private:
+  friend class FaceRadiusRatios; // evaluates many apexes with these terms in one loop
   Eigen::Vector3d P0, P1;
   Eigen::Vector3d A, B, Opposite; // p1 - p0, p2 - p0, p2 - p1
   Eigen::Vector3d AxB;

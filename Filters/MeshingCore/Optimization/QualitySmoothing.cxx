@@ -3,7 +3,7 @@
 #include "ParallelFor.h"
 #include "Predicates.h"
 #include "Quality.h"
-#include "StarRadiusRatios.h"
+#include "BatchedRadiusRatios.h"
 #include "TetAdjacency.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
+#include "BatchedRadiusRatios.h"
 #include "Operators.h"
-#include "Quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,32 +48,18 @@ void diggingMoves(const MeshState& state,
   const double size = std::max(targetSize, 1.05 * halfEdge);
   const double height = std::sqrt(size * size - halfEdge * halfEdge);
   const double half = 0.5 * edge.angle;
-  // moveQuality() of the two tetrahedra (b,a,c,k), (a,b,d,k), their fixed faces computed once.
-  const TetRadiusRatioOnFace left(pb, pa, P[edge.c]), right(pa, pb, P[edge.d]);
-  auto quality = [&](const Eigen::Vector3d& k)
-  { return std::min(std::min(1.0, left(k)), right(k)); };
-  Eigen::Vector3d ideal = mid;
+  // The key node goes at 25 new positions or at existing front nodes near the ideal one.
+  thread_local std::vector<Eigen::Vector3d> keys;
+  keys.clear();
   for (double turn : { 0.0, -0.15, 0.15, -0.3, 0.3 })
   {
     const double phi = half * (1.0 + turn);
     const Eigen::Vector3d direction = std::cos(phi) * u1 + std::sin(phi) * inward;
     for (double scale : { 1.0, 0.9, 1.1, 0.8, 1.2 })
-    {
-      const Eigen::Vector3d p = mid + scale * height * direction;
-      if (turn == 0.0 && scale == 1.0)
-        ideal = p;
-      const double q = quality(p);
-      if (!(q > 0))
-        continue;
-      Move& move = moves.emplace_back(diggingMoveAround(edge, newNodePlaceholder, p, q));
-      // A key node off the size field would shrink (or coarsen) the front layer by layer:
-      // rank by quality times the (square root of the) fit of its mean edge length to the
-      // target size. Weaker weights refine the mesh, stronger ones cost quality.
-      const double meanLength =
-        ((p - pa).norm() + (p - pb).norm() + (p - P[edge.c]).norm() + (p - P[edge.d]).norm()) / 4.0;
-      move.score = q * std::exp(-0.5 * std::abs(std::log(meanLength / size)));
-    }
+      keys.push_back(mid + scale * height * direction);
   }
+  const std::size_t newKeys = keys.size();
+  const Eigen::Vector3d ideal = keys.front(); // turn 0, scale 1
 
   // Existing front nodes near the ideal key node.
   thread_local std::vector<int> nearby;
@@ -89,10 +75,35 @@ void diggingMoves(const MeshState& state,
           std::find(candidates.begin(), candidates.end(), n) == candidates.end())
         candidates.push_back(n);
   for (int n : candidates)
+    keys.push_back(P[n]);
+
+  // moveQuality() of the two tetrahedra (b,a,c,k), (a,b,d,k) at every key, their fixed faces'
+  // terms computed once.
+  thread_local std::vector<double> left, right;
+  left.resize(keys.size());
+  right.resize(keys.size());
+  FaceRadiusRatios(pb, pa, P[edge.c]).evaluate(keys.data(), keys.size(), left.data());
+  FaceRadiusRatios(pa, pb, P[edge.d]).evaluate(keys.data(), keys.size(), right.data());
+  auto quality = [&](std::size_t k) { return std::min(std::min(1.0, left[k]), right[k]); };
+  for (std::size_t k = 0; k < newKeys; ++k)
   {
-    const double q = quality(P[n]);
+    const double q = quality(k);
+    if (!(q > 0))
+      continue;
+    const Eigen::Vector3d& p = keys[k];
+    Move& move = moves.emplace_back(diggingMoveAround(edge, newNodePlaceholder, p, q));
+    // A key node off the size field would shrink (or coarsen) the front layer by layer:
+    // rank by quality times the (square root of the) fit of its mean edge length to the
+    // target size. Weaker weights refine the mesh, stronger ones cost quality.
+    const double meanLength =
+      ((p - pa).norm() + (p - pb).norm() + (p - P[edge.c]).norm() + (p - P[edge.d]).norm()) / 4.0;
+    move.score = q * std::exp(-0.5 * std::abs(std::log(meanLength / size)));
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+  {
+    const double q = quality(newKeys + i);
     if (q > 0)
-      moves.emplace_back(diggingMoveAround(edge, n, P[n], q)).score = q;
+      moves.emplace_back(diggingMoveAround(edge, candidates[i], keys[newKeys + i], q)).score = q;
   }
   // An existing node closes the front where a new one would crowd it: prefer it when the
   // quality is comparable.

@@ -1,5 +1,5 @@
+#include "BatchedRadiusRatios.h"
 #include "Quality.h"
-#include "StarRadiusRatios.h"
 
 #include <gtest/gtest.h>
 
@@ -148,6 +148,42 @@ TEST(Quality, StarRadiusRatiosAreTetRadiusRatioOfMovingVertexBitForBit)
   }
   EXPECT_GT(zeros, 10000); // inverted positions covered
   EXPECT_GT(positives, 10000);
+}
+
+TEST(Quality, FaceRadiusRatiosAreTetRadiusRatioOnFaceBitForBit)
+{
+  // Digging scores its key nodes with it: the same bits as one apex at a time, for 1 to 40
+  // apexes on good, flat and badly scaled faces, on both sides of the face.
+  std::mt19937_64 random(1701);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<Vector3d> apexes;
+  std::vector<double> values;
+  int zeros = 0, positives = 0;
+  for (int trial = 0; trial < 5000; ++trial)
+  {
+    const double scale = std::pow(10.0, 4 * unit(random));
+    std::array<Vector3d, 3> face;
+    for (Vector3d& q : face)
+      q = scale * Vector3d(unit(random), unit(random), unit(random));
+    if (trial % 5 == 0) // nearly flat
+      face[2] = face[0] + 1e-7 * (face[1] - face[0]) + 0.5 * (face[1] - face[0]);
+    apexes.resize(1 + static_cast<std::size_t>(trial % 40));
+    for (Vector3d& q : apexes)
+      q = scale * Vector3d(unit(random), unit(random), unit(random));
+    values.assign(apexes.size(), -1);
+    afm::FaceRadiusRatios(face[0], face[1], face[2])
+      .evaluate(apexes.data(), apexes.size(), values.data());
+    const afm::TetRadiusRatioOnFace single(face[0], face[1], face[2]);
+    for (std::size_t i = 0; i < apexes.size(); ++i)
+    {
+      const double expected = single(apexes[i]);
+      ASSERT_EQ(std::memcmp(&expected, &values[i], sizeof(double)), 0)
+        << trial << " apex " << i << ": " << expected << " vs " << values[i];
+      (expected > 0 ? positives : zeros) += 1;
+    }
+  }
+  EXPECT_GT(zeros, 20000);
+  EXPECT_GT(positives, 20000);
 }
 
 namespace

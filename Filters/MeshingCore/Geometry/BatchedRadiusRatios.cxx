@@ -1,4 +1,4 @@
-#include "StarRadiusRatios.h"
+#include "BatchedRadiusRatios.h"
 
 #include <cmath>
 
@@ -129,6 +129,44 @@ double StarRadiusRatios::operator()(std::size_t i, const Eigen::Vector3d& q) con
                      at(My),
                      at(Mz),
                      at(NNorm));
+}
+
+void FaceRadiusRatios::evaluate(const Eigen::Vector3d* apexes, std::size_t count, double* out) const
+{
+  // TetRadiusRatioOnFace::operator() on scalars, in its operations' order.
+  const TetRadiusRatioOnFace& f = Face;
+  const double p0x = f.P0.x(), p0y = f.P0.y(), p0z = f.P0.z();
+  const double p1x = f.P1.x(), p1y = f.P1.y(), p1z = f.P1.z();
+  const double ax = f.A.x(), ay = f.A.y(), az = f.A.z();
+  const double bx = f.B.x(), by = f.B.y(), bz = f.B.z();
+  const double ox = f.Opposite.x(), oy = f.Opposite.y(), oz = f.Opposite.z();
+  const double nx = f.AxB.x(), ny = f.AxB.y(), nz = f.AxB.z();
+  const double nNorm = f.AxBNorm, a2 = f.A2, b2 = f.B2;
+  auto norm = [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); };
+  // out is not one of the apexes.
+#pragma GCC ivdep
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const double* p3 = apexes[i].data();
+    const double cx = p3[0] - p0x, cy = p3[1] - p0y, cz = p3[2] - p0z;
+    const double bcx = by * cz - bz * cy, bcy = bz * cx - bx * cz, bcz = bx * cy - by * cx;
+    const double volume = (ax * bcx + ay * bcy + az * bcz) / 6.0;
+    const double dx = p3[0] - p1x, dy = p3[1] - p1y, dz = p3[2] - p1z;
+    const double area =
+      0.5 * (norm(oy * dz - oz * dy, oz * dx - ox * dz, ox * dy - oy * dx) + norm(bcx, bcy, bcz) +
+             norm(ay * cz - az * cy, az * cx - ax * cz, ax * cy - ay * cx) + nNorm);
+    const double inradius = 3.0 * volume / area;
+    const double c2 = cx * cx + cy * cy + cz * cz;
+    // c x A
+    const double cax = cy * az - cz * ay, cay = cz * ax - cx * az, caz = cx * ay - cy * ax;
+    const double circumradius = norm(a2 * bcx + b2 * cax + c2 * nx,
+                                     a2 * bcy + b2 * cay + c2 * ny,
+                                     a2 * bcz + b2 * caz + c2 * nz) /
+                                (12.0 * volume);
+    const double s = 3.0 * inradius / circumradius;
+    const double clipped = s < 1.0 ? s : 1.0;
+    out[i] = volume > 0 ? clipped : 0.0;
+  }
 }
 
 } // namespace afm

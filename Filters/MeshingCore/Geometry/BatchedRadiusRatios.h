@@ -1,7 +1,8 @@
-// S = 3r/R of every tetrahedron of a vertex's star as that vertex moves: the smoother scores
-// some thirty trial positions per node on every tet of its star, and that was most of the
-// optimizer's time. The fixed faces' terms are kept one array per component, so that one loop
-// evaluates two tets per instruction.
+// S = 3r/R of many tetrahedra in one loop, for the two places that score many candidates: the
+// smoother (some thirty trial positions per node, each on every tet of the node's star: most of
+// the optimizer's time) and digging (some thirty apexes per front step on the same two faces).
+// The terms are kept one array per component, so that the compiler evaluates two tets per
+// instruction; each value is the same bit for bit as the one-tet class's in Quality.h.
 #pragma once
 
 #include "Quality.h"
@@ -15,6 +16,7 @@
 namespace afm
 {
 
+/// S of the tets of a vertex's star as that vertex moves (TetRadiusRatioOfMovingVertex each).
 class StarRadiusRatios
 {
 public:
@@ -59,6 +61,21 @@ private:
 
   std::size_t Count = 0;
   std::vector<double> Terms;
+};
+
+/// S of the tets (p0, p1, p2, apex) for many apexes: TetRadiusRatioOnFace(p0, p1, p2) on each.
+class FaceRadiusRatios
+{
+public:
+  FaceRadiusRatios(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2)
+    : Face(p0, p1, p2)
+  {
+  }
+  /// out[i] = S of (p0, p1, p2, apexes[i]) for i < count.
+  void evaluate(const Eigen::Vector3d* apexes, std::size_t count, double* out) const;
+
+private:
+  TetRadiusRatioOnFace Face;
 };
 
 } // namespace afm
