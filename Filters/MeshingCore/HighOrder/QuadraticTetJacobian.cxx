@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <vector>
 
@@ -215,25 +216,83 @@ bool isValidEverywhere(const QuadraticTetNodes& nodes)
   return b.certified && b.lower > b.tolerance;
 }
 
+namespace
+{
+// The barycentric lattice with n intervals per edge, one array per barycentric, in the order
+// (a, b, c) = (lambda_1, lambda_2, lambda_3) n ascending, lambda_0 the rest.
+struct BarycentricLattice
+{
+  std::vector<double> l0, l1, l2, l3;
+  explicit BarycentricLattice(int n)
+  {
+    for (int a = 0; a <= n; ++a)
+      for (int b = 0; a + b <= n; ++b)
+        for (int c = 0; a + b + c <= n; ++c)
+        {
+          l0.push_back(double(n - a - b - c) / n);
+          l1.push_back(double(a) / n);
+          l2.push_back(double(b) / n);
+          l3.push_back(double(c) / n);
+        }
+  }
+};
+
+// The lattices the repair and the quality arrays use, built once.
+constexpr int kCachedLattices = 16;
+const BarycentricLattice& cachedLattice(int n)
+{
+  static const std::vector<BarycentricLattice> lattices = []
+  {
+    std::vector<BarycentricLattice> r;
+    for (int k = 1; k <= kCachedLattices; ++k)
+      r.emplace_back(k);
+    return r;
+  }();
+  return lattices[static_cast<std::size_t>(n - 1)];
+}
+} // namespace
+
 double scaledJacobian(const QuadraticTetNodes& nodes, int samplesPerEdge)
 {
   const ColumnForms f = columnForms(nodes);
   const int n = std::max(1, samplesPerEdge);
+  const std::unique_ptr<BarycentricLattice> uncached =
+    n > kCachedLattices ? std::make_unique<BarycentricLattice>(n) : nullptr;
+  const BarycentricLattice& lattice = uncached ? *uncached : cachedLattice(n);
+  const std::size_t count = lattice.l0.size();
+  // The value at every lattice point first, in one loop the compiler vectorizes; then their
+  // minimum in lattice order. Each value is Eigen's column sum, norms, cross and dot written
+  // out in the same operations' order.
+  thread_local std::vector<double> values;
+  values.resize(count);
+  double* out = values.data();
+  const double *l0 = lattice.l0.data(), *l1 = lattice.l1.data(), *l2 = lattice.l2.data(),
+               *l3 = lattice.l3.data();
+  double form[3][3][4]; // [column][coordinate][barycentric]
+  for (int k = 0; k < 3; ++k)
+    for (int d = 0; d < 3; ++d)
+      for (int m = 0; m < 4; ++m)
+        form[k][d][m] = f[k][m][d];
+  auto norm = [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); };
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    auto column = [&](int k, int d)
+    {
+      const double* w = form[k][d];
+      return l0[p] * w[0] + l1[p] * w[1] + l2[p] * w[2] + l3[p] * w[3];
+    };
+    const double ax = column(0, 0), ay = column(0, 1), az = column(0, 2);
+    const double bx = column(1, 0), by = column(1, 1), bz = column(1, 2);
+    const double cx = column(2, 0), cy = column(2, 1), cz = column(2, 2);
+    const double norms = norm(ax, ay, az) * norm(bx, by, bz) * norm(cx, cy, cz);
+    const double value =
+      (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx)) / norms;
+    out[p] = norms > 0 ? value : 0.0;
+  }
   double worst = std::numeric_limits<double>::infinity();
-  for (int a = 0; a <= n; ++a)
-    for (int b = 0; a + b <= n; ++b)
-      for (int c = 0; a + b + c <= n; ++c)
-      {
-        const double l[4] = {
-          double(n - a - b - c) / n, double(a) / n, double(b) / n, double(c) / n
-        };
-        Vector3d col[3];
-        for (int k = 0; k < 3; ++k)
-          col[k] = l[0] * f[k][0] + l[1] * f[k][1] + l[2] * f[k][2] + l[3] * f[k][3];
-        const double norms = col[0].norm() * col[1].norm() * col[2].norm();
-        const double value = norms > 0 ? col[0].dot(col[1].cross(col[2])) / norms : 0.0;
-        worst = std::min(worst, value);
-      }
+  for (std::size_t p = 0; p < count; ++p)
+    worst = std::min(worst, out[p]);
   return worst * std::sqrt(2.0);
 }
 

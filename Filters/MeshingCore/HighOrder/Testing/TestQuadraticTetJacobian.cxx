@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 
 using afm::QuadraticTetNodes;
@@ -120,6 +123,66 @@ TEST(QuadraticTetJacobian, StraightTetsHaveConstantDetJ)
   const QuadraticTetNodes regular =
     straight(Vector3d(1, -1, -1), Vector3d(1, 1, 1), Vector3d(-1, 1, -1), Vector3d(-1, -1, 1));
   EXPECT_NEAR(afm::scaledJacobian(regular), 1.0, 1e-12);
+}
+
+namespace
+{
+// scaledJacobian as it was written before its sample points were evaluated in one vectorized
+// loop: the column forms of the Bernstein control points, each point's columns, norms, cross and
+// dot through Eigen, the minimum in lattice order. The repair's meshes depend on every bit.
+double eigenScaledJacobian(const QuadraticTetNodes& x, int n)
+{
+  const int node[4][4] = { { 0, 4, 6, 7 }, { 4, 1, 5, 8 }, { 6, 5, 2, 9 }, { 7, 8, 9, 3 } };
+  std::array<std::array<Vector3d, 4>, 4> control;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      control[i][j] = i == j ? x[i] : Vector3d(2.0 * x[node[i][j]] - 0.5 * (x[i] + x[j]));
+  std::array<std::array<Vector3d, 4>, 3> f;
+  for (int k = 0; k < 3; ++k)
+    for (int m = 0; m < 4; ++m)
+      f[k][m] = 2.0 * (control[m][k + 1] - control[m][0]);
+  double worst = std::numeric_limits<double>::infinity();
+  for (int a = 0; a <= n; ++a)
+    for (int b = 0; a + b <= n; ++b)
+      for (int c = 0; a + b + c <= n; ++c)
+      {
+        const double l[4] = {
+          double(n - a - b - c) / n, double(a) / n, double(b) / n, double(c) / n
+        };
+        Vector3d col[3];
+        for (int k = 0; k < 3; ++k)
+          col[k] = l[0] * f[k][0] + l[1] * f[k][1] + l[2] * f[k][2] + l[3] * f[k][3];
+        const double norms = col[0].norm() * col[1].norm() * col[2].norm();
+        const double value = norms > 0 ? col[0].dot(col[1].cross(col[2])) / norms : 0.0;
+        worst = std::min(worst, value);
+      }
+  return worst * std::sqrt(2.0);
+}
+} // namespace
+
+TEST(QuadraticTetJacobian, ScaledJacobianIsTheEigenFormulaBitForBit)
+{
+  // Curved, inverted, flat and badly scaled elements, lattices of 1 to 20 intervals (the cached
+  // ones and beyond), a vanishing column (all nodes at one point) included.
+  std::mt19937_64 random(99);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    const double scale = std::pow(10.0, 3 * unit(random));
+    QuadraticTetNodes x = straight(scale * Vector3d(unit(random), unit(random), unit(random)),
+                                   scale * Vector3d(unit(random), unit(random), unit(random)),
+                                   scale * Vector3d(unit(random), unit(random), unit(random)),
+                                   scale * Vector3d(unit(random), unit(random), unit(random)));
+    const double bend = trial % 3 == 0 ? 0.0 : 0.3 * unit(random);
+    for (int m = 4; m < 10; ++m)
+      x[m] += bend * scale * Vector3d(unit(random), unit(random), unit(random));
+    if (trial == 0)
+      x.fill(Vector3d(1, 2, 3));
+    const int n = 1 + trial % 20;
+    const double expected = eigenScaledJacobian(x, n), actual = afm::scaledJacobian(x, n);
+    ASSERT_EQ(std::memcmp(&expected, &actual, sizeof(double)), 0)
+      << trial << " n " << n << ": " << expected << " vs " << actual;
+  }
 }
 
 TEST(QuadraticTetJacobian, BezierCoefficientsReproduceDetJ)
