@@ -88,14 +88,30 @@ const IndexTables& tables()
 std::array<double, 20> coefficientsOf(const ColumnForms& f)
 {
   const IndexTables& t = tables();
-  std::array<double, 20> c{};
+  // The 64 determinants det(f0[i], f1[j], f2[k]) first, in loops the compiler vectorizes over
+  // the 16 (j, k) (Eigen's cross and dot written out in their operations' order), then summed
+  // into their bins in the order (j, k, i), as one loop did before: the same bits.
+  double cx[16], cy[16], cz[16];
   for (int j = 0; j < 4; ++j)
     for (int k = 0; k < 4; ++k)
     {
-      const Vector3d cross = f[1][j].cross(f[2][k]);
-      for (int i = 0; i < 4; ++i)
-        c[t.bin[i][j][k]] += f[0][i].dot(cross);
+      const Vector3d &a = f[1][j], &b = f[2][k];
+      cx[4 * j + k] = a.y() * b.z() - a.z() * b.y();
+      cy[4 * j + k] = a.z() * b.x() - a.x() * b.z();
+      cz[4 * j + k] = a.x() * b.y() - a.y() * b.x();
     }
+  double det[4][16];
+  for (int i = 0; i < 4; ++i)
+  {
+    const double x = f[0][i].x(), y = f[0][i].y(), z = f[0][i].z();
+    for (int jk = 0; jk < 16; ++jk)
+      det[i][jk] = x * cx[jk] + y * cy[jk] + z * cz[jk];
+  }
+  std::array<double, 20> c{};
+  for (int j = 0; j < 4; ++j)
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 4; ++i)
+        c[t.bin[i][j][k]] += det[i][4 * j + k];
   for (int b = 0; b < 20; ++b)
     c[b] *= t.inverseCount[b];
   return c;

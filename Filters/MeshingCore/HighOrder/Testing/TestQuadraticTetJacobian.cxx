@@ -130,7 +130,7 @@ namespace
 // scaledJacobian as it was written before its sample points were evaluated in one vectorized
 // loop: the column forms of the Bernstein control points, each point's columns, norms, cross and
 // dot through Eigen, the minimum in lattice order. The repair's meshes depend on every bit.
-double eigenScaledJacobian(const QuadraticTetNodes& x, int n)
+std::array<std::array<Vector3d, 4>, 3> eigenColumnForms(const QuadraticTetNodes& x)
 {
   const int node[4][4] = { { 0, 4, 6, 7 }, { 4, 1, 5, 8 }, { 6, 5, 2, 9 }, { 7, 8, 9, 3 } };
   std::array<std::array<Vector3d, 4>, 4> control;
@@ -141,6 +141,12 @@ double eigenScaledJacobian(const QuadraticTetNodes& x, int n)
   for (int k = 0; k < 3; ++k)
     for (int m = 0; m < 4; ++m)
       f[k][m] = 2.0 * (control[m][k + 1] - control[m][0]);
+  return f;
+}
+
+double eigenScaledJacobian(const QuadraticTetNodes& x, int n)
+{
+  const auto f = eigenColumnForms(x);
   double worst = std::numeric_limits<double>::infinity();
   for (int a = 0; a <= n; ++a)
     for (int b = 0; a + b <= n; ++b)
@@ -158,12 +164,45 @@ double eigenScaledJacobian(const QuadraticTetNodes& x, int n)
       }
   return worst * std::sqrt(2.0);
 }
+
+// detJBezierCoefficients as it was written before its determinants were vectorized: each bin the
+// mean of det(f0[i], f1[j], f2[k]) over its ordered triples, summed in the order (j, k, i).
+std::array<double, 20> eigenBezierCoefficients(const QuadraticTetNodes& x)
+{
+  const auto f = eigenColumnForms(x);
+  auto binOf = [](int i, int j, int k)
+  {
+    std::array<int, 4> a{ 0, 0, 0, 0 };
+    ++a[i];
+    ++a[j];
+    ++a[k];
+    for (int b = 0;; ++b)
+      if (afm::bezierMultiIndex(b) == a)
+        return b;
+  };
+  std::array<double, 20> c{};
+  std::array<int, 20> count{};
+  for (int j = 0; j < 4; ++j)
+    for (int k = 0; k < 4; ++k)
+    {
+      const Vector3d cross = f[1][j].cross(f[2][k]);
+      for (int i = 0; i < 4; ++i)
+      {
+        c[binOf(i, j, k)] += f[0][i].dot(cross);
+        ++count[binOf(i, j, k)];
+      }
+    }
+  for (int b = 0; b < 20; ++b)
+    c[b] *= 1.0 / count[b];
+  return c;
+}
 } // namespace
 
-TEST(QuadraticTetJacobian, ScaledJacobianIsTheEigenFormulaBitForBit)
+TEST(QuadraticTetJacobian, ScaledJacobianAndCoefficientsAreTheEigenFormulasBitForBit)
 {
   // Curved, inverted, flat and badly scaled elements, lattices of 1 to 20 intervals (the cached
-  // ones and beyond), a vanishing column (all nodes at one point) included.
+  // ones and beyond), a vanishing column (all nodes at one point) included; the Bezier
+  // coefficients of det J of the same elements.
   std::mt19937_64 random(99);
   std::uniform_real_distribution<double> unit(-1, 1);
   for (int trial = 0; trial < 3000; ++trial)
@@ -182,6 +221,9 @@ TEST(QuadraticTetJacobian, ScaledJacobianIsTheEigenFormulaBitForBit)
     const double expected = eigenScaledJacobian(x, n), actual = afm::scaledJacobian(x, n);
     ASSERT_EQ(std::memcmp(&expected, &actual, sizeof(double)), 0)
       << trial << " n " << n << ": " << expected << " vs " << actual;
+    const std::array<double, 20> coefficients = afm::detJBezierCoefficients(x),
+                                 reference = eigenBezierCoefficients(x);
+    ASSERT_EQ(std::memcmp(coefficients.data(), reference.data(), sizeof(coefficients)), 0) << trial;
   }
 }
 
