@@ -6,6 +6,7 @@
 #include "TetAdjacency.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
 namespace afm
@@ -22,7 +23,7 @@ constexpr double kGood = 0.8;
 struct CollapseScratch
 {
   std::vector<int> neighbours;
-  std::vector<std::array<int, 2>> faces;
+  std::vector<std::uint64_t> faces; // link edges as keys (interior)
   std::vector<Tet> trial;
 };
 
@@ -48,8 +49,9 @@ struct Collapser
   bool positive(const Tet& t) const { return orient3d(p(t[0]), p(t[1]), p(t[2]), p(t[3])) > 0; }
 
   // True when every face of a's star through a is shared by two tets of the star: a is on no
-  // boundary face (and its link is closed).
-  bool interior(int a, std::vector<std::array<int, 2>>& faces) const
+  // boundary face (and its link is closed). Each face is the edge of the link opposite a, as
+  // one 64-bit key (min << 32 | max: the keys sort as the pairs), so the sort is of integers.
+  bool interior(int a, std::vector<std::uint64_t>& faces) const
   {
     faces.clear();
     for (const int* it = begin(a); it != end(a); ++it)
@@ -62,9 +64,10 @@ struct Collapser
           others[m++] = v;
       for (int k = 0; k < 3; ++k)
       {
-        int x = others[static_cast<std::size_t>(k)],
-            y = others[static_cast<std::size_t>((k + 1) % 3)];
-        faces.push_back({ std::min(x, y), std::max(x, y) });
+        const int x = others[static_cast<std::size_t>(k)],
+                  y = others[static_cast<std::size_t>((k + 1) % 3)];
+        faces.push_back(static_cast<std::uint64_t>(std::min(x, y)) << 32 |
+                        static_cast<std::uint32_t>(std::max(x, y)));
       }
     }
     std::sort(faces.begin(), faces.end());
