@@ -22,10 +22,9 @@ class StarRadiusRatios
 public:
   /// Room for `count` tets, each to be set once.
   void resize(std::size_t count);
-  std::size_t size() const { return Count; }
   /// Tet i of the star, whose vertex number `moving` is the one that moves.
   void set(std::size_t i, const std::array<Eigen::Vector3d, 4>& tet, int moving);
-  /// S of every tet with the moving vertex at q, into out[0 .. size()): bit for bit
+  /// S of every tet with the moving vertex at q, into out[0 .. count): bit for bit
   /// TetRadiusRatioOfMovingVertex(tet, moving)(q).
   void evaluate(const Eigen::Vector3d& q, double* out) const;
   /// S of tet i alone, the same value.

@@ -22,10 +22,11 @@ double tetRadiusRatio(const Eigen::Vector3d& p0,
                       const Eigen::Vector3d& p2,
                       const Eigen::Vector3d& p3);
 
-/// tetRadiusRatio(p0, p1, p2, p3) for one face (p0, p1, p2) and many apexes p3 (digging tries
-/// some 30 per step): the face's terms are computed once, the result is the same bit for bit.
+/// tetRadiusRatio(p0, p1, p2, p3) for one face (p0, p1, p2) and many apexes p3: the face's terms
+/// are computed once, the result is the same bit for bit (digging evaluates its some 30 key nodes
+/// per step with these terms in one loop: FaceRadiusRatios in BatchedRadiusRatios.h).
 /// (tetRadiusRatio itself stays separate: it returns before the face's terms for inverted tets,
-/// and the optimizer calls it for every trial position.)
+/// and the swaps and collapses call it for every candidate tet.)
 class TetRadiusRatioOnFace
 {
 public:
@@ -43,7 +44,8 @@ private:
 };
 
 /// S of the tet `tet` as its vertex number `moving` goes to q, the other three fixed: for the
-/// smoother, which scores each trial position on every tet of the node's star. The fixed face's
+/// smoother, which scores each trial position on every tet of the node's star (all of them in
+/// one loop: StarRadiusRatios in BatchedRadiusRatios.h). The fixed face's
 /// terms are computed once, with one division and four square roots per position (S =
 /// 6 (6V)^2 / (sum of twice the face areas * |circumcentre numerator|)). Equal to
 /// tetRadiusRatio up to rounding (not bit for bit); 0 for degenerate or inverted positions.
