@@ -577,10 +577,31 @@ private:
     std::vector<char> newValid(affected.size());
     std::vector<double> newScore(affected.size()), newCornerCosine(affected.size()), before, after;
     const double floorCosine = std::cos(kCornerDihedralFloorDegrees * M_PI / 180.0);
-    int invalidBefore = 0, invalidAfter = 0;
-    bool breaksValid = false;
-    // The first tet the moves break rejects them: the cheap corner tests come before det J.
+    // The invalid tets first: a move that leaves as many invalid as before and takes a score
+    // below the worst before cannot improve (`improves` compares the worst first), and on a
+    // rejected trial that is usually known after the first tet. The verdict does not depend on
+    // the order.
+    int invalidBefore = 0;
+    double worstBefore = std::numeric_limits<double>::infinity();
+    std::vector<size_t> order;
     for (size_t i = 0; i < affected.size(); ++i)
+    {
+      const int t = affected[i];
+      if (!valid_[t])
+      {
+        ++invalidBefore;
+        order.push_back(i);
+      }
+      worstBefore = std::min(worstBefore, score_[t]);
+    }
+    for (size_t i = 0; i < affected.size(); ++i)
+      if (valid_[affected[i]])
+        order.push_back(i);
+    int invalidAfter = 0;
+    double worstAfter = std::numeric_limits<double>::infinity();
+    bool breaksValid = false, cannotImprove = false;
+    // The first tet the moves break rejects them: the cheap corner tests come before det J.
+    for (size_t i : order)
     {
       const int t = affected[i];
       // Never invert a corner tet, not even of an element that is still invalid.
@@ -594,12 +615,16 @@ private:
       }
       if (breaksValid)
         break;
-      invalidBefore += valid_[t] ? 0 : 1;
       invalidAfter += newValid[i] ? 0 : 1;
+      worstAfter = std::min(worstAfter, newScore[i]);
       before.push_back(score_[t]);
       after.push_back(newScore[i]);
+      cannotImprove = invalidAfter >= invalidBefore && worstAfter < worstBefore - kScoreTolerance;
+      if (cannotImprove)
+        break;
     }
-    bool accept = !breaksValid && (invalidAfter < invalidBefore || improves(before, after));
+    bool accept =
+      !breaksValid && !cannotImprove && (invalidAfter < invalidBefore || improves(before, after));
     if (!accept)
     {
       for (size_t i = moves.size(); i-- > 0;)
@@ -619,12 +644,11 @@ private:
   {
     std::sort(before.begin(), before.end());
     std::sort(after.begin(), after.end());
-    const double eps = 1e-9;
     for (size_t i = 0; i < before.size(); ++i)
     {
-      if (after[i] > before[i] + eps)
+      if (after[i] > before[i] + kScoreTolerance)
         return true;
-      if (after[i] < before[i] - eps)
+      if (after[i] < before[i] - kScoreTolerance)
         return false;
     }
     return false;
@@ -706,6 +730,7 @@ private:
 
   static constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
   static constexpr double kCornerDihedralFloorDegrees = 10.0;
+  static constexpr double kScoreTolerance = 1e-9; // score changes smaller than this are noise
   const int threads_;
   std::vector<Vector3d>& points_;
   const std::vector<Vector3d> input_;
