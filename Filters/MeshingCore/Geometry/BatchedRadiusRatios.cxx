@@ -7,10 +7,11 @@ namespace afm
 namespace
 {
 // TetRadiusRatioOfMovingVertex::operator() written out on scalars, in its operations' order
-// (Eigen sums three terms as (x + y) + z), so that both give the same bits.
+// (Eigen sums three terms as (x + y) + z), so that both give the same bits. w = q - a, then the
+// members U, V, E, N, M and NNorm.
 inline double radiusRatio(double wx,
                           double wy,
-                          double wz, // q - a
+                          double wz,
                           double ux,
                           double uy,
                           double uz,
