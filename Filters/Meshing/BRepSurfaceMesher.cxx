@@ -121,6 +121,7 @@ private:
   void meshEdges();
   void addFaceSizes();
   void addFaceSize(int face, double requested);
+  void addSourcesAlongEdges(const TopoDS_Shape& face, double h);
   // The face loop: reads the members only (run on several threads at once).
   bool meshFace(int faceIndex, FaceTriangles& out, std::string& error) const;
   FaceOutcome meshOneFace(int faceIndex, FaceTriangles& out) const;
@@ -193,22 +194,7 @@ void SurfaceMesher::buildSizeField()
       continue;
     }
     Size->setSourceFloor(FaceFloors[f - 1]);
-    for (TopExp_Explorer ex(Faces(f), TopAbs_EDGE); ex.More(); ex.Next())
-    {
-      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
-      if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
-      {
-        continue;
-      }
-      BRepAdaptor_Curve curve(edge);
-      const int samples = 16;
-      for (int k = 0; k <= samples; ++k)
-      {
-        const double t =
-          curve.FirstParameter() + (curve.LastParameter() - curve.FirstParameter()) * k / samples;
-        Size->addSizeSource(toEigen(curve.Value(t)), width);
-      }
-    }
+    addSourcesAlongEdges(Faces(f), std::max(width, FaceFloors[f - 1]));
   }
   addFaceSizes();
   Sizing = Size.get();
@@ -330,6 +316,17 @@ void SurfaceMesher::addFaceSize(int face, double requested)
   {
     const int e = Edges.FindIndex(ex.Current()) - 1;
     EdgeCaps[e] = std::min(EdgeCaps[e], h);
+  }
+  addSourcesAlongEdges(Faces(face + 1), h);
+}
+
+// Size sources of h along every edge of the face, a quarter of h apart: between sources spaced
+// wider, the graded field rises above h (16 samples on a circle of radius 400 h left 150 h
+// between them, and the face's triangles were needles).
+void SurfaceMesher::addSourcesAlongEdges(const TopoDS_Shape& face, double h)
+{
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
+  {
     const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
     if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge))
     {
@@ -337,7 +334,7 @@ void SurfaceMesher::addFaceSize(int face, double requested)
     }
     BRepAdaptor_Curve curve(edge);
     const double length = GCPnts_AbscissaPoint::Length(curve);
-    const int samples = std::max(1, static_cast<int>(std::ceil(4.0 * length / h)));
+    const int samples = std::max(1, static_cast<int>(std::min(std::ceil(4.0 * length / h), 1e5)));
     for (int k = 0; k <= samples; ++k)
     {
       const double t =

@@ -12,6 +12,7 @@ pass (then the list is out of date)."""
 import argparse
 import json
 import os
+import re
 
 import numpy as np
 import sys
@@ -35,6 +36,19 @@ def element_nodes(grid, nodes):
     if len(sizes) == 0 or not (sizes == nodes).all():
         return None
     return points[cells.reshape(-1, nodes)]
+
+
+def corner_dihedral_min(mesh):
+    """Each tetrahedron's smallest dihedral angle (degrees) between the planes of its corners."""
+    n = mesh.GetCell(0).GetNumberOfPoints() if mesh.GetNumberOfCells() else 4
+    x = element_nodes(mesh, n)[:, :4]
+    faces = [(1, 2, 3), (0, 2, 3), (0, 1, 3), (0, 1, 2)]
+    normals = []
+    for a, b, c in faces:
+        v = np.cross(x[:, b] - x[:, a], x[:, c] - x[:, a])
+        normals.append(v / np.linalg.norm(v, axis=1)[:, None])
+    cosines = [-(normals[i] * normals[j]).sum(axis=1) for i in range(4) for j in range(i + 1, 4)]
+    return np.degrees(np.arccos(np.clip(np.max(cosines, axis=0), -1, 1)))
 
 
 def curved_volume(mesh):
@@ -220,14 +234,19 @@ elif report is not None:
     c.check(report["ok"], "%s: meshcheck: %s" % (name, json.dumps(report)[:3000]))
     c.check(report.get("array_max_abs_diff", 1.0) < 1e-9, "%s: S differs from meshcheck's" % name)
     q = report["quality"]
-    # A wall the surface mesher warned about (thinner than two minimum-size elements) is meshed
-    # across by single elements: the angle bound is waived there, as the issue allows.
-    thin = [w for w in messages.warnings if "has a wall about" in w]
+    # A solid with a wall the surface mesher warned about (thinner than two minimum-size
+    # elements) is meshed across it by single elements: the angle bound is waived in that solid
+    # only, as the issue allows; every other solid's tets are held to it.
+    thin = sorted({int(m) for w in messages.warnings
+                   for m in re.findall(r"solid (\d+) has a wall about", w)})
+    dihedral = corner_dihedral_min(mesh)
+    held = ~np.isin(vtk_to_numpy(mesh.GetCellData().GetArray("SolidId")), thin)
     if thin:
-        print("%s: min dihedral %.2f deg not checked: %s" % (name, q["dihedral_min_deg"], thin[0]))
-    else:
-        c.check(q["dihedral_min_deg"] >= args.min_dihedral, "%s: min dihedral %.2f deg < %g"
-                % (name, q["dihedral_min_deg"], args.min_dihedral))
+        print("%s: min dihedral not checked in solid(s) %s, warned of thin walls (%.2f deg there)"
+              % (name, thin, dihedral[~held].min() if (~held).any() else 180))
+    if held.any():
+        c.check(dihedral[held].min() >= args.min_dihedral, "%s: min dihedral %.2f deg < %g"
+                % (name, dihedral[held].min(), args.min_dihedral))
     if args.reference_volume:
         curved = curved_volume(mesh)
         filled = curved if curved is not None else report["volume_tets"]
