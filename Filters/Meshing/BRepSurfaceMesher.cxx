@@ -50,6 +50,14 @@ Eigen::Vector3d toEigen(const gp_Pnt& p)
   return { p.X(), p.Y(), p.Z() };
 }
 
+// The nodes an edge end shares with the other edge of its zipped zero-angle corner, from the
+// vertex outwards, with the edge's parameters there and the segments' mid-nodes (order 2).
+struct ZippedEnd
+{
+  std::vector<double> parameters;
+  std::vector<int> nodes, mids;
+};
+
 // One B-Rep edge discretized once: its nodes (global ids) at curve parameters, and for
 // quadratic meshes the mid-node of every segment, at the arc-length midpoint on the curve.
 struct EdgeMesh
@@ -119,10 +127,14 @@ private:
   void remesh();
   bool meshEdgesAndFaces(double progressStart, double progressEnd);
   void meshEdges();
+  std::vector<std::array<ZippedEnd, 2>> zipEnds(const std::vector<TangentCornerZip>& zips,
+                                                const std::vector<EdgeLoopRole>& roles,
+                                                NodeList& points);
   void addFaceSizes();
   void addFaceSize(int face, double requested);
-  void addSourcesAlongEdges(const TopoDS_Shape& face, double h);
+  void addSourcesAlongEdges(const TopoDS_Shape& face, double h, double spacing, int minSamples);
   // The face loop: reads the members only (run on several threads at once).
+  void removeZippedTips(BoundaryLoop& loop) const;
   bool meshFace(int faceIndex, FaceTriangles& out, std::string& error) const;
   FaceOutcome meshOneFace(int faceIndex, FaceTriangles& out) const;
   void mergeFace(int faceIndex, FaceTriangles& face, const FaceOutcome& outcome);
@@ -146,6 +158,7 @@ private:
   // a solid smaller than ElementSize when MinElementSize is automatic.
   std::vector<double> SolidFloors, FaceFloors, EdgeFloors;
   std::vector<EdgeMesh> EdgeMeshes;
+  std::set<int> ZippedAway;           // the tip vertices and inner shared nodes of zipped corners
   std::vector<int> FailedFaceIndices; // faces of the last pass that could not be meshed (index - 1)
   BRepSurfaceMeshResult Result;
 };
@@ -194,7 +207,10 @@ void SurfaceMesher::buildSizeField()
       continue;
     }
     Size->setSourceFloor(FaceFloors[f - 1]);
-    addSourcesAlongEdges(Faces(f), std::max(width, FaceFloors[f - 1]));
+    // Sources two sizes apart at most (at least 16 per edge): between sources further apart the
+    // graded field rises well above the width (16 per edge on a ring of radius 400 times its
+    // width in as1_motor left needles of 2.8 degrees).
+    addSourcesAlongEdges(Faces(f), std::max(width, FaceFloors[f - 1]), 2.0, 16);
   }
   addFaceSizes();
   Sizing = Size.get();
@@ -317,13 +333,15 @@ void SurfaceMesher::addFaceSize(int face, double requested)
     const int e = Edges.FindIndex(ex.Current()) - 1;
     EdgeCaps[e] = std::min(EdgeCaps[e], h);
   }
-  addSourcesAlongEdges(Faces(face + 1), h);
+  addSourcesAlongEdges(Faces(face + 1), h, 0.25, 1);
 }
 
-// Size sources of h along every edge of the face, a quarter of h apart: between sources spaced
-// wider, the graded field rises above h (16 samples on a circle of radius 400 h left 150 h
-// between them, and the face's triangles were needles).
-void SurfaceMesher::addSourcesAlongEdges(const TopoDS_Shape& face, double h)
+// Size sources of h along every edge of the face, about `spacing` times h apart (uniform in the
+// curve parameter, as many as its arc length asks for), at least minSamples + 1 per edge.
+void SurfaceMesher::addSourcesAlongEdges(const TopoDS_Shape& face,
+                                         double h,
+                                         double spacing,
+                                         int minSamples)
 {
   for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
   {
@@ -334,7 +352,8 @@ void SurfaceMesher::addSourcesAlongEdges(const TopoDS_Shape& face, double h)
     }
     BRepAdaptor_Curve curve(edge);
     const double length = GCPnts_AbscissaPoint::Length(curve);
-    const int samples = std::max(1, static_cast<int>(std::min(std::ceil(4.0 * length / h), 1e5)));
+    const int samples =
+      std::max(minSamples, static_cast<int>(std::min(std::ceil(length / (spacing * h)), 1e5)));
     for (int k = 0; k <= samples; ++k)
     {
       const double t =
@@ -608,6 +627,14 @@ std::pair<double, double> spikeFreeRange(const BRepAdaptor_Curve& curve,
   return ta < tb ? std::make_pair(ta, tb) : std::make_pair(t0, t1);
 }
 
+// The point halfway along the curve between parameters t0 and t1.
+Eigen::Vector3d curveMidpoint(const BRepAdaptor_Curve& curve, double t0, double t1)
+{
+  const double half = 0.5 * GCPnts_AbscissaPoint::Length(curve, t0, t1);
+  GCPnts_AbscissaPoint midpoint(curve, half, t0);
+  return toEigen(curve.Value(midpoint.IsDone() ? midpoint.Parameter() : 0.5 * (t0 + t1)));
+}
+
 void SurfaceMesher::meshEdges()
 {
   NodeList& points = Result.points;
@@ -655,12 +682,14 @@ void SurfaceMesher::meshEdges()
     }
   }
   const std::vector<int> minSegments = minimumEdgeSegments(roles, loops);
-  const std::vector<TangentCornerPin> pins = tangentCornerPins(
+  const TangentCorners corners = tangentCorners(
     Faces,
     Edges,
     wireEdges,
     [this](const gp_Pnt& x) { return Sizing->size(toEigen(x)); },
     [this](int e) { return EdgeCaps[static_cast<size_t>(e)]; });
+  const std::vector<TangentCornerPin>& pins = corners.pins;
+  const std::vector<std::array<ZippedEnd, 2>> zipped = zipEnds(corners.zips, roles, points);
 
   EdgeMeshes.resize(edgeCount);
   for (int e = 1; e <= edgeCount; ++e)
@@ -706,35 +735,151 @@ void SurfaceMesher::meshEdges()
     }
     CurveDiscretization d = discretizeCurve(
       [&curve](double t) { return toEigen(curve.Value(t)); }, a, b, edgeSize, discretization);
-    if (a != t0)
-    {
-      d.parameters.insert(d.parameters.begin(), t0);
-      d.points.insert(d.points.begin(), toEigen(curve.Value(t0)));
-    }
-    if (b != t1)
-    {
-      d.parameters.push_back(t1);
-      d.points.push_back(toEigen(curve.Value(t1)));
-    }
-    mesh.parameters = d.parameters;
-    const size_t n = d.parameters.size();
+    // A zipped end's nodes up to the pin are shared with the other edge of its corner.
+    const ZippedEnd& zipFirst = zipped[e - 1][1];
+    const ZippedEnd& zipLast = zipped[e - 1][0];
+    // (Not where a spike was cut off the end: the zip was measured from the curve's ends.)
+    const size_t sharedFirst = a != t0 && t0 == curve.FirstParameter() ? zipFirst.nodes.size() : 0;
+    const size_t sharedLast = b != t1 && t1 == curve.LastParameter() ? zipLast.nodes.size() : 0;
+    // The discretization's own node at the pin (d.points[0] or its last) is the zip's last one.
+    std::vector<double> parameters{ t0 };
+    parameters.insert(parameters.end(),
+                      zipFirst.parameters.begin(),
+                      zipFirst.parameters.begin() + (sharedFirst ? sharedFirst - 1 : 0));
+    parameters.insert(parameters.end(), d.parameters.begin(), d.parameters.end());
+    parameters.insert(parameters.end(),
+                      zipLast.parameters.rbegin() + (sharedLast ? 1 : 0),
+                      zipLast.parameters.rbegin() + sharedLast);
+    parameters.push_back(t1);
+    if (a == t0)
+      parameters.erase(parameters.begin());
+    if (b == t1)
+      parameters.pop_back();
+    mesh.parameters = parameters;
+    const size_t n = parameters.size();
     mesh.nodes.resize(n);
     for (size_t k = 0; k < n; ++k)
     {
-      mesh.nodes[k] = k == 0 ? firstNode : k + 1 == n ? lastNode : addNode(points, d.points[k]);
+      if (k == 0 || k + 1 == n)
+        mesh.nodes[k] = k == 0 ? firstNode : lastNode;
+      else if (k <= sharedFirst)
+        mesh.nodes[k] = zipFirst.nodes[k - 1];
+      else if (n - 1 - k <= sharedLast)
+        mesh.nodes[k] = zipLast.nodes[n - 2 - k];
+      else
+        mesh.nodes[k] = addNode(points, toEigen(curve.Value(parameters[k])));
     }
     if (Options.order == 2)
     {
       for (size_t k = 0; k + 1 < n; ++k)
       {
-        const double half =
-          0.5 * GCPnts_AbscissaPoint::Length(curve, d.parameters[k], d.parameters[k + 1]);
-        GCPnts_AbscissaPoint midpoint(curve, half, d.parameters[k]);
-        const double t =
-          midpoint.IsDone() ? midpoint.Parameter() : 0.5 * (d.parameters[k] + d.parameters[k + 1]);
-        mesh.mids.push_back(addNode(points, toEigen(curve.Value(t))));
+        if (k < sharedFirst)
+        {
+          mesh.mids.push_back(zipFirst.mids[k]);
+          continue;
+        }
+        if (n - 2 - k < sharedLast)
+        {
+          mesh.mids.push_back(zipLast.mids[n - 2 - k]);
+          continue;
+        }
+        mesh.mids.push_back(
+          addNode(points, curveMidpoint(curve, parameters[k], parameters[k + 1])));
       }
     }
+  }
+}
+
+// The shared nodes of each zipped corner (TangentCorners.h), by edge and end ([1] at the first
+// vertex, [0] at the last), from the vertex outwards: the k-th node midway between the two
+// edges' points at arc length length * k / nodes, each segment's mid-node midway between the
+// edges' midpoints of their segments.
+std::vector<std::array<ZippedEnd, 2>> SurfaceMesher::zipEnds(
+  const std::vector<TangentCornerZip>& zips,
+  const std::vector<EdgeLoopRole>& roles,
+  NodeList& points)
+{
+  std::vector<std::array<ZippedEnd, 2>> ends(static_cast<size_t>(Edges.Extent()));
+  ZippedAway.clear();
+  for (const TangentCornerZip& zip : zips)
+  {
+    // Such edges get no pins (meshEdges), so they could not take the shared nodes.
+    const auto unpinned = [&](int e)
+    { return roles[static_cast<size_t>(e)].collapsed || roles[static_cast<size_t>(e)].endsMeet; };
+    if (unpinned(zip.edge[0]) || unpinned(zip.edge[1]))
+      continue;
+    BRepAdaptor_Curve curves[2];
+    std::vector<double> at[2]; // parameters at arc lengths length * j / (2 nodes), j = 0..2 nodes
+    bool placed = true;
+    for (int i = 0; i < 2; ++i)
+    {
+      curves[i].Initialize(TopoDS::Edge(Edges(zip.edge[i] + 1).Oriented(TopAbs_FORWARD)));
+      const double from = zip.atFirst[i] ? curves[i].FirstParameter() : curves[i].LastParameter();
+      for (int j = 0; j <= 2 * zip.nodes; ++j)
+      {
+        const double d = zip.length * j / (2 * zip.nodes);
+        GCPnts_AbscissaPoint p(curves[i], zip.atFirst[i] ? d : -d, from);
+        placed = placed && p.IsDone();
+        at[i].push_back(p.IsDone() ? p.Parameter() : from);
+      }
+    }
+    if (!placed)
+      continue;
+    const auto middle = [&](int j) -> Eigen::Vector3d
+    { return 0.5 * (toEigen(curves[0].Value(at[0][j])) + toEigen(curves[1].Value(at[1][j]))); };
+    std::vector<int> nodes, mids;
+    for (int k = 1; k <= zip.nodes; ++k)
+    {
+      nodes.push_back(addNode(points, middle(2 * k)));
+      if (Options.order == 2)
+        mids.push_back(addNode(points, middle(2 * k - 1)));
+    }
+    const TopoDS_Edge first = TopoDS::Edge(Edges(zip.edge[0] + 1).Oriented(TopAbs_FORWARD));
+    const TopoDS_Vertex tip =
+      zip.atFirst[0] ? TopExp::FirstVertex(first) : TopExp::LastVertex(first);
+    ZippedAway.insert(Vertices.FindIndex(tip) - 1);
+    ZippedAway.insert(nodes.begin(), nodes.end() - 1);
+    for (int i = 0; i < 2; ++i)
+    {
+      ZippedEnd& end = ends[static_cast<size_t>(zip.edge[i])][zip.atFirst[i] ? 1 : 0];
+      end.nodes = nodes;
+      end.mids = mids;
+      for (int k = 1; k <= zip.nodes; ++k)
+        end.parameters.push_back(at[i][2 * k]);
+    }
+  }
+  return ends;
+}
+
+// At a zipped corner the face's loop runs out over the shared nodes to the tip and back over
+// the same nodes (..., M2, M1, tip, M1, M2, ...; the tip twice where a pole's degenerate edge
+// lies between the two edges): that part is left to the neighbouring faces, which meet along
+// it. The node where the loop turns back keeps the middle of its two uv points.
+void SurfaceMesher::removeZippedTips(BoundaryLoop& loop) const
+{
+  for (size_t i = 0; loop.size() >= 5 && i < loop.size();)
+  {
+    const size_t n = loop.size();
+    size_t run = 1; // copies of loop[i]'s node from i on
+    while (run + 2 < n && loop[(i + run) % n].id == loop[i].id)
+      ++run;
+    const size_t before = (i + n - 1) % n, after = (i + run) % n;
+    if (!ZippedAway.count(loop[i].id) || loop[before].id == loop[i].id ||
+        loop[before].id != loop[after].id || n < run + 4)
+    {
+      ++i;
+      continue;
+    }
+    loop[before].uv = 0.5 * (loop[before].uv + loop[after].uv);
+    std::vector<char> erase(n, 0);
+    for (size_t k = 0; k <= run; ++k)
+      erase[(i + k) % n] = 1;
+    BoundaryLoop kept;
+    for (size_t k = 0; k < n; ++k)
+      if (!erase[k])
+        kept.push_back(loop[k]);
+    loop = std::move(kept);
+    i = 0;
   }
 }
 
@@ -782,6 +927,7 @@ bool SurfaceMesher::meshFace(int faceIndex, FaceTriangles& out, std::string& err
         }
       }
     }
+    removeZippedTips(loop);
     if (!loop.empty())
     {
       loops.push_back(std::move(loop));

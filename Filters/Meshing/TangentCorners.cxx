@@ -24,6 +24,8 @@ constexpr double kMinGain = 1.5;      // a pin must improve the tip triangle's a
 constexpr double kMaxFraction = 0.45; // of each edge; pins at both ends leave a middle
 constexpr int kSamples = 24;
 constexpr double kMaxStretch = 5; // of the size at the tip: the neighbouring faces still take it
+constexpr double kZipBelowDegrees = 15; // a tip no pin gets this far is zipped
+constexpr double kZipGap = 0.25;        // of the size at the tip: how far apart zipped edges may be
 
 // One edge seen from the corner's vertex: points at arc lengths from it, on the curve and on
 // the face's pcurve.
@@ -96,21 +98,37 @@ bool zeroAngle(EdgeFromCorner& a, EdgeFromCorner& b, const gp_Pnt& tip)
   return shorter > 0 && tipDegrees(a, b, tip, 0.01 * shorter) < kCuspDegrees;
 }
 
-// The pin length for the zero-angle corner between edges a and b at `tip`, or 0.
+// Whether the middle of the points at arc length d on both edges lies on the face (not so at a
+// corner of 360 degrees).
+bool onFace(const EdgeFromCorner& a, const EdgeFromCorner& b, const TopoDS_Face& face, double d)
+{
+  if (a.pcurve.IsNull() || b.pcurve.IsNull())
+    return false;
+  const gp_Pnt2d ua = a.pcurve->Value(a.parameterAt(d)), ub = b.pcurve->Value(b.parameterAt(d));
+  const gp_Pnt2d middle(0.5 * (ua.X() + ub.X()), 0.5 * (ua.Y() + ub.Y()));
+  BRepClass_FaceClassifier inside(face, middle, BRep_Tool::Tolerance(face));
+  return inside.State() == TopAbs_IN;
+}
+
+// The pin length for the zero-angle corner between edges a and b at `tip`, or 0; bestDegrees is
+// the largest tip angle a pin can give (0 when none was measured).
 double pinLength(const EdgeFromCorner& a,
                  const EdgeFromCorner& b,
                  const gp_Pnt& tip,
                  const TopoDS_Face& face,
                  double sizeAtTip,
-                 double maxLength)
+                 double maxLength,
+                 double& bestDegrees)
 {
+  bestDegrees = 0;
   const double shorter = std::min(a.length, b.length);
   const double longest = std::min({ kMaxFraction * shorter, maxLength, kMaxStretch * sizeAtTip });
   const double first = std::min(sizeAtTip, longest);
   if (!(longest > first))
     return 0;
   const double before = tipDegrees(a, b, tip, first);
-  double best = first, bestDegrees = before;
+  double best = first;
+  bestDegrees = before;
   for (int k = 1; k <= kSamples && bestDegrees < kGoodDegrees; ++k)
   {
     const double d = first + (longest - first) * k / kSamples;
@@ -122,26 +140,73 @@ double pinLength(const EdgeFromCorner& a,
     }
   }
   // (Zero degrees: OCCT could not place the points.)
-  if (!(bestDegrees > 0) || bestDegrees < kMinGain * before || a.pcurve.IsNull() ||
-      b.pcurve.IsNull())
+  if (!(bestDegrees > 0) || bestDegrees < kMinGain * before)
     return 0;
-  // The tip triangle must lie on the face: not so at a corner of 360 degrees.
-  const gp_Pnt2d ua = a.pcurve->Value(a.parameterAt(best)),
-                 ub = b.pcurve->Value(b.parameterAt(best));
-  const gp_Pnt2d middle(0.5 * (ua.X() + ub.X()), 0.5 * (ua.Y() + ub.Y()));
-  BRepClass_FaceClassifier inside(face, middle, BRep_Tool::Tolerance(face));
-  return inside.State() == TopAbs_IN ? best : 0;
+  return onFace(a, b, face, best) ? best : 0;
 }
+
+// The zip length for the zero-angle corner between edges a and b at `tip`, or 0: the longest
+// arc length (sampled, at most 0.45 of either edge) up to which the edges' points at equal arc
+// lengths stay within kZipGap * sizeAtTip of each other, when it is at least sizeAtTip.
+double zipLength(const EdgeFromCorner& a,
+                 const EdgeFromCorner& b,
+                 const TopoDS_Face& face,
+                 double sizeAtTip)
+{
+  const double longest = kMaxFraction * std::min(a.length, b.length);
+  if (!(longest >= sizeAtTip))
+    return 0;
+  const int samples = std::min(200, 4 * static_cast<int>(std::ceil(longest / sizeAtTip)));
+  double zipped = 0;
+  for (int k = 1; k <= samples; ++k)
+  {
+    const double d = longest * k / samples;
+    const double ta = a.parameterAt(d), tb = b.parameterAt(d);
+    if (std::isnan(ta) || std::isnan(tb) ||
+        a.curve.Value(ta).Distance(b.curve.Value(tb)) > kZipGap * sizeAtTip)
+      break;
+    zipped = d;
+  }
+  return zipped >= sizeAtTip && onFace(a, b, face, 0.5 * zipped) ? zipped : 0;
+}
+
+// One zero-angle corner of a face: its two edge ends and what is done there.
+struct Corner
+{
+  int edge[2];
+  bool atFirst[2];
+  double pin = 0, zip = 0, spacing = 0;
+};
 } // namespace
 
-std::vector<TangentCornerPin> tangentCornerPins(
+TangentCorners tangentCorners(
   const TopTools_IndexedMapOfShape& faces,
   const TopTools_IndexedMapOfShape& edges,
   const std::function<std::vector<TopoDS_Edge>(const TopoDS_Wire&, const TopoDS_Face&)>& wireEdges,
   const std::function<double(const gp_Pnt&)>& size,
   const std::function<double(int)>& maxLength)
 {
-  std::vector<TangentCornerPin> pins(static_cast<size_t>(edges.Extent()));
+  // The faces of each edge (by index - 1), each once.
+  std::vector<std::vector<int>> edgeFaces(static_cast<size_t>(edges.Extent()));
+  for (int f = 1; f <= faces.Extent(); ++f)
+    for (TopExp_Explorer ex(faces(f), TopAbs_EDGE); ex.More(); ex.Next())
+    {
+      const int e = edges.FindIndex(ex.Current()) - 1;
+      if (e >= 0 && std::find(edgeFaces[e].begin(), edgeFaces[e].end(), f) == edgeFaces[e].end())
+        edgeFaces[e].push_back(f);
+    }
+  // Zipping lets the faces on the other sides of the two edges meet along the zipped part: they
+  // must be two faces, neither this one (not across a seam, nor one face pinched onto itself).
+  const auto zippable = [&edgeFaces](int f, int a, int b)
+  {
+    const std::vector<int>&fa = edgeFaces[static_cast<size_t>(a)],
+          &fb = edgeFaces[static_cast<size_t>(b)];
+    if (a == b || fa.size() != 2 || fb.size() != 2)
+      return false;
+    const int g = fa[0] == f ? fa[1] : fa[0], h = fb[0] == f ? fb[1] : fb[0];
+    return g != f && h != f && g != h;
+  };
+  std::vector<Corner> corners;
   for (int f = 1; f <= faces.Extent(); ++f)
   {
     const TopoDS_Face face = TopoDS::Face(faces(f).Oriented(TopAbs_FORWARD));
@@ -168,14 +233,17 @@ std::vector<TangentCornerPin> tangentCornerPins(
           if (!zeroAngle(a, b, tip))
             continue;
           const double sizeAtTip = size(tip);
-          const double length =
-            pinLength(a, b, tip, face, sizeAtTip, std::min(maxLength(a.index), maxLength(b.index)));
-          for (const EdgeFromCorner* e : { &a, &b })
+          const double cap = std::min(maxLength(a.index), maxLength(b.index));
+          Corner c{ { a.index, b.index }, { a.atFirst, b.atFirst } };
+          double bestDegrees = 0;
+          c.pin = pinLength(a, b, tip, face, sizeAtTip, cap, bestDegrees);
+          if (bestDegrees < kZipBelowDegrees && zippable(f, a.index, b.index))
           {
-            double& pin = e->atFirst ? pins[static_cast<size_t>(e->index)].fromFirst
-                                     : pins[static_cast<size_t>(e->index)].fromLast;
-            pin = std::max(pin, length);
+            c.zip = zipLength(a, b, face, sizeAtTip);
+            c.spacing = std::min(sizeAtTip, cap);
           }
+          if (c.pin > 0 || c.zip > 0)
+            corners.push_back(c);
         }
         catch (const Standard_Failure&)
         {
@@ -184,7 +252,33 @@ std::vector<TangentCornerPin> tangentCornerPins(
       }
     }
   }
-  return pins;
+  // An edge end can share its nodes with one other edge only: a zip whose ends take part in
+  // another corner too falls back to its pin.
+  std::vector<int> uses(2 * static_cast<size_t>(edges.Extent()), 0);
+  const auto end = [](int edge, bool atFirst) { return 2 * static_cast<size_t>(edge) + atFirst; };
+  for (const Corner& c : corners)
+    for (int i = 0; i < 2; ++i)
+      ++uses[end(c.edge[i], c.atFirst[i])];
+  TangentCorners result;
+  result.pins.resize(static_cast<size_t>(edges.Extent()));
+  for (const Corner& c : corners)
+  {
+    const bool zipped = c.zip > 0 && uses[end(c.edge[0], c.atFirst[0])] == 1 &&
+                        uses[end(c.edge[1], c.atFirst[1])] == 1;
+    for (int i = 0; i < 2; ++i)
+    {
+      TangentCornerPin& pin = result.pins[static_cast<size_t>(c.edge[i])];
+      double& length = c.atFirst[i] ? pin.fromFirst : pin.fromLast;
+      length = std::max(length, zipped ? c.zip : c.pin);
+    }
+    if (zipped)
+    {
+      TangentCornerZip zip{ { c.edge[0], c.edge[1] }, { c.atFirst[0], c.atFirst[1] }, c.zip };
+      zip.nodes = std::max(1, static_cast<int>(std::ceil(c.zip / c.spacing - 1e-9)));
+      result.zips.push_back(zip);
+    }
+  }
+  return result;
 }
 
 } // namespace afm

@@ -48,6 +48,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <map>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -363,8 +365,11 @@ double smallestAngleNear(const afm::BRepSurfaceMeshResult& result,
 // chamfer's top circle at its middle, e.g. (16, 0, 10), where two chamfer faces taper to
 // nothing between the circle and the flat's hyperbola, zero-angle corners whose strips widen as
 // the square of the distance. The faces' narrowness asked for segments of 0.8 there, and the tip
-// triangles had corners of 1.7 degrees; the pinned first nodes give them 6.6.
-TEST(BRepSurfaceMesher, ZeroAngleCornerGetsALongerTipTriangle)
+// triangles had corners of 1.7 degrees; pinned first nodes gave them 6.6. Zipped (the flat and
+// the cylinder meet along the first part of each strip, whose width stays below a quarter of
+// an element there) they get 21.6, and the 6-node surface still conforms: both triangles of
+// every edge share its mid-node.
+TEST(BRepSurfaceMesher, ZeroAngleCornerIsZippedWhereNoPinMakesItWide)
 {
   const double drop = 1.5 / std::tan(M_PI / 3);
   const TopoDS_Shape cylinder = BRepPrimAPI_MakeCylinder(17.5, 10 - drop).Shape();
@@ -381,12 +386,31 @@ TEST(BRepSurfaceMesher, ZeroAngleCornerGetsALongerTipTriangle)
   const TopoDS_Shape prism =
     BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(hexagon.Wire()).Face(), gp_Vec(0, 0, 12)).Shape();
   const TopoDS_Shape part = BRepAlgoAPI_Common(nut, prism).Shape();
-  afm::BRepSurfaceMeshOptions options;
-  options.order = 1;
-  options.elementSize = 9;
-  const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(part, options);
-  ASSERT_TRUE(result.errors.empty()) << result.errors.front();
-  EXPECT_GT(smallestAngleNear(result, Eigen::Vector3d(16, 0, 10), 4), 5.0);
+  for (const int order : { 1, 2 })
+  {
+    afm::BRepSurfaceMeshOptions options;
+    options.order = order;
+    options.elementSize = 9;
+    const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(part, options);
+    ASSERT_TRUE(result.errors.empty()) << result.errors.front();
+    EXPECT_GT(smallestAngleNear(result, Eigen::Vector3d(16, 0, 10), 4), 15.0) << order;
+    std::set<int> faces;
+    std::map<std::pair<int, int>, std::vector<int>> mids;
+    for (const afm::SurfaceMeshTriangle& t : result.triangles)
+    {
+      faces.insert(t.faceId);
+      for (int k = 0; k < 3 && order == 2; ++k)
+        mids[std::minmax(t.nodes[k], t.nodes[(k + 1) % 3])].push_back(t.nodes[3 + k]);
+    }
+    TopTools_IndexedMapOfShape modelFaces;
+    TopExp::MapShapes(part, TopAbs_FACE, modelFaces);
+    EXPECT_EQ(static_cast<int>(faces.size()), modelFaces.Extent()) << "a face has no triangle";
+    for (const auto& [edge, shared] : mids)
+    {
+      ASSERT_EQ(shared.size(), 2u);
+      EXPECT_EQ(shared[0], shared[1]) << "edge " << edge.first << "-" << edge.second;
+    }
+  }
 }
 
 // The side of a tube extruded along z from a closed B-spline curve through `corners` (in the
