@@ -58,8 +58,9 @@ struct TangentCorners
 /// one at size(tip), or where the tip triangle lies off the face (a corner of 360 degrees).
 /// A corner whose best pin leaves the tip below 15 degrees is zipped instead, over the longest
 /// length (at most 0.45 of either edge) along which the edges stay within a quarter of
-/// size(tip) of each other, when that is at least size(tip) and its two edge ends take part in
-/// no other corner; its nodes are at most size(tip) and maxLength apart.
+/// size(tip) of each other, when that is at least size(tip), its two edge ends take part in no
+/// other corner and the faces across its two edges are two other faces (no seam, no face that
+/// would touch itself); its nodes are at most size(tip) and maxLength apart.
 TangentCorners tangentCorners(
   const TopTools_IndexedMapOfShape& faces,
   const TopTools_IndexedMapOfShape& edges,
