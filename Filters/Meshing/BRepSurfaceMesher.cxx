@@ -741,34 +741,32 @@ void SurfaceMesher::meshEdges()
     // (Not where a spike was cut off the end: the zip was measured from the curve's ends.)
     const size_t sharedFirst = a != t0 && t0 == curve.FirstParameter() ? zipFirst.nodes.size() : 0;
     const size_t sharedLast = b != t1 && t1 == curve.LastParameter() ? zipLast.nodes.size() : 0;
-    // The discretization's own node at the pin (d.points[0] or its last) is the zip's last one.
-    std::vector<double> parameters{ t0 };
-    parameters.insert(parameters.end(),
-                      zipFirst.parameters.begin(),
-                      zipFirst.parameters.begin() + (sharedFirst ? sharedFirst - 1 : 0));
-    parameters.insert(parameters.end(), d.parameters.begin(), d.parameters.end());
-    parameters.insert(parameters.end(),
-                      zipLast.parameters.rbegin() + (sharedLast ? 1 : 0),
-                      zipLast.parameters.rbegin() + sharedLast);
-    parameters.push_back(t1);
-    if (a == t0)
-      parameters.erase(parameters.begin());
-    if (b == t1)
-      parameters.pop_back();
-    mesh.parameters = parameters;
-    const size_t n = parameters.size();
-    mesh.nodes.resize(n);
-    for (size_t k = 0; k < n; ++k)
+    // From t0 to t1: the end vertex, the shared nodes before the pin, the discretization from
+    // pin to pin (its end node at a zipped pin being the zip's last one), the same backwards.
+    const auto add = [&mesh](double t, int node)
     {
-      if (k == 0 || k + 1 == n)
-        mesh.nodes[k] = k == 0 ? firstNode : lastNode;
-      else if (k <= sharedFirst)
-        mesh.nodes[k] = zipFirst.nodes[k - 1];
-      else if (n - 1 - k <= sharedLast)
-        mesh.nodes[k] = zipLast.nodes[n - 2 - k];
+      mesh.parameters.push_back(t);
+      mesh.nodes.push_back(node);
+    };
+    if (a != t0)
+      add(t0, firstNode);
+    for (size_t k = 0; k + 1 < sharedFirst; ++k)
+      add(zipFirst.parameters[k], zipFirst.nodes[k]);
+    const size_t m = d.parameters.size();
+    for (size_t k = 0; k < m; ++k)
+    {
+      if (k == 0 && (a == t0 || sharedFirst))
+        add(d.parameters[k], a == t0 ? firstNode : zipFirst.nodes.back());
+      else if (k + 1 == m && (b == t1 || sharedLast))
+        add(d.parameters[k], b == t1 ? lastNode : zipLast.nodes.back());
       else
-        mesh.nodes[k] = addNode(points, toEigen(curve.Value(parameters[k])));
+        add(d.parameters[k], addNode(points, d.points[k]));
     }
+    for (size_t k = sharedLast; k-- > 1;)
+      add(zipLast.parameters[k - 1], zipLast.nodes[k - 1]);
+    if (b != t1)
+      add(t1, lastNode);
+    const size_t n = mesh.parameters.size();
     if (Options.order == 2)
     {
       for (size_t k = 0; k + 1 < n; ++k)
@@ -784,7 +782,7 @@ void SurfaceMesher::meshEdges()
           continue;
         }
         mesh.mids.push_back(
-          addNode(points, curveMidpoint(curve, parameters[k], parameters[k + 1])));
+          addNode(points, curveMidpoint(curve, mesh.parameters[k], mesh.parameters[k + 1])));
       }
     }
   }
@@ -801,11 +799,11 @@ std::vector<std::array<ZippedEnd, 2>> SurfaceMesher::zipEnds(
 {
   std::vector<std::array<ZippedEnd, 2>> ends(static_cast<size_t>(Edges.Extent()));
   ZippedAway.clear();
+  // Such edges get no pins (meshEdges), so they could not take the shared nodes.
+  const auto unpinned = [&roles](int e)
+  { return roles[static_cast<size_t>(e)].collapsed || roles[static_cast<size_t>(e)].endsMeet; };
   for (const TangentCornerZip& zip : zips)
   {
-    // Such edges get no pins (meshEdges), so they could not take the shared nodes.
-    const auto unpinned = [&](int e)
-    { return roles[static_cast<size_t>(e)].collapsed || roles[static_cast<size_t>(e)].endsMeet; };
     if (unpinned(zip.edge[0]) || unpinned(zip.edge[1]))
       continue;
     BRepAdaptor_Curve curves[2];
