@@ -15,6 +15,8 @@ target_link_libraries(afm_volume_fixtures PUBLIC afm_volume_testing)
 target_compile_options(afm_volume_fixtures PRIVATE ${AFM_WARNING_FLAGS})
 afm_add_gtest(afm_volume_operator_tests SOURCES TestOperators.cxx TestChecks.cxx TestRecovery.cxx LIBS afm_volume_fixtures)
 afm_add_gtest(afm_volume_interface_tests SOURCES TestInterface.cxx LIBS afm_volume_testing)
+# The interior size field: grading at the growth rate, faster only near undercutting features.
+afm_add_gtest(afm_volume_sizefield_tests SOURCES TestVolumeSizeField.cxx LIBS afm_volume_testing)
 # One solid on several threads: boxes, merge, same mesh for any thread count.
 afm_add_gtest(afm_volume_parallel_tests SOURCES TestParallelFront.cxx LIBS afm_volume_testing)
 # 500 random closed surfaces from a fixed seed (issue 7); prints the outcome per family.
