@@ -170,7 +170,11 @@
           the size the other settings give, elements there are made thickness / this long, so the
           wall gets this many elements across; the faces are then meshed a second time. Where that
           would be below MinElementSize the wall is left as it is and a warning names the solid,
-          its thickness and the sizes that would mesh it well. 0 turns it off.</Documentation>
+          its thickness and the sizes that would mesh it well. In the same pass, where a face's
+          own boundary curves come closer across the face than an element (a hole beside the
+          face's edge or beside another hole, but not two edges meeting at a corner), the
+          elements there get the gap's width, down to MinElementSize, so that the triangles
+          between them are not needles. 0 turns both off.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FaceSizes" command="AddFaceSize"
         clean_command="RemoveAllFaceSizes" repeat_command="1"

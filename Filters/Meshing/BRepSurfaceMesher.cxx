@@ -1,6 +1,7 @@
 #include "BRepSurfaceMesher.h"
 
 #include "BRepFaceSurface.h"
+#include "BoundaryGaps.h"
 #include "CurveDiscretizer.h"
 #include "FaceMesher.h"
 #include "MidsideNode.h"
@@ -40,6 +41,7 @@
 #include <sstream>
 #include <thread>
 #include <tuple>
+#include <unordered_map>
 
 namespace afm
 {
@@ -122,6 +124,7 @@ private:
   void computeSizeFloors(bool automatic);
   std::vector<std::array<int, 3>> solidTriangles(int solidId, std::vector<int>* index) const;
   bool addWallSizes();
+  bool addGapSizes();
   bool refineCrossings(bool lastChance);
   bool refineFailedFaces();
   void remesh();
@@ -1155,6 +1158,87 @@ bool SurfaceMesher::addWallSizes()
   return added;
 }
 
+// Gap sizing: where a face's boundary curves come closer across the face than an element of
+// the current size (a hole beside the outer boundary or another hole), the elements there get
+// the gap's width, not below the face's floor: triangles spanning it are then well shaped, not
+// needles (one element across is what a face needs; walls ask for more, for the volume).
+// Which side of a boundary segment is the face comes from its triangle in the face. True if
+// any size was added.
+bool SurfaceMesher::addGapSizes()
+{
+  const NodeList& points = Result.points;
+  const auto key = [](int a, int b)
+  { return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b)); };
+  // Every edge segment, and the (FaceId, third corner) of each triangle standing on it.
+  std::unordered_map<uint64_t, std::vector<std::pair<int, int>>> sides;
+  for (const EdgeMesh& mesh : EdgeMeshes)
+    for (size_t k = 0; k + 1 < mesh.nodes.size(); ++k)
+      sides[key(mesh.nodes[k], mesh.nodes[k + 1])];
+  for (const SurfaceMeshTriangle& t : Result.triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto it = sides.find(key(t.nodes[k], t.nodes[(k + 1) % 3]));
+      const std::pair<int, int> side(t.faceId, t.nodes[(k + 2) % 3]);
+      if (it != sides.end() &&
+          std::find(it->second.begin(), it->second.end(), side) == it->second.end())
+        it->second.push_back(side);
+    }
+  bool added = false;
+  for (int f = 1; f <= Faces.Extent(); ++f)
+  {
+    const int faceId = OriginalFace[f - 1];
+    std::vector<FaceBoundaryCurve> curves;
+    std::set<int> seen;
+    for (TopExp_Explorer ex(Faces(f), TopAbs_EDGE); ex.More(); ex.Next())
+    {
+      const int e = Edges.FindIndex(ex.Current()) - 1;
+      const EdgeMesh& mesh = EdgeMeshes[static_cast<size_t>(e)];
+      if (!seen.insert(e).second || mesh.nodes.size() < 2)
+        continue;
+      FaceBoundaryCurve curve;
+      curve.ends = { mesh.nodes.front(), mesh.nodes.back() };
+      for (size_t k = 0; k < mesh.nodes.size(); ++k)
+        curve.points.push_back(points[static_cast<size_t>(mesh.nodes[k])]);
+      for (size_t k = 0; k + 1 < mesh.nodes.size(); ++k)
+      {
+        // Known where exactly one triangle of the face stands on the segment (a seam or a
+        // crease has the face on both sides).
+        int third = -1, count = 0;
+        for (const auto& [id, node] : sides[key(mesh.nodes[k], mesh.nodes[k + 1])])
+          if (id == faceId)
+          {
+            third = node;
+            ++count;
+          }
+        Eigen::Vector3d into = Eigen::Vector3d::Zero();
+        const Eigen::Vector3d along = curve.points[k + 1] - curve.points[k];
+        if (count == 1 && along.norm() > 0)
+        {
+          const Eigen::Vector3d u = along.normalized();
+          into = points[static_cast<size_t>(third)] - curve.points[k];
+          into -= into.dot(u) * u;
+          into = into.norm() > 0 ? Eigen::Vector3d(into.normalized()) : Eigen::Vector3d::Zero();
+        }
+        curve.inward.push_back(into);
+      }
+      curves.push_back(std::move(curve));
+    }
+    const std::vector<BoundaryGap> gaps =
+      gapsAcrossFace(curves, [&](const Eigen::Vector3d& x) { return Sizing->size(x); });
+    for (const BoundaryGap& gap : gaps)
+    {
+      // Narrower than the floor allows: elements of the floor would still span it.
+      if (gap.width >= FaceFloors[f - 1] && gap.width < Sizing->size(gap.at) / 1.2)
+      {
+        Size->setSourceFloor(FaceFloors[f - 1]);
+        Size->addSizeSource(gap.at, gap.width);
+        added = true;
+      }
+    }
+  }
+  return added;
+}
+
 // Meshes one face into `out`. Touches nothing shared: OCCT exceptions and any other are caught
 // here, in the thread that meshes the face.
 FaceOutcome SurfaceMesher::meshOneFace(int faceIndex, FaceTriangles& out) const
@@ -1321,15 +1405,20 @@ BRepSurfaceMeshResult SurfaceMesher::run()
     TopExp::MapShapes(Solids(s), TopAbs_FACE, FacesInSolids);
   }
   buildSizeField();
-  const bool proximity = Options.elementsAcrossThickness > 0 && Solids.Extent() > 0;
+  const bool proximity = Options.elementsAcrossThickness > 0;
   if (!meshEdgesAndFaces(0, proximity ? 0.5 : 1))
   {
     return std::move(Result);
   }
-  // A second pass where thin walls asked for smaller elements.
-  if (proximity && addWallSizes())
+  // A second pass where thin walls or narrow gaps across faces asked for smaller elements.
+  if (proximity)
   {
-    remesh();
+    const bool walls = addWallSizes();
+    const bool gaps = addGapSizes();
+    if (walls || gaps)
+    {
+      remesh();
+    }
   }
   // A face that could not be meshed is meshed again with smaller elements, twice at most.
   for (int round = 0; round < 2 && !Result.aborted && refineFailedFaces(); ++round)

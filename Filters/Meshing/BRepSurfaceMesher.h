@@ -28,7 +28,8 @@ struct BRepSurfaceMeshOptions
   double curvatureElements = 12; // elements per 2*pi radians of curvature; 0 = off
   double growthRate = defaultSurfaceGrowthRate; // largest ratio of neighbouring sizes
   // Proximity sizing: a solid's wall gets at least this many elements across its thickness
-  // (down to minElementSize); 0 = off.
+  // (down to minElementSize), and a narrow gap across a face between its boundary curves
+  // elements of its width (BoundaryGaps.h); 0 = off.
   double elementsAcrossThickness = 2;
   // Sizes of single faces (FaceId -> largest edge length there): a face's triangles and the
   // edges of its boundary are no longer, its neighbours grade from it by growthRate. The

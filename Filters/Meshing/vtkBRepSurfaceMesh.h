@@ -54,8 +54,10 @@ public:
 
   /// Proximity sizing: where a solid's wall is thinner than this many elements of the size the
   /// other settings give, elements there are made thickness / ElementsAcrossThickness long; where
-  /// that is below MinElementSize nothing changes and a warning names the solid. 0 = off;
-  /// default 2.
+  /// that is below MinElementSize nothing changes and a warning names the solid. Where a face's
+  /// own boundary curves come closer across it than an element (a hole beside the face's edge or
+  /// another hole), the elements there get the gap's width, down to MinElementSize. 0 = off
+  /// (both); default 2.
   vtkSetClampMacro(ElementsAcrossThickness, int, 0, 20);
   vtkGetMacro(ElementsAcrossThickness, int);
 

@@ -46,7 +46,8 @@ def parse_args(argv):
                    help="largest ratio of neighbouring triangle sizes on the surface (default: the "
                    "B-Rep Surface Mesh filter's, 1.3)")
     p.add_argument("--elements-across-thickness", type=int, default=None,
-                   help="proximity sizing: elements across a thin wall, 0 = off (default: the B-Rep "
+                   help="proximity sizing: elements across a thin wall (and elements as wide as a "
+                   "narrow gap between a face's boundary curves), 0 = off (default: the B-Rep "
                    "Surface Mesh filter's, 2)")
     p.add_argument("--volume-growth-rate", type=float, default=None,
                    help="largest ratio of neighbouring tetrahedron sizes inside (default: the "

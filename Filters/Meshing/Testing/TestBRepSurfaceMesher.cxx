@@ -43,6 +43,8 @@
 #include <TopoDS_Wire.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Ax3.hxx>
+#include <gp_Circ.hxx>
+#include <gp_Pln.hxx>
 
 #include <gtest/gtest.h>
 
@@ -411,6 +413,32 @@ TEST(BRepSurfaceMesher, ZeroAngleCornerIsZippedWhereNoPinMakesItWide)
       EXPECT_EQ(shared[0], shared[1]) << "edge " << edge.first << "-" << edge.second;
     }
   }
+}
+
+// A 20 x 20 plate face with a hole of radius 4 whose rim passes 0.1 from the plate's edge (a
+// bore beside a flange's edge), meshed at size 2: the triangles between the rim and the edge
+// were needles (the face is free, so no wall sizing sees it). Sized by the gap, the elements
+// there are about 0.1 and the triangles well shaped (smallest corner 29.9 degrees); with
+// proximity sizing off they are not (4.9).
+TEST(BRepSurfaceMesher, HoleBesideTheFaceEdgeIsSizedByTheGap)
+{
+  const gp_Pln plane(gp::XOY());
+  BRepBuilderAPI_MakeFace plate(plane, 0, 20, 0, 20);
+  const gp_Circ rim(gp_Ax2(gp_Pnt(10, 4.1, 0), gp::DZ()), 4);
+  TopoDS_Wire hole = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(rim).Edge()).Wire();
+  hole.Reverse();
+  plate.Add(hole);
+  ASSERT_TRUE(plate.IsDone());
+  afm::BRepSurfaceMeshOptions options;
+  options.order = 1;
+  options.elementSize = 2;
+  const afm::BRepSurfaceMeshResult sized = afm::meshBRepSurface(plate.Face(), options);
+  ASSERT_TRUE(sized.errors.empty()) << sized.errors.front();
+  EXPECT_GT(smallestAngleNear(sized, Eigen::Vector3d(10, 0.05, 0), 1.0), 20.0);
+  options.elementsAcrossThickness = 0;
+  const afm::BRepSurfaceMeshResult unsized = afm::meshBRepSurface(plate.Face(), options);
+  ASSERT_TRUE(unsized.errors.empty()) << unsized.errors.front();
+  EXPECT_LT(smallestAngleNear(unsized, Eigen::Vector3d(10, 0.05, 0), 1.0), 10.0);
 }
 
 // The side of a tube extruded along z from a closed B-spline curve through `corners` (in the

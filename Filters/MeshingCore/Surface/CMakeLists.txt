@@ -1,5 +1,6 @@
 # afm_surface: the parameter-plane surface mesher (curve discretization, size field, face mesher).
 add_library(afm_surface
+  BoundaryGaps.cxx
   BoundaryLoops.cxx
   ConstrainedDelaunay2D.cxx
   CurveDiscretizer.cxx

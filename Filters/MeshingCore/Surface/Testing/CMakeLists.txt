@@ -1,6 +1,7 @@
 afm_add_gtest(afm_surface_tests
   SOURCES
     FaceTestSupport.cxx
+    TestBoundaryGaps.cxx
     TestCurveAndSize.cxx
     TestWallThickness.cxx
     TestFaceMesher.cxx
