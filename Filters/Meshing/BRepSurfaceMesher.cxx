@@ -726,7 +726,7 @@ void SurfaceMesher::meshEdges()
     // A zero-angle corner's pinned first node (TangentCorners.h) bounds the size field's part.
     const TangentCornerPin& pin = pins[static_cast<size_t>(e - 1)];
     double a = t0, b = t1;
-    if (!roles[e - 1].endsMeet && (pin.fromFirst > 0 || pin.fromLast > 0))
+    if (pin.fromFirst > 0 || pin.fromLast > 0)
     {
       GCPnts_AbscissaPoint from(curve, pin.fromFirst, t0), to(curve, -pin.fromLast, t1);
       if (pin.fromFirst > 0 && from.IsDone() && from.Parameter() > t0 && from.Parameter() < t1)
@@ -802,12 +802,13 @@ std::vector<std::array<ZippedEnd, 2>> SurfaceMesher::zipEnds(
 {
   std::vector<std::array<ZippedEnd, 2>> ends(static_cast<size_t>(Edges.Extent()));
   ZippedAway.clear();
-  // Such edges get no pins (meshEdges), so they could not take the shared nodes.
-  const auto unpinned = [&roles](int e)
+  // A collapsed edge gets no pins (meshEdges), so it could not take the shared nodes; a closed
+  // one keeps its pins only (both its ends at one vertex: not tried with shared nodes).
+  const auto unzippable = [&roles](int e)
   { return roles[static_cast<size_t>(e)].collapsed || roles[static_cast<size_t>(e)].endsMeet; };
   for (const TangentCornerZip& zip : zips)
   {
-    if (unpinned(zip.edge[0]) || unpinned(zip.edge[1]))
+    if (unzippable(zip.edge[0]) || unzippable(zip.edge[1]))
       continue;
     BRepAdaptor_Curve curves[2];
     std::vector<double> at[2]; // parameters at arc lengths length * j / (2 nodes), j = 0..2 nodes

@@ -207,10 +207,56 @@ TangentCorners tangentCorners(
     return g != f && h != f && g != h;
   };
   std::vector<Corner> corners;
+  // The corner between the edge `into` ends at and the edge `out` starts from (in the wires'
+  // direction), if it is one of zero angle that a pin or (when `zipAllowed`) a zip improves.
+  const auto consider = [&](int f,
+                            const TopoDS_Face& face,
+                            const TopoDS_Edge& into,
+                            bool intoAtWireStart,
+                            const TopoDS_Edge& out,
+                            bool outAtWireStart,
+                            const TopoDS_Vertex& corner,
+                            bool zipAllowed)
+  {
+    try
+    {
+      EdgeFromCorner a(into, face, intoAtWireStart, edges.FindIndex(into) - 1);
+      EdgeFromCorner b(out, face, outAtWireStart, edges.FindIndex(out) - 1);
+      const gp_Pnt tip = BRep_Tool::Pnt(corner);
+      if (!zeroAngle(a, b, tip))
+        return;
+      const double sizeAtTip = size(tip);
+      const double cap = std::min(maxLength(a.index), maxLength(b.index));
+      Corner c{ { a.index, b.index }, { a.atFirst, b.atFirst } };
+      double bestDegrees = 0;
+      c.pin = pinLength(a, b, tip, face, sizeAtTip, cap, bestDegrees);
+      if (zipAllowed && bestDegrees < kZipBelowDegrees && zippable(f, a.index, b.index))
+      {
+        c.zip = zipLength(a, b, face, sizeAtTip);
+        c.spacing = std::min(sizeAtTip, cap);
+      }
+      if (c.pin > 0 || c.zip > 0)
+        corners.push_back(c);
+    }
+    catch (const Standard_Failure&)
+    {
+      // A corner OCCT cannot measure keeps the size field's nodes.
+    }
+  };
   for (int f = 1; f <= faces.Extent(); ++f)
   {
     const TopoDS_Face face = TopoDS::Face(faces(f).Oriented(TopAbs_FORWARD));
-    for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next())
+    // Every edge end of the face at its vertex, by wire, for corners between two wires.
+    struct End
+    {
+      TopoDS_Edge edge;
+      bool atWireStart;
+      int wire;
+    };
+    TopTools_IndexedMapOfShape vertices;
+    std::vector<std::vector<End>> ends;
+    int wire = 0;
+    for (TopExp_Explorer wires(face, TopAbs_WIRE); wires.More(); wires.Next(), ++wire)
     {
       // A pole's degenerate edge between two edges makes no corner of its own: skip it.
       std::vector<TopoDS_Edge> loop;
@@ -218,6 +264,18 @@ TangentCorners tangentCorners(
         if (!BRep_Tool::Degenerated(edge) && BRep_Tool::IsGeometric(edge) &&
             edges.FindIndex(edge) > 0)
           loop.push_back(edge);
+      for (const TopoDS_Edge& edge : loop)
+        for (const bool atStart : { true, false })
+        {
+          const TopoDS_Vertex v = atStart ? TopExp::FirstVertex(edge, Standard_True)
+                                          : TopExp::LastVertex(edge, Standard_True);
+          if (v.IsNull())
+            continue;
+          const int id = vertices.Add(v);
+          if (id > static_cast<int>(ends.size()))
+            ends.resize(static_cast<size_t>(id));
+          ends[static_cast<size_t>(id - 1)].push_back({ edge, atStart, wire });
+        }
       for (size_t k = 0; loop.size() >= 2 && k < loop.size(); ++k)
       {
         const TopoDS_Edge& into = loop[k];
@@ -225,31 +283,26 @@ TangentCorners tangentCorners(
         const TopoDS_Vertex corner = TopExp::LastVertex(into, Standard_True);
         if (corner.IsNull() || !corner.IsSame(TopExp::FirstVertex(out, Standard_True)))
           continue;
-        try
-        {
-          EdgeFromCorner a(into, face, false, edges.FindIndex(into) - 1);
-          EdgeFromCorner b(out, face, true, edges.FindIndex(out) - 1);
-          const gp_Pnt tip = BRep_Tool::Pnt(corner);
-          if (!zeroAngle(a, b, tip))
-            continue;
-          const double sizeAtTip = size(tip);
-          const double cap = std::min(maxLength(a.index), maxLength(b.index));
-          Corner c{ { a.index, b.index }, { a.atFirst, b.atFirst } };
-          double bestDegrees = 0;
-          c.pin = pinLength(a, b, tip, face, sizeAtTip, cap, bestDegrees);
-          if (bestDegrees < kZipBelowDegrees && zippable(f, a.index, b.index))
-          {
-            c.zip = zipLength(a, b, face, sizeAtTip);
-            c.spacing = std::min(sizeAtTip, cap);
-          }
-          if (c.pin > 0 || c.zip > 0)
-            corners.push_back(c);
-        }
-        catch (const Standard_Failure&)
-        {
-          // A corner OCCT cannot measure keeps the size field's nodes.
-        }
+        consider(f, face, into, false, out, true, corner, true);
       }
+    }
+    // A hole whose rim touches the outer boundary (or another hole) tangentially at a vertex
+    // they share (a bore tangent to its plate's edge): the face tapers to nothing between an
+    // edge of each wire. Pinned only: a zip would join the two loops.
+    for (int v = 1; v <= vertices.Extent(); ++v)
+    {
+      const std::vector<End>& at = ends[static_cast<size_t>(v - 1)];
+      for (size_t i = 0; i < at.size(); ++i)
+        for (size_t j = i + 1; j < at.size(); ++j)
+          if (at[i].wire != at[j].wire)
+            consider(f,
+                     face,
+                     at[i].edge,
+                     at[i].atWireStart,
+                     at[j].edge,
+                     at[j].atWireStart,
+                     TopoDS::Vertex(vertices(v)),
+                     false);
     }
   }
   // An edge end can share its nodes with one other edge only: a zip whose ends take part in

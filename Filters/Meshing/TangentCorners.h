@@ -8,7 +8,9 @@
 // that no pin gets there (a crescent between tangent fillets, 1.3 degrees), the tip is zipped:
 // the two edges share their nodes from the vertex as far as the strip between them stays much
 // narrower than an element, so that the face's mesh starts where it is wide enough and its
-// neighbours meet along the zipped part.
+// neighbours meet along the zipped part. A hole whose wire touches another wire of the face at a
+// vertex they share, tangentially (a bore tangent to its plate's edge), makes such corners too,
+// between an edge of each wire: those are pinned only (a zip would join the two loops).
 #ifndef afm_TangentCorners_h
 #define afm_TangentCorners_h
 

@@ -13,6 +13,7 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepLib.hxx>
@@ -420,25 +421,57 @@ TEST(BRepSurfaceMesher, ZeroAngleCornerIsZippedWhereNoPinMakesItWide)
 // were needles (the face is free, so no wall sizing sees it). Sized by the gap, the elements
 // there are about 0.1 and the triangles well shaped (smallest corner 29.9 degrees); with
 // proximity sizing off they are not (4.9).
+// The smallest corner angle near x of a plate face meshed linear at size 2.
+double smallestAngleOfPlateNear(const TopoDS_Face& plate,
+                                const Eigen::Vector3d& x,
+                                double radius,
+                                double elementsAcrossThickness = 2)
+{
+  afm::BRepSurfaceMeshOptions options;
+  options.order = 1;
+  options.elementSize = 2;
+  options.elementsAcrossThickness = elementsAcrossThickness;
+  const afm::BRepSurfaceMeshResult result = afm::meshBRepSurface(plate, options);
+  EXPECT_TRUE(result.errors.empty()) << result.errors.front();
+  return smallestAngleNear(result, x, radius);
+}
+
 TEST(BRepSurfaceMesher, HoleBesideTheFaceEdgeIsSizedByTheGap)
 {
-  const gp_Pln plane(gp::XOY());
-  BRepBuilderAPI_MakeFace plate(plane, 0, 20, 0, 20);
+  BRepBuilderAPI_MakeFace plate(gp_Pln(gp::XOY()), 0, 20, 0, 20);
   const gp_Circ rim(gp_Ax2(gp_Pnt(10, 4.1, 0), gp::DZ()), 4);
   TopoDS_Wire hole = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(rim).Edge()).Wire();
   hole.Reverse();
   plate.Add(hole);
   ASSERT_TRUE(plate.IsDone());
-  afm::BRepSurfaceMeshOptions options;
-  options.order = 1;
-  options.elementSize = 2;
-  const afm::BRepSurfaceMeshResult sized = afm::meshBRepSurface(plate.Face(), options);
-  ASSERT_TRUE(sized.errors.empty()) << sized.errors.front();
-  EXPECT_GT(smallestAngleNear(sized, Eigen::Vector3d(10, 0.05, 0), 1.0), 20.0);
-  options.elementsAcrossThickness = 0;
-  const afm::BRepSurfaceMeshResult unsized = afm::meshBRepSurface(plate.Face(), options);
-  ASSERT_TRUE(unsized.errors.empty()) << unsized.errors.front();
-  EXPECT_LT(smallestAngleNear(unsized, Eigen::Vector3d(10, 0.05, 0), 1.0), 10.0);
+  const Eigen::Vector3d ligament(10, 0.05, 0);
+  EXPECT_GT(smallestAngleOfPlateNear(plate.Face(), ligament, 1.0), 20.0);
+  EXPECT_LT(smallestAngleOfPlateNear(plate.Face(), ligament, 1.0, 0), 10.0);
+}
+
+// A 20 x 20 plate face with a hole of radius 4 tangent to its bottom edge at (10, 0), the hole's
+// wire sharing that vertex with the outer one (as in pythonocc's as1_pe_203.stp): the face tapers
+// to nothing on both sides of the vertex, between an edge of each wire. Pinned like the corners
+// of one wire, its tip triangles are no needles (smallest corner 30.7 degrees, 13.8 unpinned).
+TEST(BRepSurfaceMesher, HoleTangentToTheFaceEdgeIsPinnedAtTheirVertex)
+{
+  const gp_Pnt corners[5] = {
+    { 0, 0, 0 }, { 10, 0, 0 }, { 20, 0, 0 }, { 20, 20, 0 }, { 0, 20, 0 }
+  };
+  TopoDS_Vertex v[5];
+  for (int k = 0; k < 5; ++k)
+    v[k] = BRepBuilderAPI_MakeVertex(corners[k]).Vertex();
+  BRepBuilderAPI_MakeWire outer;
+  for (int k = 0; k < 5; ++k)
+    outer.Add(BRepBuilderAPI_MakeEdge(v[k], v[(k + 1) % 5]).Edge());
+  const gp_Circ rim(gp_Ax2(gp_Pnt(10, 4, 0), gp::DZ()), 4);
+  TopoDS_Wire hole =
+    BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(rim, v[1], v[1]).Edge()).Wire();
+  hole.Reverse();
+  BRepBuilderAPI_MakeFace plate(gp_Pln(gp::XOY()), outer.Wire());
+  plate.Add(hole);
+  ASSERT_TRUE(plate.IsDone());
+  EXPECT_GT(smallestAngleOfPlateNear(plate.Face(), Eigen::Vector3d(10, 0, 0), 0.5), 15.0);
 }
 
 // The side of a tube extruded along z from a closed B-spline curve through `corners` (in the
