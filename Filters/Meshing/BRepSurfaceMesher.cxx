@@ -47,6 +47,9 @@ namespace afm
 {
 namespace
 {
+// Proximity sizing (walls, gaps) adds a size only where it is this much below the current one.
+constexpr double kProximityMargin = 1.2;
+
 Eigen::Vector3d toEigen(const gp_Pnt& p)
 {
   return { p.X(), p.Y(), p.Z() };
@@ -1137,7 +1140,7 @@ bool SurfaceMesher::addWallSizes()
           where = points[n];
         }
       }
-      else if (wanted < Sizing->size(points[n]) / 1.2)
+      else if (wanted < Sizing->size(points[n]) / kProximityMargin)
       {
         Size->setSourceFloor(SolidFloors[s]);
         Size->addSizeSource(points[n], wanted);
@@ -1205,7 +1208,7 @@ bool SurfaceMesher::addGapSizes()
         // Known where exactly one triangle of the face stands on the segment (a seam or a
         // crease has the face on both sides).
         int third = -1, count = 0;
-        for (const auto& [id, node] : sides[key(mesh.nodes[k], mesh.nodes[k + 1])])
+        for (const auto& [id, node] : sides.at(key(mesh.nodes[k], mesh.nodes[k + 1])))
           if (id == faceId)
           {
             third = node;
@@ -1229,7 +1232,7 @@ bool SurfaceMesher::addGapSizes()
     for (const BoundaryGap& gap : gaps)
     {
       // Narrower than the floor allows: elements of the floor would still span it.
-      if (gap.width >= FaceFloors[f - 1] && gap.width < Sizing->size(gap.at) / 1.2)
+      if (gap.width >= FaceFloors[f - 1] && gap.width < Sizing->size(gap.at) / kProximityMargin)
       {
         Size->setSourceFloor(FaceFloors[f - 1]);
         Size->addSizeSource(gap.at, gap.width);

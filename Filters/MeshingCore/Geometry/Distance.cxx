@@ -6,14 +6,21 @@
 namespace afm
 {
 
-double pointSegmentDistance(const Eigen::Vector3d& p,
-                            const Eigen::Vector3d& a,
-                            const Eigen::Vector3d& b)
+Eigen::Vector3d closestPointOnSegment(const Eigen::Vector3d& p,
+                                      const Eigen::Vector3d& a,
+                                      const Eigen::Vector3d& b)
 {
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
+  return a + t * ab;
+}
+
+double pointSegmentDistance(const Eigen::Vector3d& p,
+                            const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b)
+{
+  return (closestPointOnSegment(p, a, b) - p).norm();
 }
 
 double pointTriangleDistance(const Eigen::Vector3d& p,

@@ -7,6 +7,11 @@
 namespace afm
 {
 
+/// The point of segment ab nearest to p.
+Eigen::Vector3d closestPointOnSegment(const Eigen::Vector3d& p,
+                                      const Eigen::Vector3d& a,
+                                      const Eigen::Vector3d& b);
+
 double pointSegmentDistance(const Eigen::Vector3d& p,
                             const Eigen::Vector3d& a,
                             const Eigen::Vector3d& b);

@@ -1,9 +1,8 @@
 #include "BoundaryGaps.h"
 
+#include "Distance.h"
 #include "StaticBoxTree.h"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace afm
@@ -19,16 +18,6 @@ struct Segment
   int curve;
   int index; // its first node in the curve
 };
-
-Eigen::Vector3d closestOnSegment(const Eigen::Vector3d& p,
-                                 const Eigen::Vector3d& a,
-                                 const Eigen::Vector3d& b)
-{
-  const Eigen::Vector3d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
-}
 
 bool neighbours(const FaceBoundaryCurve& a, const FaceBoundaryCurve& b)
 {
@@ -74,7 +63,7 @@ std::vector<BoundaryGap> gapsAcrossFace(const std::vector<FaceBoundaryCurve>& cu
       if (segments[s].curve == c || neighbours(curves[c], other))
         continue;
       const int k = segments[s].index;
-      const Eigen::Vector3d q = closestOnSegment(p, other.points[k], other.points[k + 1]);
+      const Eigen::Vector3d q = closestPointOnSegment(p, other.points[k], other.points[k + 1]);
       const Eigen::Vector3d across = q - p;
       const double d = across.norm();
       if (!(d > 0) || d >= best || d > radius)
